@@ -1,0 +1,543 @@
+"""The asyncio UDP receiver of the ground station: authentication, reassembly, delivery, commands.
+
+Start it on a running event loop (a FastAPI lifespan, a CLI, a test)::
+
+    rx = await start_receiver("0.0.0.0", 14600, load_keyring("keys/"), on_frame=handle)
+    ...
+    ack = await rx.send_command("uav1", CommandType.LOITER)
+    print(rx.stats())
+    await rx.close()
+
+``on_frame(frame: ReceivedFrame)`` may be a plain function or a coroutine function; it is
+called from one delivery task per vehicle, so a slow consumer of one vehicle delays neither
+the receive path nor the other vehicles. Each vehicle has a delivery queue of
+``queue_size`` frames: when the consumer falls behind, the oldest undelivered frame is
+dropped (newest wins, counted as ``frames_dropped_slow``). Images are decoded in the loop's
+default thread pool.
+
+Every datagram is accounted for exactly once: per vehicle in ``datagrams_received``,
+``auth_failures``, ``replayed`` or ``malformed``, or globally (``stats()["global"]``) in
+``malformed`` (unparsable header), ``unknown_key``, ``unauthenticated``,
+``wrong_direction`` or ``too_many_vehicles``. Nothing a datagram contains can raise out of
+the receive path (``internal_errors`` would count a bug, with a log line).
+"""
+
+from __future__ import annotations
+
+import asyncio
+import contextlib
+import inspect
+import itertools
+import logging
+import math
+import secrets
+import socket
+import time
+from collections import deque
+from collections.abc import Awaitable, Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+from pydantic import ValidationError
+
+from gcs.ingest.reassembly import FinishedFrame, FrameTracker
+from gcs.ingest.stats import VehicleStats
+from gcs.ingest.types import ReceivedFrame
+from onboard.camera import CalibrationError, CameraModel
+from onboard.link.auth import KeyEntry, Keyring, ReplayWindow
+from onboard.link.bundle import parse_frag
+from onboard.link.codecs import CodecError, DepthCodec, decode_depth, decode_rgb
+from onboard.link.messages import (
+    Command,
+    CommandAck,
+    CommandResult,
+    decode_ack,
+    decode_json_body,
+    decode_meta,
+    encode_command,
+    validate_command,
+)
+from onboard.link.protocol import AIR_TYPES, MsgType, PacketWriter, ProtocolError, parse_header, verify
+from onboard.mission import Mission
+from onboard.perception.types import PipelineDetection
+
+__all__ = ["FrameCallback", "Receiver", "ReceiverConfig", "start_receiver"]
+
+log = logging.getLogger(__name__)
+
+FrameCallback = Callable[[ReceivedFrame], Awaitable[None] | None]
+
+GLOBAL_COUNTERS = ("datagrams_total", "malformed", "unknown_key", "unauthenticated", "wrong_direction",
+                   "too_many_vehicles", "socket_errors", "internal_errors", "task_errors", "consumer_errors")
+
+
+@dataclass
+class ReceiverConfig:
+    """Limits and timings of the receiver (all per vehicle unless said otherwise)."""
+
+    max_vehicles: int = 64  # insecure mode only; with keys, the keyring bounds it
+    max_pending_frames: int = 8
+    max_pending_bytes: int = 48 << 20
+    frame_timeout_s: float = 0.5
+    frame_max_age_s: float = 5.0
+    meta_grace_s: float = 0.03
+    queue_size: int = 2
+    decode: bool = True
+    rcvbuf: int = 4 << 20
+    tick_s: float = 0.02
+    command_retry_s: float = 0.25
+    command_timeout_s: float = 5.0
+
+
+@dataclass
+class _Vehicle:
+    vehicle_id: str
+    stats: VehicleStats
+    tracker: FrameTracker
+    window: ReplayWindow = field(default_factory=ReplayWindow)
+    session: int | None = None
+    addr: Any = None
+    key: KeyEntry | None = None
+    camera: CameraModel | None = None
+    camera_raw: bytes = b""
+    mission: Mission | None = None
+    mission_raw: bytes = b""
+    queue: deque[FinishedFrame] = field(default_factory=deque)
+    event: asyncio.Event = field(default_factory=asyncio.Event)
+    task: asyncio.Task[None] | None = None
+    latest: ReceivedFrame | None = None
+    pending_cmds: dict[int, asyncio.Future[CommandAck]] = field(default_factory=dict)
+    writers: dict[int, PacketWriter] = field(default_factory=dict)
+    busy: bool = False
+
+
+class _Protocol(asyncio.DatagramProtocol):
+    def __init__(self, rx: Receiver):
+        self.rx = rx
+
+    def connection_made(self, transport: asyncio.BaseTransport) -> None:
+        self.rx._transport = transport  # type: ignore[assignment]
+
+    def datagram_received(self, data: bytes, addr: Any) -> None:
+        try:
+            self.rx._on_datagram(data, addr)
+        except Exception:  # a bug, never the datagram's fault: count, log, keep receiving
+            self.rx.global_counts["internal_errors"] += 1
+            log.exception("ingest: internal error on a datagram from %s", addr)
+
+    def error_received(self, exc: Exception) -> None:
+        self.rx.global_counts["socket_errors"] += 1
+
+
+class Receiver:
+    """See the module docstring. Create with :func:`start_receiver`."""
+
+    def __init__(self, keyring: Keyring | None, on_frame: FrameCallback | None = None, *, insecure: bool = False,
+                 config: ReceiverConfig | None = None):
+        if keyring is None and not insecure:
+            raise ValueError("a keyring is required unless insecure=True")
+        if insecure:
+            log.warning("ingest accepts UNAUTHENTICATED datagrams (--insecure): lab use only")
+        self.keyring = keyring or Keyring()
+        self.insecure = insecure
+        self.on_frame = on_frame
+        self.config = config or ReceiverConfig()
+        self.global_counts: dict[str, int] = dict.fromkeys(GLOBAL_COUNTERS, 0)
+        self._vehicles: dict[str, _Vehicle] = {}
+        self._transport: asyncio.DatagramTransport | None = None
+        self._loop: asyncio.AbstractEventLoop | None = None
+        self._ticker: asyncio.Task[None] | None = None
+        self._closed = False
+        self._session = secrets.randbelow(1 << 32)
+        self._cmd_ids = itertools.count(secrets.randbelow(1 << 30) + 1)
+        self._started = time.monotonic()
+
+    # ------------------------------------------------------------------ lifecycle
+    async def start(self, host: str, port: int) -> Receiver:
+        self._loop = asyncio.get_running_loop()
+        infos = socket.getaddrinfo(host, port, type=socket.SOCK_DGRAM)
+        fam, _, _, _, addr = infos[0]
+        sock = socket.socket(fam, socket.SOCK_DGRAM)  # no SO_REUSEADDR: a second ingest must fail loudly
+        with contextlib.suppress(OSError):
+            sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, self.config.rcvbuf)
+        sock.bind(addr)
+        sock.setblocking(False)
+        await self._loop.create_datagram_endpoint(lambda: _Protocol(self), sock=sock)
+        self._ticker = asyncio.create_task(self._tick(), name="ingest-expire")
+        return self
+
+    @property
+    def address(self) -> tuple[str, int]:
+        """The bound ``(host, port)`` (useful with port 0)."""
+        assert self._transport is not None
+        return self._transport.get_extra_info("sockname")[:2]
+
+    async def close(self) -> None:
+        """Stop receiving, cancel the delivery tasks and pending commands, close the socket."""
+        if self._closed:
+            return
+        self._closed = True
+        if self._transport is not None:
+            self._transport.close()
+        tasks = [t for t in [self._ticker, *(v.task for v in self._vehicles.values())] if t is not None]
+        for t in tasks:
+            t.cancel()
+        for t in tasks:
+            with contextlib.suppress(asyncio.CancelledError, Exception):
+                await t
+        for v in self._vehicles.values():
+            for fut in v.pending_cmds.values():
+                if not fut.done():
+                    fut.cancel()
+
+    async def drain(self, timeout: float = 10.0) -> bool:
+        """Finish pending frames now and wait until every delivery queue is empty; False on timeout."""
+        now = time.monotonic() + 3600.0
+        for v in self._vehicles.values():
+            for ff in v.tracker.expire(now):
+                self._enqueue(v, ff)
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if all(not v.queue and not v.busy for v in self._vehicles.values()):
+                return True
+            await asyncio.sleep(0.01)
+        return False
+
+    async def __aenter__(self) -> Receiver:
+        return self
+
+    async def __aexit__(self, *exc: object) -> None:
+        await self.close()
+
+    # ------------------------------------------------------------------ queries
+    def vehicles(self) -> list[str]:
+        return sorted(self._vehicles)
+
+    def latest(self, vehicle_id: str) -> ReceivedFrame | None:
+        """The last frame delivered for ``vehicle_id`` (None if none yet)."""
+        v = self._vehicles.get(vehicle_id)
+        return v.latest if v else None
+
+    def camera(self, vehicle_id: str) -> CameraModel | None:
+        v = self._vehicles.get(vehicle_id)
+        return v.camera if v else None
+
+    def stats(self) -> dict[str, Any]:
+        """``{"vehicles": {id: {...}}, "global": {...}}`` (see gcs.ingest.stats.COUNTERS)."""
+        now = time.monotonic()
+        out: dict[str, Any] = {"vehicles": {}, "global": dict(self.global_counts)}
+        for vid, v in sorted(self._vehicles.items()):
+            d = v.stats.to_dict(now)
+            d["pending_frames"] = v.tracker.pending_frames
+            d["pending_bytes"] = v.tracker.pending_bytes
+            d["calibrated"] = v.camera is not None
+            out["vehicles"][vid] = d
+        out["global"]["uptime_s"] = round(now - self._started, 3)
+        return out
+
+    def unaccounted(self) -> int:
+        """Datagrams not in exactly one outcome counter (0 unless there is a bug)."""
+        g = self.global_counts
+        total = sum(g[k] for k in ("malformed", "unknown_key", "unauthenticated", "wrong_direction",
+                                   "too_many_vehicles", "internal_errors"))
+        for v in self._vehicles.values():
+            total += sum(v.stats.c[k] for k in ("datagrams_received", "auth_failures", "replayed", "malformed"))
+        return g["datagrams_total"] - total
+
+    # ------------------------------------------------------------------ receive path
+    def _vehicle(self, vehicle_id: str) -> _Vehicle | None:
+        v = self._vehicles.get(vehicle_id)
+        if v is not None:
+            return v
+        if self.insecure and vehicle_id not in self.keyring.vehicles and len(self._vehicles) >= self.config.max_vehicles:
+            self.global_counts["too_many_vehicles"] += 1
+            return None
+        cfg = self.config
+        st = VehicleStats(vehicle_id)
+        v = _Vehicle(vehicle_id, st, FrameTracker(st, cfg.max_pending_frames, cfg.max_pending_bytes,
+                                                  cfg.frame_timeout_s, cfg.frame_max_age_s, cfg.meta_grace_s))
+        self._vehicles[vehicle_id] = v
+        if self._loop is not None:
+            v.task = self._loop.create_task(self._deliver_loop(v), name=f"ingest-deliver-{vehicle_id}")
+        return v
+
+    def _on_datagram(self, data: bytes, addr: Any) -> None:
+        g = self.global_counts
+        g["datagrams_total"] += 1
+        try:
+            h = parse_header(data)
+        except ProtocolError:
+            g["malformed"] += 1
+            return
+        if h.from_ground or h.type not in AIR_TYPES:
+            g["wrong_direction"] += 1
+            return
+        if h.authenticated:
+            entry = self.keyring.get(h.key_id)
+            if entry is None:
+                g["unknown_key"] += 1
+                return
+            v = self._vehicle(entry.vehicle_id)
+            if v is None:
+                return
+            if entry.vehicle_id != h.vehicle_id or not verify(data, h, entry.key):
+                v.stats.c["auth_failures"] += 1
+                return
+            v.key = entry
+        else:
+            if not self.insecure:
+                known = self._vehicles.get(h.vehicle_id)
+                if known is not None:
+                    known.stats.c["auth_failures"] += 1
+                else:
+                    g["unauthenticated"] += 1
+                return
+            v = self._vehicle(h.vehicle_id)
+            if v is None:
+                return
+        st = v.stats
+        if not v.window.accept(h.seq):
+            st.c["replayed"] += 1
+            return
+        if h.session != v.session:
+            if v.session is not None:
+                log.info("ingest: %s started a new session", v.vehicle_id)
+            v.session = h.session
+            st.new_session()
+            for ff in v.tracker.reset():
+                self._enqueue(v, ff)
+        now = time.monotonic()
+        try:
+            self._dispatch(v, h.type, h.body, now)
+        except (ProtocolError, CalibrationError, ValidationError, ValueError, KeyError, TypeError) as exc:
+            st.c["malformed"] += 1
+            log.debug("ingest: malformed %s from %s: %s", h.type.name, v.vehicle_id, exc)
+            return
+        v.addr = addr
+        st.address = f"{addr[0]}:{addr[1]}"
+        st.on_datagram(h.seq, len(data), now)
+
+    def _dispatch(self, v: _Vehicle, mtype: MsgType, body: memoryview, now: float) -> None:
+        if mtype is MsgType.FRAG:
+            fh, payload = parse_frag(body)
+            for ff in v.tracker.on_fragment(fh, payload, now):
+                self._enqueue(v, ff)
+        elif mtype is MsgType.META:
+            wall = time.time()
+            for m in decode_meta(body):
+                before = v.stats.c["metadata_received"]
+                for ff in v.tracker.on_meta(m, now):
+                    self._enqueue(v, ff)
+                if v.stats.c["metadata_received"] > before:
+                    v.stats.meta_latency.append((wall - m.t_sensor) * 1000.0)
+        elif mtype is MsgType.CALIB:
+            raw = bytes(body)
+            if raw != v.camera_raw:
+                if len(raw) < 2:
+                    raise ProtocolError("CALIB body too short")
+                obj = decode_json_body(raw[0], raw[1:])
+                if not isinstance(obj, dict):
+                    raise ProtocolError("CALIB body is not an object")
+                v.camera = CameraModel.from_dict(obj, source=f"calibration from {v.vehicle_id}")
+                v.camera_raw = raw
+            v.stats.c["calibration_received"] += 1
+        elif mtype is MsgType.MISSION:
+            raw = bytes(body)
+            if raw != v.mission_raw:
+                if len(raw) < 2:
+                    raise ProtocolError("MISSION body too short")
+                v.mission = Mission.model_validate(decode_json_body(raw[0], raw[1:]))
+                v.mission_raw = raw
+            v.stats.c["mission_received"] += 1
+        elif mtype is MsgType.ACK:
+            ack = decode_ack(body)
+            v.stats.c["acks_received"] += 1
+            fut = v.pending_cmds.get(ack.command_id)
+            if fut is not None and not fut.done():
+                fut.set_result(ack)
+        else:  # pragma: no cover - AIR_TYPES filtered above
+            raise ProtocolError(f"unexpected {mtype.name}")
+
+    def _enqueue(self, v: _Vehicle, ff: FinishedFrame) -> None:
+        if len(v.queue) >= self.config.queue_size:
+            v.queue.popleft()
+            v.stats.c["frames_dropped_slow"] += 1
+        v.queue.append(ff)
+        v.event.set()
+
+    async def _tick(self) -> None:
+        while True:
+            await asyncio.sleep(self.config.tick_s)
+            now = time.monotonic()
+            for v in list(self._vehicles.values()):
+                try:
+                    for ff in v.tracker.expire(now):
+                        self._enqueue(v, ff)
+                except Exception:
+                    self.global_counts["task_errors"] += 1
+                    log.exception("ingest: expiry failed for %s", v.vehicle_id)
+
+    # ------------------------------------------------------------------ delivery
+    async def _deliver_loop(self, v: _Vehicle) -> None:
+        loop = asyncio.get_running_loop()
+        while True:
+            await v.event.wait()
+            v.event.clear()
+            while v.queue:
+                v.busy = True
+                ff = v.queue.popleft()
+                camera, mission = v.camera, v.mission
+                try:
+                    if self.config.decode and (ff.depth_blob or ff.rgb_blob):
+                        rf = await loop.run_in_executor(None, _decode, v.vehicle_id, ff, camera, mission, True)
+                    else:
+                        rf = _decode(v.vehicle_id, ff, camera, mission, self.config.decode)
+                except Exception:
+                    self.global_counts["task_errors"] += 1
+                    log.exception("ingest: decode failed for %s frame %d", v.vehicle_id, ff.frame)
+                    continue
+                st = v.stats
+                if rf.errors:
+                    st.c["decode_errors"] += 1
+                if rf.complete and math.isfinite(rf.t_sensor):
+                    st.latency.append(rf.latency_ms)
+                st.on_delivered(time.monotonic())
+                v.latest = rf
+                if self.on_frame is not None:
+                    try:
+                        r = self.on_frame(rf)
+                        if inspect.isawaitable(r):
+                            await r
+                    except asyncio.CancelledError:
+                        raise
+                    except Exception:
+                        self.global_counts["consumer_errors"] += 1
+                        log.exception("ingest: on_frame raised for %s frame %d", v.vehicle_id, rf.frame)
+            v.busy = False
+
+    # ------------------------------------------------------------------ commands
+    def _writer(self, v: _Vehicle) -> PacketWriter:
+        key_id = v.key.key_id if v.key is not None else 0
+        w = v.writers.get(key_id)
+        if w is None:
+            w = PacketWriter(v.vehicle_id, key_id, v.key.key if v.key else None, from_ground=True,
+                             session=self._session)
+            v.writers[key_id] = w
+        return w
+
+    def new_command_id(self) -> int:
+        """A fresh command id (for callers that must know it before the ack)."""
+        return next(self._cmd_ids) & 0xFFFFFFFF
+
+    async def send_command(self, vehicle_id: str, kind: str, params: dict[str, Any] | None = None, *,
+                           timeout: float | None = None, retry_interval: float | None = None,
+                           command_id: int | None = None) -> CommandAck:
+        """Send a command, resend every ``retry_interval`` s until acked or ``timeout`` s passed.
+
+        Returns the aircraft's :class:`CommandAck` (with ``attempts`` and ``rtt_ms``), or one
+        with result ``NO_ROUTE`` (nothing received from that vehicle yet, so no address) or
+        ``TIMEOUT``. Raises ValueError for malformed parameters (checked before sending).
+        ``command_id``: use this id (from :meth:`new_command_id`) instead of a fresh one.
+        """
+        params = dict(params or {})
+        err = validate_command(str(kind), params)
+        if err:
+            raise ValueError(err)
+        timeout = self.config.command_timeout_s if timeout is None else timeout
+        retry = self.config.command_retry_s if retry_interval is None else retry_interval
+        cid = self.new_command_id() if command_id is None else command_id & 0xFFFFFFFF
+        v = self._vehicles.get(vehicle_id)
+        if v is None or v.addr is None or self._transport is None:
+            return CommandAck(cid, CommandResult.NO_ROUTE, f"no datagram received from {vehicle_id} yet")
+        body = encode_command(Command(cid, str(kind), params, time.time()))
+        fut: asyncio.Future[CommandAck] = asyncio.get_running_loop().create_future()
+        v.pending_cmds[cid] = fut
+        t0 = time.monotonic()
+        deadline = t0 + timeout
+        attempts = 0
+        try:
+            while True:
+                attempts += 1
+                self._transport.sendto(self._writer(v).pack(MsgType.COMMAND, body), v.addr)
+                v.stats.c["commands_sent"] += 1
+                remaining = deadline - time.monotonic()
+                if remaining <= 0:
+                    break
+                try:
+                    ack = await asyncio.wait_for(asyncio.shield(fut), min(retry, remaining))
+                except TimeoutError:
+                    if time.monotonic() >= deadline:
+                        break
+                    continue
+                ack.attempts = attempts
+                ack.rtt_ms = round((time.monotonic() - t0) * 1000.0, 2)
+                v.stats.c["commands_acked"] += 1
+                return ack
+        finally:
+            v.pending_cmds.pop(cid, None)
+        v.stats.c["commands_timeout"] += 1
+        return CommandAck(cid, CommandResult.TIMEOUT, f"no ack after {attempts} attempts in {timeout:g} s",
+                          attempts=attempts)
+
+
+def _decode(vehicle_id: str, ff: FinishedFrame, camera: CameraModel | None, mission: Mission | None,
+            images: bool) -> ReceivedFrame:
+    """Build the consumer's frame from raw parts (thread pool); errors are collected, not raised."""
+    errors: list[str] = []
+    metadata: dict[str, Any] = {}
+    detection = None
+    if ff.meta is not None:
+        try:
+            metadata = ff.meta.decoded()
+            det = metadata.get("detection")
+            if det is not None:
+                detection = PipelineDetection.from_json(det)
+        except (ProtocolError, KeyError, TypeError, ValueError, IndexError) as exc:
+            errors.append(f"metadata: {exc}")
+    depth = rgb = None
+    codec_name = None
+    if ff.depth_codec:
+        try:
+            codec_name = DepthCodec(ff.depth_codec).name
+        except ValueError:
+            codec_name = str(ff.depth_codec)
+    if images and ff.depth_blob is not None:
+        try:
+            depth = decode_depth(ff.depth_blob, ff.depth_codec)
+        except CodecError as exc:
+            errors.append(f"depth: {exc}")
+    if images and ff.rgb_blob is not None:
+        try:
+            rgb = decode_rgb(ff.rgb_blob, ff.rgb_codec)
+        except CodecError as exc:
+            errors.append(f"rgb: {exc}")
+    complete = ff.complete and (depth is not None or not ff.depth_codec) and (rgb is not None or not ff.rgb_codec)
+    if not images:
+        complete = ff.complete
+    return ReceivedFrame(
+        vehicle_id=vehicle_id,
+        frame=ff.frame,
+        t_sensor=ff.t_sensor,
+        t_sent=ff.meta.t_sent if ff.meta is not None else math.nan,
+        t_received=time.time() - (time.monotonic() - ff.t_received),
+        metadata=metadata,
+        detection=detection,
+        depth=depth,
+        rgb=rgb,
+        camera=camera,
+        mission=mission,
+        complete=complete,
+        images_sent=ff.images_sent,
+        has_metadata=ff.meta is not None,
+        t_decoded=time.time(),
+        fec_recovered=ff.fec_recovered,
+        depth_codec=codec_name,
+        errors=errors,
+    )
+
+
+async def start_receiver(host: str, port: int, keyring: Keyring | None, on_frame: FrameCallback | None = None, *,
+                         insecure: bool = False, config: ReceiverConfig | None = None) -> Receiver:
+    """Create a :class:`Receiver`, bind ``host:port`` on the running loop, return it."""
+    rx = Receiver(keyring, on_frame, insecure=insecure, config=config)
+    return await rx.start(host, port)

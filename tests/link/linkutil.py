@@ -1,0 +1,87 @@
+"""Helpers shared by the link tests (real UDP sockets on 127.0.0.1)."""
+
+from __future__ import annotations
+
+import asyncio
+import socket
+import threading
+import time
+from collections.abc import Callable
+
+from onboard.link import LinkSender
+from onboard.sources.base import Frame
+
+
+def stream(link: LinkSender, frames: list[Frame], fps: float, n: int | None = None,
+           submit_kwargs: Callable[[int], dict] | None = None) -> float:
+    """Submit ``n`` frames (cycling through ``frames``) at ``fps``; returns the worst submit time, s."""
+    n = len(frames) if n is None else n
+    t0 = time.monotonic()
+    worst = 0.0
+    for i in range(n):
+        due = t0 + i / fps
+        d = due - time.monotonic()
+        if d > 0:
+            time.sleep(d)
+        f = frames[i % len(frames)]
+        f = Frame(index=i, timestamp=i / fps, depth=f.depth, rgb=f.rgb, pose=f.pose, meta=f.meta)
+        t = time.perf_counter()
+        link.submit(f, **(submit_kwargs(i) if submit_kwargs else {}))
+        worst = max(worst, time.perf_counter() - t)
+    link.flush(10.0)
+    return worst
+
+
+async def in_thread(fn: Callable, *args, **kwargs):
+    return await asyncio.get_running_loop().run_in_executor(None, lambda: fn(*args, **kwargs))
+
+
+class UdpProxy:
+    """A loopback relay between one vehicle and the ground station that can drop datagrams.
+
+    ``drop(direction, datagram) -> bool`` with direction "up" (vehicle -> ground) or "down".
+    """
+
+    def __init__(self, target: tuple[str, int], drop: Callable[[str, bytes], bool]):
+        self.target = target
+        self.drop = drop
+        self.up = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self.up.bind(("127.0.0.1", 0))
+        self.up.settimeout(0.05)
+        self.down = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
+        self.down.bind(("127.0.0.1", 0))
+        self.down.settimeout(0.05)
+        self.vehicle_addr = None
+        self.dropped: list[tuple[str, int]] = []
+        self._run = True
+        self._threads = [threading.Thread(target=self._pump, args=(d,), daemon=True) for d in ("up", "down")]
+        for t in self._threads:
+            t.start()
+
+    @property
+    def address(self) -> tuple[str, int]:
+        return self.up.getsockname()
+
+    def _pump(self, direction: str) -> None:
+        src = self.up if direction == "up" else self.down
+        while self._run:
+            try:
+                data, addr = src.recvfrom(2048)
+            except (TimeoutError, OSError):
+                continue
+            if direction == "up":
+                self.vehicle_addr = addr
+            if self.drop(direction, data):
+                self.dropped.append((direction, data[3]))
+                continue
+            if direction == "up":
+                self.down.sendto(data, self.target)
+            elif self.vehicle_addr is not None:
+                self.up.sendto(data, self.vehicle_addr)
+
+    def close(self) -> None:
+        self._run = False
+        for t in self._threads:
+            t.join(1.0)
+        self.up.close()
+        self.down.close()
