@@ -16,6 +16,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "evaluate": ("onboard.perception.cli:evaluate_main", "score detections against labels.jsonl"),
     "stream": ("onboard.link.cli:stream_main", "stream frames and detections to the ground station"),
     "fly": ("onboard.navigation.cli:fly_main", "follow the pipeline (closed loop with --sim)"),
+    "fixed-wing": ("onboard.navigation.cli:fixed_wing_main", "thesis 6.5 fixed-wing navigator check"),
+    "keygen": ("onboard.link.__main__:keygen_main", "write a pre-shared link key file for a vehicle"),
 }
 
 

@@ -27,5 +27,10 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
+def keygen_main(argv: list[str]) -> int:
+    """``python -m onboard keygen ...`` (same as ``python -m onboard.link keygen ...``)."""
+    return main(["keygen", *argv])
+
+
 if __name__ == "__main__":
     sys.exit(main())

@@ -1,0 +1,546 @@
+"""Closed-loop pipeline following: autopilot (MAVLink) <- navigator <- perception <- frames.
+
+``python -m onboard fly --sim`` runs :class:`ClosedLoop`: it starts the simulated autopilot
+(:mod:`onboard.sim.autopilot`, its own process, real MAVLink over UDP on 127.0.0.1), takes
+off, and then runs two threads:
+
+- the **control loop** (the thread that called :meth:`ClosedLoop.run`), at ``control_hz``:
+  services the MAVLink link (which sends the companion HEARTBEAT at 1 Hz, so the heartbeat
+  dies with the loop), feeds new detections to the :class:`~onboard.navigation.navigator.Navigator`,
+  steps it and sends its command (GUIDED velocity + yaw, or a LOITER mode change);
+- the **perception worker**: renders a frame from the vehicle's latest reported pose (the
+  simulated autopilot reports its true state) and runs the detector on it, as fast as
+  ``fps`` allows. Injected blackouts replace the depth image with zeros (no readings).
+
+It ends when the vehicle has loitered ``end_hold`` s at the end of the pipeline (completed)
+or after ``max_duration`` s, and writes the report JSON, a per-frame CSV and a PNG plot.
+The same loop flies a real autopilot or ArduPilot SITL with ``connection`` and a real
+``source`` (frames then come from the sensor and the pose from telemetry).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import logging
+import math
+import queue
+import socket
+import subprocess
+import sys
+import threading
+import time
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Protocol
+
+import numpy as np
+
+from onboard.autopilot.client import AutopilotClient, AutopilotError
+from onboard.camera import CameraModel
+from onboard.geometry import Pose, rotation_rpy
+from onboard.navigation.course import offset_course
+from onboard.navigation.navigator import LoiterReason, NavCommand, Navigator, NavigatorConfig, NavState, VehicleState
+from onboard.navigation.report import corner_tads, course_errors, draw_course_plot
+from onboard.perception.types import PipelineDetection
+from onboard.sources.base import Frame
+
+__all__ = ["ClosedLoop", "FlightConfig", "FrameFeed", "RIG_3SEG_ROUTE", "camera_pose", "make_feed"]
+
+log = logging.getLogger(__name__)
+
+#: The rig-3seg route (north, east), m: headings 0, 30, -30 deg, lengths 1.2, 1.0, 1.2 m (as onboard.sim).
+RIG_3SEG_ROUTE = np.array([[0.0, 0.0], [1.2, 0.0], [1.2 + math.cos(math.radians(30)), 0.5],
+                           [1.2 + math.cos(math.radians(30)) + 1.2 * math.cos(math.radians(30)), 0.5 - 0.6]])
+
+
+def camera_pose(position: np.ndarray, roll: float, pitch: float, yaw: float, camera: CameraModel) -> Pose:
+    """Depth camera pose in the world (NED) from the vehicle's NED position and attitude (rad)."""
+    Rwb = rotation_rpy(roll, pitch, yaw)
+    c2b = camera.camera_to_body
+    return Pose.from_matrix(Rwb @ c2b.R, Rwb @ c2b.t + np.asarray(position, dtype=np.float64))
+
+
+class FrameFeed(Protocol):
+    """Renders the frame the depth camera would see from a vehicle state (simulation)."""
+
+    camera: CameraModel
+    route: np.ndarray  # (N, 2) pipe route, NED north/east, m
+    min_visible_length: float
+
+    def render(self, vehicle: VehicleState, index: int) -> Frame: ...
+
+
+class _TruthFeedAdapter:
+    def __init__(self, route: np.ndarray, height: float, camera: CameraModel, min_visible_length: float) -> None:
+        from onboard.navigation.truth import TruthFeed
+
+        self.route = np.asarray(route, dtype=np.float64)
+        self.camera = camera
+        self.min_visible_length = min_visible_length
+        self._feed = TruthFeed(self.route, height, camera, min_visible_length)
+
+    def render(self, vehicle: VehicleState, index: int) -> Frame:
+        assert vehicle.position is not None
+        return self._feed.render(camera_pose(vehicle.position, vehicle.roll, vehicle.pitch, vehicle.yaw, self.camera),
+                                 vehicle.t, index)
+
+
+class _SimFeed:
+    """The ray-casting simulator (onboard.sim) rendering a scenario from the vehicle state."""
+
+    def __init__(self, scenario: str, seed: int, resolution: float, noise: bool = True) -> None:
+        from onboard.sim.scenarios import get_scenario
+        from onboard.sim.source import Simulator
+
+        sc = get_scenario(scenario, seed)
+        self.sim = Simulator(sc, seed=seed, resolution=resolution, noise=noise)
+        self.camera = self.sim.camera
+        self.mission = self.sim.mission
+        if not sc.scene.pipelines:
+            raise ValueError(f"scenario {scenario}: no pipeline to follow")
+        self.route = np.asarray(sc.scene.pipelines[0].route, dtype=np.float64)
+        self.min_visible_length = float(self.mission.min_visible_length)
+        self.cross_follow = float(sc.trajectory.offset)
+        self.altitude = float(sc.trajectory.altitude)
+
+    def render(self, vehicle: VehicleState, index: int) -> Frame:
+        from onboard.sim.trajectory import VehicleState as SimState
+
+        assert vehicle.position is not None
+        st = SimState(vehicle.t, np.asarray(vehicle.position, dtype=np.float64), vehicle.roll, vehicle.pitch,
+                      vehicle.yaw)
+        return self.sim.render_vehicle(st, index)
+
+
+def make_feed(render: str, scenario: str, seed: int = 0, resolution: float = 0.5) -> Any:
+    """``"sim"``: the ray-caster on a named scenario; ``"truth"``: flat ground + the rig-3seg route."""
+    if render == "sim":
+        return _SimFeed(scenario, seed, resolution)
+    if render == "truth":
+        from onboard.camera import DepthIntrinsics, Intrinsics
+
+        d = DepthIntrinsics(640, 480, 570.3, 570.3, 319.5, 239.5, 1000.0, 0.5, 4.0)
+        if resolution != 1.0:
+            s = d.scaled(resolution)
+            d = DepthIntrinsics(s.width, s.height, s.fx, s.fy, s.cx, s.cy, 1000.0, 0.5, 4.0)
+        cam = CameraModel(depth=d, rgb=Intrinsics(640, 480, 525.0, 525.0, 319.5, 239.5))
+        return _TruthFeedAdapter(RIG_3SEG_ROUTE, 0.05, cam, 0.3)
+    raise ValueError(f"unknown renderer {render!r} (use sim or truth)")
+
+
+@dataclass
+class FlightConfig:
+    """Everything a closed-loop flight needs; lengths m, times s, speeds m/s."""
+
+    scenario: str = "rig-3seg"
+    render: str = "sim"  # "sim" (ray-caster) or "truth" (flat ground, route geometry)
+    perception: str = "detector"  # "detector" (onboard.perception) or "truth" (route geometry)
+    resolution: float = 0.5  # image scale of the simulated camera
+    seed: int = 0
+    fps: float = 15.0  # perception rate cap
+    control_hz: float = 20.0
+    altitude: float | None = None  # default: the scenario's
+    cross_follow: float | None = None  # default: the scenario's trajectory offset
+    speed: float = 0.10
+    rate_of_turn: float = 0.5
+    frame: str = "world"
+    start_along: float = 0.15  # start this far along the first course leg
+    blackouts: list[tuple[float, float]] = field(default_factory=list)  # (start after take-off, duration)
+    threats: list[tuple[float, float]] = field(default_factory=list)  # GCS loiter requests (start, duration)
+    max_duration: float = 150.0
+    end_hold: float = 2.0
+    wind: float = 0.0
+    connection: str | None = None  # an external autopilot instead of the simulated one
+    signing_key: str | None = None
+    sim_log: str | None = None  # where the simulated autopilot's output goes
+    comp_timeout: float = 3.0
+
+
+@dataclass
+class _FrameResult:
+    t: float
+    index: int
+    vehicle: VehicleState
+    detection: PipelineDetection
+    sensor_ok: bool
+    visible: bool | None
+    render_ms: float
+    blackout: bool
+
+
+def _free_udp_port() -> int:
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+def _in_windows(t: float, windows: list[tuple[float, float]]) -> bool:
+    return any(s <= t < s + d for s, d in windows)
+
+
+class ClosedLoop:
+    """One closed-loop flight (see the module docstring). ``run()`` returns the report dict."""
+
+    def __init__(self, config: FlightConfig, feed: Any | None = None,
+                 detector: Callable[[Frame], PipelineDetection] | None = None,
+                 frames: Iterator[Frame] | None = None, camera: CameraModel | None = None) -> None:
+        self.cfg = config
+        self.feed = feed
+        self.frames = frames
+        if feed is None and frames is None:
+            self.feed = make_feed(config.render, config.scenario, config.seed, config.resolution)
+        self.camera: CameraModel = camera or self.feed.camera  # type: ignore[union-attr]
+        self.route = None if self.feed is None else np.asarray(self.feed.route, dtype=np.float64)
+        R = config.cross_follow if config.cross_follow is not None else getattr(self.feed, "cross_follow", 0.20)
+        self.altitude = config.altitude if config.altitude is not None else getattr(self.feed, "altitude", 1.0)
+        self.nav_config = NavigatorConfig(frame=config.frame, speed=config.speed, cross_follow=R,
+                                          rate_of_turn=config.rate_of_turn, altitude=self.altitude)
+        self.navigator = Navigator(self.nav_config, self.camera)
+        if detector is not None:
+            self.detect = detector
+        elif config.perception == "truth":
+            from onboard.navigation.truth import TruthPerception
+
+            assert self.route is not None
+            self.detect = TruthPerception(self.route, 0.05, self.camera).detect
+        else:
+            from onboard.perception.detector import PipelineDetector
+
+            mission = getattr(self.feed, "mission", None)
+            self.detect = PipelineDetector(self.camera, mission).detect
+        self.results: queue.Queue[_FrameResult] = queue.Queue()
+        self.state_lock = threading.Lock()
+        self.latest: VehicleState | None = None
+        self.stop = threading.Event()
+        self.t0 = 0.0
+        self.flight_t0: float | None = None
+        self.proc: subprocess.Popen[bytes] | None = None
+        self._sim_out: Any = None
+        self.client: AutopilotClient | None = None
+        self.rows: list[dict[str, Any]] = []
+        self.track: list[tuple[float, float, float, str, str]] = []  # t, n, e, nav state, mode
+        self.mode_changes: list[dict[str, Any]] = []
+        self.worker_error: str | None = None
+        self.offset = np.zeros(3)  # scene NED = autopilot local NED + offset (external autopilots)
+
+    # ------------------------------------------------------------- autopilot
+    def _start_autopilot(self) -> str:
+        if self.cfg.connection:
+            return self.cfg.connection
+        ds = self._desired_start()
+        assert ds is not None
+        port = _free_udp_port()
+        start, yaw = ds[0], math.degrees(ds[1])
+        cmd = [sys.executable, "-m", "onboard.sim.autopilot", "--listen", f"udpin:127.0.0.1:{port}",
+               "--start", f"{start[0]:.4f},{start[1]:.4f}", "--yaw", f"{yaw:.3f}", "--wind", str(self.cfg.wind),
+               "--seed", str(self.cfg.seed), "--comp-timeout", str(self.cfg.comp_timeout),
+               "--duration", str(self.cfg.max_duration + 120)]
+        if self.cfg.signing_key:
+            cmd += ["--signing-key", self.cfg.signing_key]
+        self._sim_out = open(self.cfg.sim_log, "wb") if self.cfg.sim_log else None  # noqa: SIM115
+        self.proc = subprocess.Popen(cmd, stdout=self._sim_out or subprocess.DEVNULL, stderr=subprocess.STDOUT)
+        log.info("simulated autopilot pid %d on udp 127.0.0.1:%d", self.proc.pid, port)
+        return f"udpout:127.0.0.1:{port}"
+
+    def _stop_autopilot(self) -> None:
+        if self.proc is None:
+            return
+        self.proc.terminate()
+        try:
+            self.proc.wait(timeout=5)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            self.proc.wait(timeout=5)
+        self.proc = None
+        if self._sim_out is not None:
+            self._sim_out.close()
+            self._sim_out = None
+
+    def now(self) -> float:
+        return time.monotonic() - self.t0
+
+    def _vehicle_state(self) -> VehicleState | None:
+        """Telemetry as a navigator state, in the scene frame (autopilot local NED + ``offset``)."""
+        assert self.client is not None
+        tel = self.client.telemetry
+        if tel.position is None:
+            return None
+        return VehicleState(t=self.now(), yaw=tel.yaw, position=tel.position + self.offset,
+                            velocity=tel.velocity.copy(), roll=tel.roll, pitch=tel.pitch)
+
+    def _desired_start(self) -> tuple[np.ndarray, float] | None:
+        """Start point on the first course leg and its course angle (rad), or None without a route."""
+        if self.route is None:
+            return None
+        course = offset_course(self.route, self.nav_config.cross_follow)
+        d = course[1] - course[0]
+        u = d / np.linalg.norm(d)
+        return course[0] + self.cfg.start_along * u, math.atan2(u[1], u[0])
+
+    def _align(self, timeout: float = 10.0) -> None:
+        """Hover and turn to the first leg's course before following (the chain is oriented by the yaw)."""
+        assert self.client is not None
+        start = self._desired_start()
+        if start is None:
+            return
+        if self.cfg.connection:
+            # an external vehicle starts wherever it is: map the scene so that it starts on the course
+            tel = self.client.telemetry
+            assert tel.position is not None
+            self.offset = np.array([start[0][0] - tel.position[0], start[0][1] - tel.position[1], 0.0])
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            self.client.service()
+            if abs(math.remainder(self.client.telemetry.yaw - start[1], 2 * math.pi)) < math.radians(3):
+                return
+            self.client.send_velocity_yaw(np.zeros(3), start[1])
+            time.sleep(0.1)
+
+    # -------------------------------------------------------------- perception
+    def _perception_worker(self) -> None:
+        period = 1.0 / max(self.cfg.fps, 0.1)
+        index = 0
+        source = iter(self.frames) if self.frames is not None else None
+        try:
+            while not self.stop.is_set():
+                tick = time.monotonic()
+                with self.state_lock:
+                    vehicle = self.latest
+                if vehicle is None:
+                    time.sleep(0.01)
+                    continue
+                ft = self.flight_t0 or 0.0
+                blackout = _in_windows(self.now() - ft, self.cfg.blackouts) if self.flight_t0 else False
+                t_r = time.perf_counter()
+                if source is not None:
+                    frame = next(source, None)
+                    if frame is None:
+                        break
+                else:
+                    assert self.feed is not None
+                    frame = self.feed.render(vehicle, index)
+                render_ms = (time.perf_counter() - t_r) * 1e3
+                if blackout:
+                    frame.depth = np.zeros_like(frame.depth)
+                valid = float(np.count_nonzero(frame.depth)) / max(frame.depth.size, 1)
+                det = self.detect(frame)
+                visible = None if frame.truth is None else bool(frame.truth.get("pipeline", False))
+                self.results.put(_FrameResult(self.now(), index, vehicle, det, valid >= 0.05, visible, render_ms,
+                                              blackout))
+                index += 1
+                time.sleep(max(0.0, period - (time.monotonic() - tick)))
+        except Exception as exc:  # noqa: BLE001 - reported, and the navigator loiters on the silence
+            log.exception("perception worker stopped")
+            self.worker_error = f"{type(exc).__name__}: {exc}"
+
+    # ----------------------------------------------------------------- control
+    def _apply(self, cmd: NavCommand) -> None:
+        assert self.client is not None
+        tel = self.client.telemetry
+        try:
+            if cmd.kind == "loiter":
+                if tel.mode != 5:
+                    t = self.now()
+                    self.client.set_mode("LOITER")
+                    self.mode_changes.append({"t": round(t, 3), "ack_t": round(self.now(), 3), "mode": "LOITER",
+                                              "reason": cmd.reason})
+                return
+            if tel.mode != 4:
+                t = self.now()
+                self.client.set_mode("GUIDED")
+                self.mode_changes.append({"t": round(t, 3), "ack_t": round(self.now(), 3), "mode": "GUIDED",
+                                          "reason": cmd.state.value})
+            v = cmd.velocity if cmd.kind == "velocity" else np.array([0.0, 0.0, cmd.velocity[2]])
+            self.client.send_velocity_yaw(v, cmd.yaw)
+        except AutopilotError as exc:
+            log.warning("autopilot: %s", exc)
+
+    def _record(self, r: _FrameResult, cmd: NavCommand | None) -> None:
+        p = r.vehicle.position
+        assert p is not None
+        self.rows.append({
+            "t": round(r.t, 3), "frame": r.index, "north": round(float(p[0]), 4), "east": round(float(p[1]), 4),
+            "down": round(float(p[2]), 4), "yaw_deg": round(math.degrees(r.vehicle.yaw), 2),
+            "state": self.navigator.state.value, "reason": self.navigator.reason or "",
+            "mode": self.client.telemetry.mode_name if self.client else "",
+            "sensor_ok": int(r.sensor_ok), "blackout": int(r.blackout), "detected": int(r.detection.pipeline),
+            "segments": len(r.detection.segments), "visible": "" if r.visible is None else int(r.visible),
+            "detect_ms": round(r.detection.ms, 2), "render_ms": round(r.render_ms, 2),
+            "tad": "" if cmd is None or cmd.tad is None else round(cmd.tad, 4),
+            "proximity": "" if cmd is None or cmd.proximity is None else round(cmd.proximity, 4),
+            "nav_cross_track": "" if cmd is None or cmd.cross_track is None else round(cmd.cross_track, 4),
+        })
+
+    def run(self) -> dict[str, Any]:
+        cfg = self.cfg
+        self.t0 = time.monotonic()
+        key = None
+        if cfg.signing_key:
+            from onboard.autopilot.signing import load_signing_key
+
+            key = load_signing_key(cfg.signing_key)
+        conn = self._start_autopilot()
+        worker = threading.Thread(target=self._perception_worker, name="perception", daemon=True)
+        completed = False
+        end_t: float | None = None
+        try:
+            self.client = AutopilotClient(conn, signing_key=key)
+            self.client.connect(timeout=15.0)
+            self.client.request_telemetry({32: 50.0, 30: 50.0, 33: 5.0, 1: 1.0})
+            log.info("taking off to %.2f m", self.altitude)
+            self.client.takeoff(self.altitude, timeout=30.0, tolerance=0.03)
+            self._align()
+            self.flight_t0 = self.now()
+            with self.state_lock:
+                self.latest = self._vehicle_state()
+            worker.start()
+            period = 1.0 / cfg.control_hz
+            last_cmd: NavCommand | None = None
+            while self.now() - self.flight_t0 < cfg.max_duration:
+                tick = time.monotonic()
+                self.client.service()
+                hb = self.client.telemetry.heartbeat_t
+                if hb is not None and time.monotonic() - hb > 5.0:
+                    raise AutopilotError(f"{conn}: no autopilot HEARTBEAT for 5 s, flight aborted")
+                vehicle = self._vehicle_state()
+                if vehicle is None:
+                    time.sleep(period)
+                    continue
+                with self.state_lock:
+                    self.latest = vehicle
+                ft = self.now() - self.flight_t0
+                for s, d in cfg.threats:
+                    self.navigator.request_loiter(LoiterReason.THREAT.value, s <= ft < s + d)
+                while True:
+                    try:
+                        r = self.results.get_nowait()
+                    except queue.Empty:
+                        break
+                    self.navigator.observe(r.t, r.detection, r.vehicle, r.sensor_ok)
+                    self._record(r, last_cmd)
+                cmd = self.navigator.step(self.now(), vehicle)
+                last_cmd = cmd
+                self._apply(cmd)
+                assert vehicle.position is not None
+                self.track.append((round(self.now(), 3), float(vehicle.position[0]), float(vehicle.position[1]),
+                                   cmd.state.value, self.client.telemetry.mode_name))
+                if cmd.kind == "loiter" and cmd.reason == LoiterReason.END_OF_PIPELINE.value:
+                    end_t = end_t if end_t is not None else self.now()
+                    if self.now() - end_t >= cfg.end_hold:
+                        completed = True
+                        break
+                time.sleep(max(0.0, period - (time.monotonic() - tick)))
+        finally:
+            self.stop.set()
+            if worker.is_alive():
+                worker.join(timeout=5)
+            if self.client is not None:
+                self.client.close()
+            self._stop_autopilot()
+        return self.report(completed)
+
+    # ------------------------------------------------------------------ report
+    def report(self, completed: bool) -> dict[str, Any]:
+        R = self.nav_config.cross_follow
+        ft0 = self.flight_t0 or 0.0
+        track = np.array([(t, n, e) for t, n, e, _, _ in self.track]) if self.track else np.zeros((0, 3))
+        states = [s for *_, s, _ in self.track]
+        out: dict[str, Any] = {
+            "completed": bool(completed),
+            "duration_s": round(float(track[-1, 0] - ft0), 2) if len(track) else 0.0,
+            "scenario": self.cfg.scenario if self.frames is None else None,
+            "render": self.cfg.render if self.frames is None else "source", "perception": self.cfg.perception,
+            "frame": self.cfg.frame, "cross_follow_m": R, "speed_mps": self.cfg.speed, "altitude_m": self.altitude,
+            "frames": len(self.rows),
+        }
+        if self.route is not None and len(track):
+            course = offset_course(self.route, R)
+            tads = corner_tads(course, self.nav_config.speed, self.nav_config.rate_of_turn)
+            dist, leg, straight = course_errors(track[:, 1:3], course, tads, settle=self.nav_config.speed * 1.0,
+                                                end_margin=0.05)
+            active = np.array([s in (NavState.FOLLOWING.value, NavState.TURNING.value, NavState.LOITERING.value)
+                               for s in states])
+            first = int(np.argmax(active)) if active.any() else len(active)
+            end_idx = next((i for i, (_, _, _, s, _) in enumerate(self.track)
+                            if s == NavState.LOITERING.value and i > first and self._end_loiter_at(self.track[i][0])),
+                           len(self.track))
+            mask = straight.copy()
+            mask[:first] = False
+            mask[end_idx:] = False
+            sel = dist[mask]
+            out["cross_track_rms_m"] = round(float(np.sqrt(np.mean(sel ** 2))), 4) if sel.size else None
+            out["cross_track_max_m"] = round(float(sel.max()), 4) if sel.size else None
+            out["cross_track_samples"] = int(sel.size)
+            allsel = dist[first:end_idx]
+            out["cross_track_max_all_m"] = round(float(allsel.max()), 4) if allsel.size else None
+            out["end_distance_m"] = round(float(np.linalg.norm(track[-1, 1:3] - course[-1])), 4)
+        rows = [r for r in self.rows if r["t"] >= ft0]
+        vis = [r["visible"] for r in rows if r["visible"] != "" and not r["blackout"]
+               and r["state"] in (NavState.FOLLOWING.value, NavState.TURNING.value)]
+        out["pipeline_visible_fraction"] = round(sum(vis) / len(vis), 4) if vis else None
+        det = [r["detected"] for r in rows if not r["blackout"]
+               and r["state"] in (NavState.FOLLOWING.value, NavState.TURNING.value)]
+        out["pipeline_detected_fraction"] = round(sum(det) / len(det), 4) if det else None
+        events = [(t, s, reason) for t, s, reason in self.navigator.events]
+        out["loiter_events"] = [{"t": round(t - ft0, 3), "reason": reason} for t, s, reason in events
+                                if s == NavState.LOITERING.value]
+        out["resume_events"] = [{"t": round(t - ft0, 3)} for i, (t, s, _) in enumerate(events)
+                                if s in (NavState.FOLLOWING.value,) and i > 0 and events[i - 1][1] == "loitering"]
+        out["mode_changes"] = [{**m, "t": round(m["t"] - ft0, 3), "ack_t": round(m["ack_t"] - ft0, 3)}
+                               for m in self.mode_changes]
+        out["blackouts"] = [self._blackout_response(s, d) for s, d in self.cfg.blackouts]
+        ms = [r["detect_ms"] for r in rows]
+        out["detect_ms_median"] = round(float(np.median(ms)), 2) if ms else None
+        fr = [r["t"] for r in rows]
+        out["perception_hz"] = round((len(fr) - 1) / (fr[-1] - fr[0]), 2) if len(fr) > 1 else None
+        if self.worker_error:
+            out["perception_error"] = self.worker_error
+        return out
+
+    def _end_loiter_at(self, t: float) -> bool:
+        return any(abs(et - t) < 0.11 and s == NavState.LOITERING.value and r == LoiterReason.END_OF_PIPELINE.value
+                   for et, s, r in self.navigator.events)
+
+    def _blackout_response(self, start: float, duration: float) -> dict[str, Any]:
+        ft0 = self.flight_t0 or 0.0
+        loiter = next((m for m in self.mode_changes if m["mode"] == "LOITER" and m["ack_t"] - ft0 >= start), None)
+        resume = next((m for m in self.mode_changes if m["mode"] == "GUIDED" and m["ack_t"] - ft0 >= start + duration),
+                      None)
+        return {
+            "start": start, "duration": duration,
+            "loiter_after_s": None if loiter is None else round(loiter["ack_t"] - ft0 - start, 3),
+            "loiter_reason": None if loiter is None else loiter["reason"],
+            "resumed_after_end_s": None if resume is None else round(resume["ack_t"] - ft0 - start - duration, 3),
+        }
+
+    def write(self, report: dict[str, Any], path: str | Path) -> dict[str, str]:
+        """Report JSON at ``path``, per-frame CSV and PNG plot beside it; returns their paths."""
+        p = Path(path)
+        p.parent.mkdir(parents=True, exist_ok=True)
+        csv_path, png_path, track_path = p.with_suffix(".csv"), p.with_suffix(".png"), p.with_name(p.stem + "_track.csv")
+        report = {**report, "frames_csv": csv_path.name, "track_csv": track_path.name, "plot_png": png_path.name}
+        p.write_text(json.dumps(report, indent=2) + "\n")
+        if self.rows:
+            with csv_path.open("w", newline="") as f:
+                w = csv.DictWriter(f, fieldnames=list(self.rows[0]))
+                w.writeheader()
+                w.writerows(self.rows)
+        with track_path.open("w", newline="") as f:
+            w2 = csv.writer(f)
+            w2.writerow(["t", "north", "east", "state", "mode"])
+            ft0 = self.flight_t0 or 0.0
+            w2.writerows([(round(t - ft0, 3), round(n, 4), round(e, 4), s, m) for t, n, e, s, m in self.track])
+        if self.route is not None:
+            loiters = []
+            for ev in report.get("loiter_events", []):
+                t_abs = ev["t"] + (self.flight_t0 or 0.0)
+                k = min(range(len(self.track)), key=lambda i: abs(self.track[i][0] - t_abs)) if self.track else None
+                if k is not None:
+                    loiters.append((self.track[k][1], self.track[k][2], ev["reason"]))
+            draw_course_plot(png_path, self.route, self.nav_config.cross_follow,
+                             np.array([(n, e) for _, n, e, _, _ in self.track]) if self.track else np.zeros((0, 2)),
+                             loiters, title=f"{self.cfg.scenario}: flown course")
+        return {"report": str(p), "csv": str(csv_path), "track": str(track_path), "png": str(png_path)}
+

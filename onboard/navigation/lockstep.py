@@ -1,0 +1,96 @@
+"""Deterministic in-process flight: navigator + perception + the simulated vehicle's kinematics, no MAVLink.
+
+The closed loop of :mod:`onboard.navigation.closed_loop` runs in real time over UDP; this one
+steps the same :class:`~onboard.sim.autopilot.VehicleModel` (GUIDED velocity + yaw, LOITER
+hold) in simulated time, so a flight is repeatable and runs as fast as the renderer and the
+detector allow. Used by tests, the benchmark and for debugging the navigator.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from onboard.navigation.course import offset_course
+from onboard.navigation.navigator import LoiterReason, Navigator, NavigatorConfig, NavState, VehicleState
+from onboard.perception.types import PipelineDetection
+from onboard.sim.autopilot import VehicleModel, VehicleParams
+from onboard.sources.base import Frame
+
+__all__ = ["LockstepResult", "lockstep_flight"]
+
+
+@dataclass
+class LockstepResult:
+    """Samples at the control rate: ``track`` ``(M, 3)`` = (t, north, east); ``states``; per-frame rows."""
+
+    completed: bool
+    track: np.ndarray
+    states: list[str]
+    rows: list[dict[str, Any]] = field(default_factory=list)
+    navigator: Navigator | None = None
+
+
+def lockstep_flight(feed: Any, detect: Callable[[Frame], PipelineDetection], config: NavigatorConfig,
+                    start_along: float = 0.15, control_dt: float = 0.05, frame_every: int = 2,
+                    max_time: float = 120.0, end_hold: float = 1.0, blackouts: list[tuple[float, float]] | None = None,
+                    params: VehicleParams | None = None) -> LockstepResult:
+    """Fly ``feed.route`` from a hover at the start of the desired course; returns the samples.
+
+    ``frame_every`` control steps per perception frame (2 at 0.05 s = 10 Hz). Blackouts
+    ``(start, duration)`` zero the depth images.
+    """
+    route = np.asarray(feed.route, dtype=np.float64)
+    course = offset_course(route, config.cross_follow)
+    u = (course[1] - course[0]) / np.linalg.norm(course[1] - course[0])
+    veh = VehicleModel(params or VehicleParams())
+    p0 = course[0] + start_along * u
+    veh.position = np.array([p0[0], p0[1], -config.altitude])
+    veh.yaw = math.atan2(u[1], u[0])
+    nav = Navigator(config, feed.camera)
+    track, states, rows = [], [], []
+    hold: np.ndarray | None = None
+    end_t: float | None = None
+    completed = False
+    k = 0
+    t = 0.0
+    while t < max_time:
+        roll, pitch = veh.roll_pitch
+        vs = VehicleState(t=t, yaw=veh.yaw, position=veh.position.copy(), velocity=veh.velocity.copy(), roll=roll,
+                          pitch=pitch)
+        if k % frame_every == 0:
+            frame = feed.render(vs, k // frame_every)
+            blackout = any(s <= t < s + d for s, d in blackouts or [])
+            if blackout:
+                frame.depth = np.zeros_like(frame.depth)
+            det = detect(frame)
+            ok = np.count_nonzero(frame.depth) >= 0.05 * frame.depth.size
+            nav.observe(t, det, vs, ok)
+            rows.append({"t": t, "frame": k // frame_every, "detected": det.pipeline, "segments": det.segments,
+                         "visible": None if frame.truth is None else frame.truth.get("pipeline"),
+                         "state": nav.state.value, "blackout": blackout, "position": vs.position, "vehicle": vs})
+        cmd = nav.step(t, vs)
+        if cmd.kind == "loiter":
+            if hold is None:
+                a = veh.params.max_accel
+                hold = veh.position + veh.velocity * np.abs(veh.velocity) / (2 * a)
+            target = veh.params.position_gain * (hold - veh.position)
+            veh.step(control_dt, target, None, 0.0)
+            if cmd.reason == LoiterReason.END_OF_PIPELINE.value:
+                end_t = t if end_t is None else end_t
+                if t - end_t >= end_hold:
+                    completed = True
+                    break
+        else:
+            hold = None
+            vel = cmd.velocity if cmd.kind == "velocity" else np.array([0.0, 0.0, cmd.velocity[2]])
+            veh.step(control_dt, vel, cmd.yaw, None)
+        track.append((t, veh.position[0], veh.position[1]))
+        states.append(nav.state.value if nav.state is not NavState.LOITERING else f"loitering:{nav.reason}")
+        t += control_dt
+        k += 1
+    return LockstepResult(completed, np.array(track), states, rows, nav)
