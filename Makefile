@@ -6,7 +6,7 @@ PY := $(VENV)/bin/python
 PIP := $(PY) -m pip
 STAMP := $(VENV)/.installed
 
-.PHONY: setup test demo bench lint models clean system-deps
+.PHONY: setup test demo bench lint models clean system-deps mavproxy
 
 $(STAMP): pyproject.toml constraints.txt
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -16,7 +16,21 @@ $(STAMP): pyproject.toml constraints.txt
 
 setup: $(STAMP)
 
-test: setup
+# MAVProxy (a real MAVLink ground station, for the autopilot interoperability test) lives in its
+# own venv: its opencv-python dependency would shadow opencv-contrib's cv2 in ours. It needs only
+# pymavlink and a few small packages for what the test drives, hence --no-deps.
+MAVPROXY_VENV := .venv-mavproxy
+MAVPROXY := $(MAVPROXY_VENV)/bin/mavproxy.py
+$(MAVPROXY):
+	$(PYTHON) -m venv $(MAVPROXY_VENV)
+	$(MAVPROXY_VENV)/bin/pip install -q --no-deps mavproxy
+	$(MAVPROXY_VENV)/bin/pip install -q pymavlink pyserial pynmeagps defusedxml numpy
+
+# System packages the tests use: Chromium for the dashboard's browser tests.
+system-deps:
+	@scripts/apt-install.sh /usr/bin/chromium chromium
+
+test: setup $(MAVPROXY) system-deps
 	$(PY) -m pytest -q
 
 demo: setup
