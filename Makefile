@@ -34,7 +34,7 @@ test: setup $(MAVPROXY) system-deps
 	$(PY) -m pytest -q
 
 demo: setup
-	$(PY) -m onboard.demo
+	$(PY) -m gcs demo
 
 bench: setup
 	$(PIP) install -q -c constraints.txt -e ".[bench]"

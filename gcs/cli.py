@@ -18,6 +18,7 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "train-cascade": ("gcs.classify.cli:train_main", "train a Haar cascade (OpenCV XML)"),
     "eval-cascade": ("gcs.classify.cli:eval_main", "evaluate a Haar cascade on a test set"),
     "replay": ("gcs.replay:replay_main", "stream a recorded flight into a ground station"),
+    "demo": ("gcs.demo:demo_main", "the whole system: ground station + simulated aircraft with intruders, until Ctrl-C"),
 }
 
 

@@ -1,0 +1,252 @@
+"""``python -m gcs demo``: the whole system on this machine, until Ctrl-C.
+
+Starts, each in its own process group:
+
+1. the ground station: ``python -m gcs serve --open`` (HTTP, UDP ingest, detection, alerts,
+   dashboard and 3D view) with a fresh data directory;
+2. the aircraft: the simulated autopilot and the onboard agent flying the thesis scenario with
+   intruders (``python -m onboard fly --sim --scenario flight5 --gcs HOST:PORT``), streaming to
+   the ground station over the authenticated UDP link; when the installed ``onboard fly`` has no
+   ``--gcs`` option, a simulator stream instead (``python -m onboard stream --source sim:flight5``);
+
+prints the dashboard and 3D-view URLs, reports when the first live frame reaches the ground
+station (the dashboard draws it as soon as it is there), and on Ctrl-C / SIGTERM stops every
+child: SIGTERM to each process group, then SIGKILL to whatever is left after a grace period.
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import json
+import logging
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import urllib.error
+import urllib.request
+from dataclasses import dataclass, field
+from pathlib import Path
+
+__all__ = ["Child", "ProcessGroup", "demo_main", "wait_for_http"]
+
+log = logging.getLogger(__name__)
+
+
+@dataclass
+class Child:
+    """One child process started in its own session (= process group)."""
+
+    name: str
+    argv: list[str]
+    proc: subprocess.Popen[bytes] | None = None
+    log_path: Path | None = None
+    started_at: float = 0.0
+
+
+@dataclass
+class ProcessGroup:
+    """Starts children in their own process groups and stops all of them, always."""
+
+    children: list[Child] = field(default_factory=list)
+    grace_s: float = 6.0
+
+    def start(self, name: str, argv: list[str], log_dir: Path, env: dict[str, str] | None = None) -> Child:
+        log_dir.mkdir(parents=True, exist_ok=True)
+        log_path = log_dir / f"{name}.log"
+        out = open(log_path, "ab")  # noqa: SIM115 - owned by the child for its lifetime
+        proc = subprocess.Popen(  # noqa: S603 - our own interpreter and modules
+            argv, stdout=out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
+            start_new_session=True, env={**os.environ, **(env or {})}, preexec_fn=_die_with_parent,
+        )
+        out.close()
+        child = Child(name, argv, proc, log_path, time.monotonic())
+        self.children.append(child)
+        log.info("started %s (pid %d), log %s", name, proc.pid, log_path)
+        return child
+
+    def stop(self) -> None:
+        """SIGTERM every child's process group (last started first), then SIGKILL after the grace."""
+        live = [c for c in reversed(self.children) if c.proc is not None and c.proc.poll() is None]
+        for c in live:
+            _signal_group(c, signal.SIGTERM)
+        deadline = time.monotonic() + self.grace_s
+        for c in live:
+            assert c.proc is not None
+            try:
+                c.proc.wait(timeout=max(0.1, deadline - time.monotonic()))
+            except subprocess.TimeoutExpired:
+                log.warning("%s did not stop on SIGTERM; killing it", c.name)
+        for c in self.children:
+            # The whole group: grandchildren (e.g. the simulated autopilot) go too.
+            _signal_group(c, signal.SIGKILL)
+            if c.proc is not None:
+                try:
+                    c.proc.wait(timeout=2.0)
+                except subprocess.TimeoutExpired:
+                    log.error("%s (pid %d) survived SIGKILL", c.name, c.proc.pid)
+
+
+def _die_with_parent() -> None:
+    """In the child before exec (Linux): SIGTERM it if the demo itself dies (even by SIGKILL)."""
+    if sys.platform.startswith("linux"):
+        import ctypes
+
+        with contextlib.suppress(OSError, AttributeError):
+            ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+
+
+def _signal_group(c: Child, sig: int) -> None:
+    if c.proc is None:
+        return
+    with contextlib.suppress(ProcessLookupError, PermissionError):
+        os.killpg(c.proc.pid, sig)  # pgid == pid: started with start_new_session
+
+
+def wait_for_http(url: str, timeout: float, ok: tuple[int, ...] = (200,), alive: Child | None = None) -> bool:
+    """Poll ``url`` until it answers with one of ``ok`` (True) or ``timeout`` passes (False)."""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if alive is not None and alive.proc is not None and alive.proc.poll() is not None:
+            return False
+        try:
+            with urllib.request.urlopen(url, timeout=1.0) as r:  # noqa: S310 - loopback URL we built
+                if r.status in ok:
+                    return True
+        except urllib.error.HTTPError as e:
+            if e.code in ok:
+                return True
+        except (urllib.error.URLError, OSError, TimeoutError):
+            pass
+        time.sleep(0.1)
+    return False
+
+
+def _get_json(url: str) -> object | None:
+    try:
+        with urllib.request.urlopen(url, timeout=1.0) as r:  # noqa: S310
+            return json.loads(r.read())
+    except (urllib.error.URLError, OSError, ValueError, TimeoutError):
+        return None
+
+
+def first_frame_vehicle(http: str) -> str | None:
+    """Id of a vehicle whose latest frame the ground station can serve, else None."""
+    vehicles = _get_json(f"http://{http}/api/v1/vehicles")
+    items = vehicles.get("items", []) if isinstance(vehicles, dict) else vehicles or []
+    for v in items if isinstance(items, list) else []:
+        vid = v.get("id") if isinstance(v, dict) else None
+        if vid and wait_for_http(f"http://{http}/api/v1/vehicles/{vid}/frame.jpg", 0.2):
+            return str(vid)
+    return None
+
+
+def _help_text(module_argv: list[str]) -> str:
+    try:
+        out = subprocess.run(module_argv + ["--help"], capture_output=True, text=True, timeout=60)  # noqa: S603
+        return out.stdout + out.stderr
+    except (OSError, subprocess.TimeoutExpired):
+        return ""
+
+
+def aircraft_argv(py: str, scenario: str, udp: str, key_file: Path, vehicle: str, extra: list[str]) -> tuple[list[str], str]:
+    """The aircraft command line, and which kind it is (``fly`` or ``stream``)."""
+    fly_help = _help_text([py, "-m", "onboard", "fly"])
+    if "--gcs" in fly_help:
+        argv = [py, "-m", "onboard", "fly", "--sim", "--scenario", scenario, "--gcs", udp, "--key-file", str(key_file)]
+        if "--vehicle" in fly_help:
+            argv += ["--vehicle", vehicle]
+        return argv + extra, "fly"
+    stream_help = _help_text([py, "-m", "onboard", "stream"])
+    argv = [py, "-m", "onboard", "stream", "--source", f"sim:{scenario}", "--gcs", udp, "--key-file", str(key_file)]
+    if "--detect" in stream_help:
+        argv.append("--detect")  # the onboard pipeline detection travels with every frame, as in flight
+    return argv + extra, "stream"
+
+
+def _make_key(path: Path, vehicle: str) -> Path:
+    from onboard.link.auth import generate_key, write_key_file
+
+    if not path.exists():
+        write_key_file(generate_key(vehicle), path)
+    return path
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="python -m gcs demo", description=__doc__.split("\n\n")[0])
+    p.add_argument("--http", default="127.0.0.1:8000", help="dashboard and REST address (default %(default)s)")
+    p.add_argument("--udp", default="127.0.0.1:14600", help="link address of the ground station (default %(default)s)")
+    p.add_argument("--viz3d", default="127.0.0.1:8081", help="3D view address, or 'off' (default %(default)s)")
+    p.add_argument("--scenario", default="flight5", help="simulator scenario with intruders (default %(default)s)")
+    p.add_argument("--vehicle", default="uav1", help="vehicle id (default %(default)s)")
+    p.add_argument("--data-dir", type=Path, default=None, help="ground station data (default: a new temporary dir)")
+    p.add_argument("--duration", type=float, default=0.0, help="stop after this many seconds (0 = until Ctrl-C)")
+    p.add_argument("--aircraft-arg", action="append", default=[], help="extra argument for the aircraft command")
+    return p
+
+
+def demo_main(argv: list[str]) -> int:
+    args = _parser().parse_args(argv)
+    py = sys.executable
+    data_dir = args.data_dir or Path(tempfile.mkdtemp(prefix="pipewatch-demo-"))
+    data_dir.mkdir(parents=True, exist_ok=True)
+    logs = data_dir / "logs"
+    key = _make_key(data_dir / f"{args.vehicle}.key", args.vehicle)
+    group = ProcessGroup()
+    stop = {"now": False}
+
+    def _on_signal(signum: int, _frame: object) -> None:
+        stop["now"] = True
+
+    old = {s: signal.signal(s, _on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
+    t0 = time.monotonic()
+    try:
+        gcs = group.start(
+            "gcs",
+            [py, "-m", "gcs", "serve", "--open", "--http", args.http, "--udp", args.udp, "--data-dir", str(data_dir),
+             "--key-file", str(key)],
+            logs, env={"GCS_VIZ3D": args.viz3d},
+        )
+        if not wait_for_http(f"http://{args.http}/healthz", 60.0, ok=(200, 503), alive=gcs):
+            print(f"demo: the ground station did not start; see {gcs.log_path}", file=sys.stderr)
+            return 1
+        t_gcs = time.monotonic() - t0
+        air_argv, kind = aircraft_argv(py, args.scenario, args.udp, key, args.vehicle, args.aircraft_arg)
+        if kind == "stream":
+            log.warning("'onboard fly' has no --gcs option here: streaming the simulator instead of a closed-loop flight")
+        group.start("aircraft", air_argv, logs)
+        cfg = _get_json(f"http://{args.http}/ui/config.json")
+        port = cfg.get("viz3d_port") if isinstance(cfg, dict) else None
+        host = args.http.rpartition(":")[0] or "127.0.0.1"
+        print(f"PipeWatch demo: scenario {args.scenario}, vehicle {args.vehicle} ({kind}), data in {data_dir}")
+        print(f"  dashboard  http://{args.http}/")
+        print(f"  3D view    http://{host}:{port}/" if port else "  3D view    (off)")
+        print(f"  REST API   http://{args.http}/api/v1/docs")
+        print(f"  logs       {logs}/   -- Ctrl-C stops everything", flush=True)
+        first: float | None = None
+        air = group.children[-1]
+        air_done = False
+        while not stop["now"]:
+            if not air_done and air.proc is not None and air.proc.poll() is not None:
+                air_done = True
+                print(f"  the aircraft finished (exit {air.proc.returncode}); the ground station keeps running "
+                      "for review -- Ctrl-C to stop", flush=True)
+            if first is None and first_frame_vehicle(args.http):
+                first = time.monotonic() - t0
+                print(f"  first live frame at the ground station {first:.1f} s after start "
+                      f"(ground station up after {t_gcs:.1f} s)", flush=True)
+            if gcs.proc is not None and gcs.proc.poll() is not None:
+                print(f"demo: the ground station exited ({gcs.proc.returncode}); see {gcs.log_path}", file=sys.stderr)
+                return 1
+            if args.duration and time.monotonic() - t0 >= args.duration:
+                break
+            time.sleep(0.25 if first is None else 1.0)
+        return 0
+    finally:
+        print("demo: stopping…", flush=True)
+        group.stop()
+        for s, h in old.items():
+            signal.signal(s, h)
