@@ -1,0 +1,191 @@
+"""The ground station's configuration: one pydantic-settings model, :class:`GCSSettings`.
+
+Precedence (highest first): command-line options, ``GCS_*`` environment variables (nested
+with ``__``, e.g. ``GCS_ALERTS__REASSOCIATE_S=120``), the JSON config file named by
+``--config`` or ``GCS_CONFIG``, then the defaults below (a lab ground station on this machine:
+HTTP 127.0.0.1:8000, UDP 127.0.0.1:14600, data under ``./var``, SQLite).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+from typing import Any
+
+from pydantic import BaseModel, Field, field_validator
+from pydantic_settings import BaseSettings, SettingsConfigDict
+
+__all__ = [
+    "AlertSettings",
+    "DBSettings",
+    "DetectSettings",
+    "EventSettings",
+    "GCSSettings",
+    "load_settings",
+    "parse_hostport",
+]
+
+
+def parse_hostport(value: str, default_host: str = "127.0.0.1") -> tuple[str, int]:
+    """``"HOST:PORT"`` or ``":PORT"`` or ``"PORT"`` -> ``(host, port)``; raises ValueError."""
+    host, sep, port = str(value).rpartition(":")
+    if not sep:
+        host, port = default_host, str(value)
+    host = host.strip("[]") or default_host
+    try:
+        p = int(port)
+    except ValueError as exc:
+        raise ValueError(f"{value!r}: expected HOST:PORT") from exc
+    if not 0 <= p <= 65535:
+        raise ValueError(f"{value!r}: port out of range")
+    return host, p
+
+
+class DetectSettings(BaseModel):
+    """Third-party interference detection (thesis 5.2). Physical sizes are at full scale."""
+
+    min_object_height_m: float = Field(
+        0.9, gt=0, description="smallest height above ground of an intruder, full-scale metres (scaled by mission): "
+        "vehicles, machinery and people stand higher; hoses, cables, kerbs and debris do not",
+    )
+    min_object_area_m2: float = Field(
+        0.08, gt=0, description="smallest visible top area of an intruder, full-scale m^2 (scaled by mission^2)"
+    )
+    noise_sigmas: float = Field(4.0, gt=0, description="foreground margin in depth-noise standard deviations")
+    pipe_margin_m: float = Field(
+        0.0, ge=0, description="extra radius around the pipe removed with it, depth-frame metres (0 = from noise)"
+    )
+    step: int = Field(1, ge=1, le=4, description="process every step-th depth pixel in u and v")
+    route_memory_s: float = Field(600.0, gt=0, description="how long an unseen pipeline route is remembered, s")
+    pipeline_fallback: bool = Field(
+        True, description="run the onboard pipeline detector at the GCS when a frame arrives without the aircraft's"
+    )
+    unknown_without_row: bool = Field(
+        False, description="report objects with no ROW decision (no pipe and no route known) as intruders"
+    )
+
+
+class AlertSettings(BaseModel):
+    """Alert tracking (one alert per intruder per pass)."""
+
+    confirm_frames: int = Field(2, ge=1, description="observations before an alert is created")
+    confirm_window_s: float = Field(3.0, gt=0, description="the confirming observations must fall within this time, s")
+    end_after_s: float = Field(5.0, gt=0, description="an alert ends when unseen this long, s")
+    reassociate_s: float = Field(120.0, ge=0, description="an ended alert re-opens when seen again within, s")
+    reassociate_m: float = Field(
+        0.0, ge=0, description="world-frame gate for re-opening, metres (0 = 2 x row_distance of the mission)"
+    )
+    observation_every_s: float = Field(1.0, ge=0, description="sampling period of stored observations, s")
+    update_every_s: float = Field(1.0, ge=0, description="alert.update events / row updates at most this often, s")
+    snapshot_quality: int = Field(88, ge=10, le=100)
+    thumbnail_px: int = Field(160, ge=32, le=640)
+    snapshot_every_s: float = Field(1.0, ge=0, description="replace the best snapshot at most this often, s")
+
+
+class DBSettings(BaseModel):
+    """The database writer."""
+
+    batch_max: int = Field(256, ge=1, description="operations per transaction at most")
+    flush_ms: float = Field(10.0, ge=0, description="wait this long for more operations before committing, ms")
+    sqlite_synchronous: str = Field("FULL", description="SQLite PRAGMA synchronous (FULL survives power loss)")
+    busy_timeout_ms: int = Field(5000, ge=0)
+    retry_s: float = Field(2.0, gt=0, description="retry period while the database is unavailable, s")
+
+
+class EventSettings(BaseModel):
+    """The in-process event bus and its HTTP stream."""
+
+    frame_hz: float = Field(10.0, gt=0, description="frame events per vehicle per second at most")
+    telemetry_hz: float = Field(5.0, gt=0)
+    ring: int = Field(1000, ge=10, description="events kept for Last-Event-ID replay")
+    subscriber_queue: int = Field(500, ge=10, description="events buffered per subscriber before it is dropped")
+
+
+class GCSSettings(BaseSettings):
+    """Everything the ground station needs to run."""
+
+    model_config = SettingsConfigDict(env_prefix="GCS_", env_nested_delimiter="__", extra="ignore")
+
+    http: str = Field("127.0.0.1:8000", description="HTTP listen HOST:PORT")
+    udp: str = Field("127.0.0.1:14600", description="UDP ingest listen HOST:PORT")
+    data_dir: Path = Field(Path("var"), description="database, snapshots, journal, tokens")
+    database_url: str | None = Field(None, description="SQLAlchemy URL; default sqlite:///DATA_DIR/gcs.db")
+    key_file: Path | None = Field(None, description="pre-shared vehicle key(s) for the link")
+    insecure_link: bool = Field(False, description="accept unauthenticated datagrams (lab use)")
+    open: bool = Field(False, description="no operator authentication (lab use)")
+    api_tokens_file: Path | None = Field(None, description="static API tokens: 'token role [name]' per line")
+    detect_workers: int = Field(2, ge=1, le=32, description="detection threads (vehicles are pinned to one)")
+    frame_queue: int = Field(4, ge=1, description="frames queued per vehicle before the oldest is dropped")
+    offline_after_s: float = Field(3.0, gt=0, description="vehicle offline when silent this long, s")
+    resume_flight_s: float = Field(
+        600.0, ge=0, description="a vehicle without a flight id resumes its last flight if silent less than this, s"
+    )
+    home_lat: float | None = Field(None, ge=-90, le=90, description="fallback home when the vehicle sends none")
+    home_lon: float | None = Field(None, ge=-180, le=180)
+    home_alt: float = 0.0
+    mission_file: Path | None = Field(None, description="fallback mission when the vehicle sends none")
+    camera_file: Path | None = Field(None, description="fallback camera.json when the vehicle sends none")
+    dashboard: bool = Field(True, description="serve the operators' dashboard at / (gcs.web)")
+    viz3d: str | None = Field(None, description="3D view HOST:PORT or 'off' (default: gcs.web's choice)")
+    detect: DetectSettings = Field(default_factory=DetectSettings)
+    alerts: AlertSettings = Field(default_factory=AlertSettings)
+    db: DBSettings = Field(default_factory=DBSettings)
+    events: EventSettings = Field(default_factory=EventSettings)
+
+    @field_validator("http", "udp")
+    @classmethod
+    def _check_hostport(cls, v: str) -> str:
+        parse_hostport(v)
+        return v
+
+    @property
+    def http_address(self) -> tuple[str, int]:
+        return parse_hostport(self.http)
+
+    @property
+    def udp_address(self) -> tuple[str, int]:
+        return parse_hostport(self.udp)
+
+    @property
+    def db_url(self) -> str:
+        """The SQLAlchemy URL actually used."""
+        if self.database_url:
+            return self.database_url
+        return f"sqlite:///{(self.data_dir / 'gcs.db').resolve()}"
+
+    @property
+    def snapshot_dir(self) -> Path:
+        return self.data_dir / "snapshots"
+
+    @property
+    def spool_dir(self) -> Path:
+        return self.data_dir / "spool"
+
+
+def load_settings(config_file: str | Path | None = None, **overrides: Any) -> GCSSettings:
+    """Defaults < config file (JSON) < environment < ``overrides`` (values that are not None).
+
+    Raises ValueError naming the file when the config file cannot be read or is invalid.
+    """
+    config_file = config_file or os.environ.get("GCS_CONFIG")
+    file_values: dict[str, Any] = {}
+    if config_file:
+        path = Path(config_file)
+        try:
+            file_values = json.loads(path.read_text())
+        except (OSError, json.JSONDecodeError) as exc:
+            raise ValueError(f"{path}: cannot read ground station config ({exc})") from exc
+        if not isinstance(file_values, dict):
+            raise ValueError(f"{path}: ground station config must be a JSON object")
+    env = GCSSettings().model_dump(exclude_unset=True)
+    merged = _deep_merge(file_values, env)
+    merged = _deep_merge(merged, {k: v for k, v in overrides.items() if v is not None})
+    return GCSSettings.model_validate(merged)
+
+
+def _deep_merge(base: dict[str, Any], top: dict[str, Any]) -> dict[str, Any]:
+    out = dict(base)
+    for k, v in top.items():
+        out[k] = _deep_merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+    return out

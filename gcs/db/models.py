@@ -1,0 +1,209 @@
+"""Database schema (SQLAlchemy 2 declarative). Alembic migrations in ``migrations/`` must match
+it (``tests/gcs/test_migrations.py`` compares them with autogenerate).
+
+Times are Unix seconds (UTC) as double precision: portable across SQLite and PostgreSQL,
+indexable, and exact to the microsecond. Positions are metres (camera, local NED) and
+degrees (WGS84). Snapshots are JPEG files under the data directory; rows hold their paths
+relative to it.
+
+Idempotence (what makes restarts and the write journal safe): vehicles are keyed by their id,
+flights by ``(vehicle_id, key)``, alerts by ``key`` (``vehicle:flight:track``), observations
+by ``(alert_id, seq)``; the writer upserts on those keys, so replaying a write is harmless and
+no alert is ever duplicated.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from sqlalchemy import (
+    JSON,
+    Boolean,
+    Double,
+    ForeignKey,
+    Index,
+    Integer,
+    MetaData,
+    String,
+    Text,
+    UniqueConstraint,
+)
+from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column, relationship
+
+__all__ = [
+    "ALERT_STATUSES",
+    "Alert",
+    "AlertObservation",
+    "AlertStatusChange",
+    "Base",
+    "Flight",
+    "LinkStat",
+    "Vehicle",
+]
+
+ALERT_STATUSES = ("new", "acknowledged", "dismissed", "resolved")
+
+NAMING = {
+    "ix": "ix_%(column_0_label)s",
+    "uq": "uq_%(table_name)s_%(column_0_name)s",
+    "ck": "ck_%(table_name)s_%(constraint_name)s",
+    "fk": "fk_%(table_name)s_%(column_0_name)s_%(referred_table_name)s",
+    "pk": "pk_%(table_name)s",
+}
+
+
+class Base(DeclarativeBase):
+    metadata = MetaData(naming_convention=NAMING)
+    type_annotation_map = {dict[str, Any]: JSON, list[Any]: JSON, float: Double}
+
+
+class Vehicle(Base):
+    """An aircraft known to the ground station (its link id)."""
+
+    __tablename__ = "vehicles"
+
+    id: Mapped[str] = mapped_column(String(64), primary_key=True)
+    name: Mapped[str | None] = mapped_column(String(128))
+    first_seen: Mapped[float] = mapped_column(Double)
+    last_seen: Mapped[float] = mapped_column(Double)
+    last_telemetry: Mapped[dict[str, Any] | None] = mapped_column(JSON)
+
+    flights: Mapped[list[Flight]] = relationship(back_populates="vehicle")
+
+
+class Flight(Base):
+    """One flight of a vehicle; ``key`` is the vehicle's flight id (or one the GCS made up)."""
+
+    __tablename__ = "flights"
+    __table_args__ = (UniqueConstraint("vehicle_id", "key", name="uq_flights_vehicle_key"),)
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True, autoincrement=True)
+    vehicle_id: Mapped[str] = mapped_column(ForeignKey("vehicles.id", ondelete="CASCADE"), index=True)
+    key: Mapped[str] = mapped_column(String(64))
+    started_at: Mapped[float] = mapped_column(Double, index=True)
+    last_frame_at: Mapped[float] = mapped_column(Double)
+    frames: Mapped[int] = mapped_column(Integer, default=0)
+    mission: Mapped[dict[str, Any] | None] = mapped_column(JSON)
+    camera: Mapped[dict[str, Any] | None] = mapped_column(JSON)
+    home_lat: Mapped[float | None] = mapped_column(Double)
+    home_lon: Mapped[float | None] = mapped_column(Double)
+    home_alt: Mapped[float | None] = mapped_column(Double)
+
+    vehicle: Mapped[Vehicle] = relationship(back_populates="flights")
+
+
+class Alert(Base):
+    """One third-party intruder during one pass (see :mod:`gcs.alerts.tracker`)."""
+
+    __tablename__ = "alerts"
+    __table_args__ = (
+        Index("ix_alerts_vehicle_flight", "vehicle_id", "flight_id"),
+        Index("ix_alerts_lat_lon", "lat", "lon"),
+    )
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True, autoincrement=True)
+    key: Mapped[str] = mapped_column(String(128), unique=True)
+    vehicle_id: Mapped[str] = mapped_column(ForeignKey("vehicles.id", ondelete="CASCADE"))
+    flight_id: Mapped[int] = mapped_column(ForeignKey("flights.id", ondelete="CASCADE"))
+    class_name: Mapped[str] = mapped_column(String(32), index=True)
+    class_votes: Mapped[dict[str, Any]] = mapped_column(JSON, default=dict)
+    score_max: Mapped[float] = mapped_column(Double, index=True)
+    score_mean: Mapped[float] = mapped_column(Double)
+    observations: Mapped[int] = mapped_column(Integer, default=0)
+    first_seen: Mapped[float] = mapped_column(Double, index=True)
+    last_seen: Mapped[float] = mapped_column(Double, index=True)
+    t_first: Mapped[float] = mapped_column(Double, doc="sensor time of the first observation, s")
+    t_last: Mapped[float] = mapped_column(Double, doc="sensor time of the last observation, s")
+    active: Mapped[bool] = mapped_column(Boolean, default=True)
+    in_row: Mapped[bool | None] = mapped_column(Boolean)
+    distance_to_pipeline: Mapped[float | None] = mapped_column(Double)
+    size_l: Mapped[float | None] = mapped_column(Double)
+    size_w: Mapped[float | None] = mapped_column(Double)
+    size_h: Mapped[float | None] = mapped_column(Double)
+    cam_x: Mapped[float | None] = mapped_column(Double)
+    cam_y: Mapped[float | None] = mapped_column(Double)
+    cam_z: Mapped[float | None] = mapped_column(Double)
+    world_x: Mapped[float | None] = mapped_column(Double, doc="pose world frame, m (re-association)")
+    world_y: Mapped[float | None] = mapped_column(Double)
+    world_z: Mapped[float | None] = mapped_column(Double)
+    north: Mapped[float | None] = mapped_column(Double)
+    east: Mapped[float | None] = mapped_column(Double)
+    down: Mapped[float | None] = mapped_column(Double)
+    lat: Mapped[float | None] = mapped_column(Double)
+    lon: Mapped[float | None] = mapped_column(Double)
+    alt: Mapped[float | None] = mapped_column(Double)
+    frame: Mapped[int | None] = mapped_column(Integer, doc="frame of the best snapshot")
+    bbox: Mapped[list[Any] | None] = mapped_column(JSON)
+    snapshot_path: Mapped[str | None] = mapped_column(String(512))
+    thumbnail_path: Mapped[str | None] = mapped_column(String(512))
+    snapshot_missing: Mapped[bool] = mapped_column(Boolean, default=False)
+    snapshot_score: Mapped[float | None] = mapped_column(Double, doc="quality of the best snapshot (tracker's)")
+    status: Mapped[str] = mapped_column(String(16), default="new", index=True)
+    status_by: Mapped[str | None] = mapped_column(String(128))
+    status_at: Mapped[float | None] = mapped_column(Double)
+    status_note: Mapped[str | None] = mapped_column(Text)
+    created_at: Mapped[float] = mapped_column(Double)
+    updated_at: Mapped[float] = mapped_column(Double)
+
+    status_changes: Mapped[list[AlertStatusChange]] = relationship(
+        back_populates="alert", order_by="AlertStatusChange.id", cascade="all, delete-orphan"
+    )
+
+
+class AlertObservation(Base):
+    """A sampled observation of an alert's object (at most one per ``observation_every_s``)."""
+
+    __tablename__ = "alert_observations"
+    __table_args__ = (UniqueConstraint("alert_id", "seq", name="uq_alert_observations_alert_seq"),)
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True, autoincrement=True)
+    alert_id: Mapped[int] = mapped_column(ForeignKey("alerts.id", ondelete="CASCADE"), index=True)
+    seq: Mapped[int] = mapped_column(Integer)
+    t: Mapped[float] = mapped_column(Double)
+    t_sensor: Mapped[float] = mapped_column(Double)
+    frame: Mapped[int] = mapped_column(Integer)
+    class_name: Mapped[str] = mapped_column(String(32))
+    score: Mapped[float] = mapped_column(Double)
+    distance_to_pipeline: Mapped[float | None] = mapped_column(Double)
+    bbox: Mapped[list[Any] | None] = mapped_column(JSON)
+    cam_x: Mapped[float | None] = mapped_column(Double)
+    cam_y: Mapped[float | None] = mapped_column(Double)
+    cam_z: Mapped[float | None] = mapped_column(Double)
+    north: Mapped[float | None] = mapped_column(Double)
+    east: Mapped[float | None] = mapped_column(Double)
+    down: Mapped[float | None] = mapped_column(Double)
+    lat: Mapped[float | None] = mapped_column(Double)
+    lon: Mapped[float | None] = mapped_column(Double)
+
+
+class AlertStatusChange(Base):
+    """Audit trail: every status change or note of an alert, with the operator."""
+
+    __tablename__ = "alert_status_changes"
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True, autoincrement=True)
+    alert_id: Mapped[int] = mapped_column(ForeignKey("alerts.id", ondelete="CASCADE"), index=True)
+    at: Mapped[float] = mapped_column(Double, index=True)
+    operator: Mapped[str] = mapped_column(String(128))
+    old_status: Mapped[str] = mapped_column(String(16))
+    new_status: Mapped[str] = mapped_column(String(16))
+    note: Mapped[str | None] = mapped_column(Text)
+
+    alert: Mapped[Alert] = relationship(back_populates="status_changes")
+
+
+class LinkStat(Base):
+    """Link statistics of a vehicle, sampled (one row per ``link_stats_every_s``)."""
+
+    __tablename__ = "link_stats"
+    __table_args__ = (Index("ix_link_stats_vehicle_t", "vehicle_id", "t"),)
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True, autoincrement=True)
+    vehicle_id: Mapped[str] = mapped_column(ForeignKey("vehicles.id", ondelete="CASCADE"))
+    flight_id: Mapped[int | None] = mapped_column(ForeignKey("flights.id", ondelete="SET NULL"))
+    t: Mapped[float] = mapped_column(Double)
+    fps: Mapped[float | None] = mapped_column(Double)
+    loss: Mapped[float | None] = mapped_column(Double)
+    latency_ms: Mapped[float | None] = mapped_column(Double)
+    kbps: Mapped[float | None] = mapped_column(Double)
+    stats: Mapped[dict[str, Any] | None] = mapped_column(JSON)

@@ -1,0 +1,546 @@
+"""Third-party interference detection per frame (thesis 5.2): one entry point,
+:meth:`InterferenceDetector.detect`.
+
+Pipeline, all in the depth camera frame (metres) unless said otherwise:
+
+1. **Foreground**: height above the local ground larger than a margin from the depth noise
+   model (``noise_sigmas`` x sigma(z), at least the ground roughness of the mission's scale).
+   The local ground is the aircraft's plane ``n.p + D`` plus the terrain's undulation
+   (:func:`~gcs.detect.ground.local_ground`, a morphological opening wider than any vehicle).
+   The thesis removes the RANSAC plane's inliers with a fixed threshold; here the margin
+   follows the sensor's range-dependent noise and mounds are not objects.
+2. **Pipe removal**: points whose horizontal distance to a centre line (segment extended a few
+   pipe diameters to cover endpoint error) is within the pipe radius + margin and that are no
+   higher than the pipe's top (supports included) are pipe, not objects. A remaining cluster
+   shaped like the pipe (width ~ pipe diameter, elongated, no higher than the pipe) is also
+   dropped: that is a stretch of pipe the aircraft did not report.
+3. **Objects**: 8-connected components of the foreground mask, merged when they are closer
+   than ``merge_gap`` in 3D (an object cut by the pipe strip or by an occluding arm stays one
+   object); components smaller than the mission-scaled minimum height or top area are noise.
+4. **Right-of-way**: horizontal point-to-*segment* distance (thesis Eq. 5-1/5-2 use the
+   infinite line) of the object's closest part to the pipeline; the current segments, or the
+   route remembered in the world frame when the pipe is not in view
+   (:class:`~gcs.detect.row.RouteMemory`); no ROW decision when neither is known.
+5. **RGB**: the object's points are projected into the RGB image through ``depth_to_rgb``
+   (thesis Eq. 5-4, done on 3D points rather than on (u, v, d) as the thesis writes it, which
+   is only correct for identical intrinsics) for its box and crop; then classified
+   (:mod:`gcs.detect.classifier`); objects classified as clutter (buildings, trees, walls,
+   hoses) are kept apart from the intruders.
+6. **Localisation**: 3D centroid (camera frame), footprint centre on the ground, local NED
+   through the pose and WGS84 through the home (pymap3d).
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+
+from gcs.config import DetectSettings
+from gcs.detect.classifier import CLUTTER_CLASSES, Classifier, ObjectCandidate, default_classifier
+from gcs.detect.ground import DepthNoise, fit_plane, local_ground, mission_scale, plane_basis
+from gcs.detect.row import RouteMemory, horizontal_segment_distance, segment_distances
+from gcs.detect.types import FrameInterference, Intruder
+from onboard.camera import CameraModel
+from onboard.geometry import Pose
+from onboard.mission import Mission
+from onboard.perception.types import PipelineDetection
+
+__all__ = ["Home", "InterferenceDetector"]
+
+log = logging.getLogger(__name__)
+
+#: Full-scale physical constants (metres) scaled by the mission; see DetectSettings for the rest.
+GROUND_ROUGHNESS_M = 0.10  # bumps, grass, stones that are still "ground"
+MERGE_GAP_M = 0.5  # parts of one object closer than this are one object
+GROUND_WINDOW_M = 8.0  # wider than any vehicle (excavator ~3.4 m) and most tree crowns; narrower than terrain
+MAX_POINTS_PER_OBJECT = 1500  # subsample for shape statistics and projections
+
+
+def _line_distance(points: np.ndarray, segments: np.ndarray, normal: np.ndarray) -> np.ndarray:
+    """Horizontal distance ``(N,)`` of points to the nearest *infinite line* through a segment."""
+    n = normal / np.linalg.norm(normal)
+    p = points - np.outer(points @ n, n)
+    best = np.full(p.shape[0], np.inf)
+    for a, b in segments:
+        a = a - (a @ n) * n
+        d = (b - (b @ n) * n) - a
+        length = np.linalg.norm(d)
+        if length <= 0:
+            continue
+        d /= length
+        rel = p - a
+        best = np.minimum(best, np.linalg.norm(rel - np.outer(rel @ d, d), axis=1))
+    return best
+
+
+@dataclass(frozen=True)
+class Home:
+    """The autopilot's home (origin of the local NED frame), WGS84 degrees and metres."""
+
+    lat: float
+    lon: float
+    alt: float = 0.0
+
+
+class InterferenceDetector:
+    """Finds third-party objects in one RGB-D frame; keeps the route memory across frames.
+
+    ``world_frame`` names the axes of the poses' world frame: ``"ned"`` (the autopilot's
+    local frame, default) or ``"enu"``; local NED output is converted accordingly.
+    """
+
+    def __init__(
+        self,
+        camera: CameraModel,
+        mission: Mission,
+        classifier: Classifier | None = None,
+        settings: DetectSettings | None = None,
+        home: Home | None = None,
+        world_frame: str = "ned",
+        noise: DepthNoise | None = None,
+    ):
+        self.camera = camera
+        self.mission = mission
+        self.settings = settings or DetectSettings()
+        self.classifier = classifier if classifier is not None else default_classifier()
+        self.home = home
+        if world_frame not in ("ned", "enu"):
+            raise ValueError(f"world_frame must be 'ned' or 'enu', got {world_frame!r}")
+        self.world_frame = world_frame
+        self.noise = noise or DepthNoise.for_depth_scale(camera.depth.depth_scale)
+        self.scale = mission_scale(mission)
+        s = self.settings
+        self.min_height = s.min_object_height_m * self.scale
+        self.min_area = s.min_object_area_m2 * self.scale**2
+        self.roughness = GROUND_ROUGHNESS_M * self.scale
+        self.merge_gap = MERGE_GAP_M * self.scale
+        self.ground_window = GROUND_WINDOW_M * self.scale
+        self._margin_floor = max(self.roughness, self.settings.noise_sigmas * self.noise.q / np.sqrt(12.0))
+        self.route = RouteMemory(
+            merge_tol=mission.pipe_diameter,
+            max_age_s=s.route_memory_s,
+        )
+        self._last_plane: np.ndarray | None = None
+        self._last_plane_t = -np.inf
+        step = s.step
+        xr, yr = camera._rays
+        self._xr = xr[::step].astype(np.float32)
+        self._yr = yr[::step].astype(np.float32)
+        self._step = step
+        # 3x3 cross kernel for closing the one-pixel gaps left by flying pixels
+        self._kernel = cv2.getStructuringElement(cv2.MORPH_CROSS, (3, 3))
+        self._disc: dict[int, np.ndarray] = {}
+
+    # ------------------------------------------------------------------ helpers
+    def _plane(self, detection: PipelineDetection | None, z: np.ndarray, valid: np.ndarray,
+               t: float) -> np.ndarray | None:
+        if detection is not None and detection.plane is not None:
+            plane = np.asarray(detection.plane, dtype=np.float64).reshape(4)
+            if np.all(np.isfinite(plane)) and abs(np.linalg.norm(plane[:3]) - 1.0) < 1e-2:
+                self._last_plane, self._last_plane_t = plane, t
+                return plane
+        if self._last_plane is not None and t - self._last_plane_t <= 1.0:
+            return self._last_plane
+        idx = np.flatnonzero(valid)[:: max(1, int(valid.sum()) // 4000 + 1)]
+        sample = self._points(z, idx)
+        zmed = float(np.median(sample[:, 2])) if sample.size else 1.0
+        plane = fit_plane(sample, threshold=float(4 * self.noise.sigma(zmed)) + self.roughness)
+        if plane is not None:
+            self._last_plane, self._last_plane_t = plane, t
+        return plane
+
+    def _points(self, z: np.ndarray, idx: np.ndarray) -> np.ndarray:
+        """Camera-frame points ``(N, 3)`` float32 of flat pixel indices of the processed image."""
+        w = z.shape[1]
+        zz = z.reshape(-1)[idx]
+        out = np.empty((idx.size, 3), dtype=np.float32)
+        np.multiply(self._xr[idx % w], zz, out=out[:, 0])
+        np.multiply(self._yr[idx // w], zz, out=out[:, 1])
+        out[:, 2] = zz
+        return out
+
+    def _band(self, segments: np.ndarray, half_width: float) -> np.ndarray | None:
+        """Processed-image mask of pixels within ~``half_width`` (metres) of the segments' images."""
+        d = self.camera.depth
+        s = self._step
+        uv = self.camera.project_depth(segments.reshape(-1, 3)).reshape(-1, 2, 2) / s
+        if not np.all(np.isfinite(uv)):
+            return None
+        h, w = (d.height + s - 1) // s, (d.width + s - 1) // s
+        mask = np.zeros((h, w), dtype=np.uint8)
+        zs = np.maximum(segments[..., 2].min(axis=1), 1e-3)
+        for (p0, p1), zseg in zip(uv, zs, strict=True):
+            thick = int(np.ceil(2.0 * half_width * d.fx / zseg / s)) + 3
+            cv2.line(mask, (int(round(p0[0])), int(round(p0[1]))), (int(round(p1[0])), int(round(p1[1]))), 1,
+                     thickness=max(thick, 1))
+        return mask.astype(bool)
+
+    def _local_ned(self, p_world: np.ndarray) -> np.ndarray:
+        if self.world_frame == "ned":
+            return p_world
+        e, n, u = p_world
+        return np.array([n, e, -u])
+
+    # ----------------------------------------------------------------- entry
+    def detect(
+        self,
+        depth: np.ndarray,
+        rgb: np.ndarray | None,
+        detection: PipelineDetection | None,
+        pose: Pose | None = None,
+        t: float | None = None,
+        frame: int | None = None,
+    ) -> FrameInterference:
+        """Objects in one frame.
+
+        ``depth``: raw uint16 ``(H, W)``; ``rgb``: BGR ``(H', W', 3)`` or None; ``detection``:
+        the aircraft's pipeline result for this frame (plane + segments) or None; ``pose``:
+        depth camera in the world frame when known; ``t``: timestamp, seconds.
+        """
+        t0 = time.perf_counter()
+        t = float(time.monotonic() if t is None else t)
+        fidx = int(frame if frame is not None else (detection.frame if detection is not None else 0))
+        stages: dict[str, float] = {}
+        out = FrameInterference(frame=fidx, ms=0.0, stages_ms=stages)
+        cam = self.camera
+        try:
+            cam.check_depth_shape(depth)
+        except ValueError as exc:
+            out.reason = str(exc)
+            return out
+        s = self._step
+        z = cam.depth_to_metres(depth[::s, ::s] if s > 1 else depth)
+        h_img, w_img = z.shape
+        valid = z > 0
+        plane = self._plane(detection, z, valid, t)
+        stages["cloud"] = (time.perf_counter() - t0) * 1e3
+        if plane is None:
+            out.reason = "no ground plane"
+            out.ms = (time.perf_counter() - t0) * 1e3
+            return out
+        out.plane = plane
+        nx, ny, nz = (np.float32(v) for v in plane[:3])
+        # height above the plane: n . (z * ray) + D, with ray = (xr[u], yr[v], 1)
+        gain = (nx * self._xr)[None, :] + (ny * self._yr)[:, None] + nz
+        height = z * gain + np.float32(plane[3])
+        zs = z[::8, ::8]
+        zs = zs[zs > 0]
+        zmed = float(np.median(zs)) if zs.size else 1.0
+        gsd = zmed / self.camera.depth.fx * s  # metres per processed pixel on the ground
+        ground = local_ground(height, valid, self.ground_window / gsd)
+        height -= ground
+        margin = z * z
+        margin *= np.float32(self.settings.noise_sigmas * self.noise.k)
+        np.maximum(margin, np.float32(self._margin_floor), out=margin)
+        fg = valid & (height > margin)
+        t1 = time.perf_counter()
+        stages["foreground"] = (t1 - t0) * 1e3 - stages["cloud"]
+
+        # ---- segments: current, else the remembered route
+        # the aircraft's segments, minus physically impossible ones (centre line higher than the
+        # mission's highest pipe allows, or below the pipe's own radius)
+        segs = [sg for sg in (detection.segments if detection is not None else [])
+                if self.mission.pipe_radius * 0.5 <= sg.height <= self.mission.pipe_max_height - 0.5 * self.mission.pipe_radius]
+        current = np.stack([sg.endpoints for sg in segs]).astype(np.float64) if segs else np.zeros((0, 2, 3))
+        seg_heights = np.array([sg.height for sg in segs], dtype=np.float64) if segs else np.zeros(0)
+        if current.shape[0] and detection is not None and detection.pipeline:
+            self.route.add(current, t, pose)
+        visible_len = float(np.linalg.norm(current[:, 1] - current[:, 0], axis=1).sum()) if current.shape[0] else 0.0
+        row_segments, row_source = current, "segments" if current.shape[0] else "none"
+        if visible_len < self.mission.min_visible_length:
+            centre = self._footprint_centre(plane)
+            remembered = self.route.in_camera(t, pose, near=centre, radius=self._view_radius(plane))
+            if remembered.shape[0]:
+                row_segments = np.concatenate([current, remembered]) if current.shape[0] else remembered
+                row_source = "route" if not current.shape[0] else "segments+route"
+        out.row_source = row_source
+        default_h = float(np.median(seg_heights)) if seg_heights.size else (
+            self.mission.pipe_max_height - self.mission.pipe_radius)
+        pipe_heights = np.concatenate([seg_heights, np.full(row_segments.shape[0] - seg_heights.shape[0], default_h)])
+
+        # ---- pipe removal: foreground pixels in an image band around the (extended) centre lines
+        r = self.mission.pipe_radius
+        m_pipe = 0.0
+        if row_segments.shape[0]:
+            zc = float(np.median(row_segments[..., 2]))
+            m_pipe = self.settings.pipe_margin_m or max(
+                float(self.settings.noise_sigmas * self.noise.sigma(zc)), 0.5 * self.mission.pipe_diameter)
+            ext = self._extend(row_segments, 4.0 * self.mission.pipe_diameter)
+            band = self._band(ext, r + m_pipe)
+            cand = np.flatnonzero(fg & band) if band is not None else np.flatnonzero(fg)
+            if cand.size:
+                fpts = self._points(z, cand)
+                fh = height.reshape(-1)[cand]
+                d = segment_distances(fpts, ext, plane[:3])  # (N, M) horizontal
+                top = np.maximum(pipe_heights + r, self.mission.pipe_max_height)[None, :]
+                is_pipe = ((d <= r + m_pipe) & (fh[:, None] <= top + m_pipe)).any(axis=1)
+                fg.reshape(-1)[cand[is_pipe]] = False
+        t2 = time.perf_counter()
+        stages["pipe"] = (t2 - t1) * 1e3
+
+        # ---- objects
+        objects = self._objects(fg, height, gain, z, plane, rgb, row_segments, gsd, r + m_pipe)
+        t3 = time.perf_counter()
+        stages["objects"] = (t3 - t2) * 1e3
+        for obj in objects:
+            obj.row_source = row_source
+            if pose is not None and obj.ground_position is not None:
+                obj.world_position = pose.apply(obj.ground_position)[0]
+                obj.local_ned = self._local_ned(obj.world_position)
+                if self.home is not None:
+                    self._geodetic(obj)
+            if obj.class_name in CLUTTER_CLASSES:
+                out.clutter.append(obj)
+            elif obj.in_row is True:
+                out.intruders.append(obj)
+            elif obj.in_row is False:
+                out.outside_row.append(obj)
+            elif self.settings.unknown_without_row:
+                out.intruders.append(obj)
+            else:
+                out.undecided.append(obj)
+        out.ms = (time.perf_counter() - t0) * 1e3
+        stages["localise"] = out.ms - (t3 - t0) * 1e3
+        return out
+
+    # -------------------------------------------------------------- geometry
+    def _footprint_centre(self, plane: np.ndarray) -> np.ndarray:
+        """Where the optical axis meets the ground, camera frame."""
+        n, d = plane[:3], plane[3]
+        nz = n[2] if abs(n[2]) > 1e-6 else 1e-6
+        return np.array([0.0, 0.0, -d / nz])
+
+    def _view_radius(self, plane: np.ndarray) -> float:
+        """Half-diagonal of the view's ground footprint plus the right-of-way, metres."""
+        c = self._footprint_centre(plane)
+        d = self.camera.depth
+        half = 0.5 * np.hypot(d.width / d.fx, d.height / d.fy) * abs(c[2])
+        return float(half + 2.0 * self.mission.row_distance)
+
+    @staticmethod
+    def _extend(segments: np.ndarray, by: float) -> np.ndarray:
+        a, b = segments[:, 0], segments[:, 1]
+        u = b - a
+        length = np.linalg.norm(u, axis=1, keepdims=True)
+        u = np.divide(u, length, out=np.zeros_like(u), where=length > 0)
+        return np.stack([a - by * u, b + by * u], axis=1)
+
+    def _geodetic(self, obj: Intruder) -> None:
+        import pymap3d
+
+        assert obj.local_ned is not None and self.home is not None
+        nn, e, dd = (float(v) for v in obj.local_ned)
+        lat, lon, alt = pymap3d.ned2geodetic(nn, e, dd, self.home.lat, self.home.lon, self.home.alt)
+        obj.lat, obj.lon, obj.alt = float(lat), float(lon), float(alt)
+
+    # ---------------------------------------------------------------- objects
+    def _objects(self, fg: np.ndarray, height: np.ndarray, gain: np.ndarray, z: np.ndarray, plane: np.ndarray,
+                 rgb: np.ndarray | None, row_segments: np.ndarray, gsd: float, pipe_half: float) -> list[Intruder]:
+        """Group foreground pixels into objects and describe each (see the module doc, step 3)."""
+        cam = self.camera
+        s = self._step
+        mask = fg.astype(np.uint8)
+        if np.sqrt(self.min_area) / gsd >= 2.0:  # the smallest object spans 2+ pixels: 1-pixel blobs are speckle
+            mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, self._kernel)
+        mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, self._kernel)  # one-pixel gaps
+        mask &= (z > 0).astype(np.uint8)
+        # image-space gating: parts closer than merge_gap on the ground are one object
+        g = max(1, int(round(0.5 * self.merge_gap / gsd)))
+        kern = self._disc.get(g)
+        if kern is None:
+            kern = self._disc[g] = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * g + 1, 2 * g + 1))
+        grouped = cv2.dilate(mask, kern)
+        count, labels = cv2.connectedComponents(grouped, connectivity=8)
+        if count <= 1:
+            return []
+        pix = np.flatnonzero(mask)
+        if pix.size == 0:
+            return []
+        lab = labels.reshape(-1)[pix]
+        sizes = np.bincount(lab, minlength=count)
+        h_img, w_img = z.shape
+        pix_area = (s * s) / (cam.depth.fx * cam.depth.fy)  # m^2 per pixel at 1 m range
+        zmax = float(z.max())
+        # cheap pre-filter: even at the farthest range (largest pixels) the group is too small
+        keep = np.flatnonzero(sizes * pix_area * zmax * zmax >= self.min_area)
+        keep = keep[keep > 0]
+        if keep.size == 0:
+            return []
+        lut = np.zeros(count, dtype=bool)
+        lut[keep] = True
+        sel = lut[lab]
+        pix, lab = pix[sel], lab[sel]
+        order = np.argsort(lab, kind="stable")
+        pix, lab = pix[order], lab[order]
+        starts = np.searchsorted(lab, keep, side="left")
+        ends = np.searchsorted(lab, keep, side="right")
+        comps = [pix[a:b] for a, b in zip(starts, ends, strict=True)]
+        if row_segments.shape[0] and len(comps) > 1:
+            comps = self._bridge_pipe(comps, z, plane, row_segments, pipe_half + 3.0 * gsd)
+        basis = plane_basis(plane[:3])
+        out: list[Intruder] = []
+        for idx in comps:
+            obj = self._describe(idx, z, height.reshape(-1), gain, plane, basis, pix_area, w_img, h_img, rgb,
+                                 row_segments, pipe_half)
+            if obj is not None:
+                out.append(obj)
+        return out
+
+    def _bridge_pipe(self, comps: list[np.ndarray], z: np.ndarray, plane: np.ndarray, segments: np.ndarray,
+                     reach: float) -> list[np.ndarray]:
+        """Join the two halves of an object the pipe crosses (it hides a strip of the object).
+
+        Two groups are one object when both come within ``reach`` of the same centre line, from
+        opposite sides, over overlapping stretches of it.
+        """
+        n = plane[:3] / np.linalg.norm(plane[:3])
+        k = len(comps)
+        touch: list[dict[int, tuple[float, float, float]]] = []
+        for idx in comps:
+            p = self._points(z, idx[:: max(1, idx.size // 1000)]).astype(np.float64)
+            p -= np.outer(p @ n, n)
+            info: dict[int, tuple[float, float, float]] = {}
+            for m_i, (a, b) in enumerate(segments):
+                a = a - (a @ n) * n
+                b = b - (b @ n) * n
+                axis = b - a
+                length = float(np.linalg.norm(axis))
+                if length <= 0:
+                    continue
+                axis /= length
+                side_dir = np.cross(n, axis)
+                rel = p - a
+                along = rel @ axis
+                lateral = rel @ side_dir
+                near = (np.abs(lateral) <= reach) & (along >= -reach) & (along <= length + reach)
+                if near.any():
+                    info[m_i] = (float(along[near].min()), float(along[near].max()), float(np.sign(np.median(lateral))))
+            touch.append(info)
+        parent = list(range(k))
+
+        def find(i: int) -> int:
+            while parent[i] != i:
+                parent[i] = parent[parent[i]]
+                i = parent[i]
+            return i
+
+        tol = reach
+        for i in range(k):
+            for j in range(i + 1, k):
+                for m_i, (lo_i, hi_i, side_i) in touch[i].items():
+                    other = touch[j].get(m_i)
+                    if other is None:
+                        continue
+                    lo_j, hi_j, side_j = other
+                    if side_i != side_j and lo_i <= hi_j + tol and lo_j <= hi_i + tol:
+                        parent[find(j)] = find(i)
+                        break
+        groups: dict[int, list[np.ndarray]] = {}
+        for i in range(k):
+            groups.setdefault(find(i), []).append(comps[i])
+        return [np.concatenate(v) if len(v) > 1 else v[0] for v in groups.values()]
+
+    def _describe(self, idx: np.ndarray, z: np.ndarray, flat_h: np.ndarray, gain: np.ndarray, plane: np.ndarray,
+                  basis: np.ndarray, pix_area: float, w_img: int, h_img: int, rgb: np.ndarray | None,
+                  row_segments: np.ndarray, pipe_half: float) -> Intruder | None:
+        cam = self.camera
+        mission = self.mission
+        zz = z.reshape(-1)[idx]
+        # visible top area: a pixel covers z^2 * pix_area / |n . ray| of a horizontal surface
+        g = np.maximum(np.abs(gain.reshape(-1)[idx]), np.float32(0.3))
+        area = float((zz * zz / g).sum(dtype=np.float64) * pix_area)
+        sub_idx = idx if idx.size <= MAX_POINTS_PER_OBJECT else idx[:: idx.size // MAX_POINTS_PER_OBJECT + 1]
+        hh = flat_h[sub_idx]
+        top = float(np.percentile(hh, 98)) if hh.size >= 20 else float(hh.max())
+        if top < self.min_height or area < self.min_area:
+            return None
+        sub = self._points(z, sub_idx).astype(np.float64)
+        p = sub
+        q = sub @ basis.T  # (e1, e2, height)
+        xy = q[:, :2]
+        c2 = xy.mean(axis=0)
+        cov = np.cov((xy - c2).T) if xy.shape[0] > 2 else np.eye(2) * 1e-8
+        evals, evecs = np.linalg.eigh(cov)
+        proj = (xy - c2) @ evecs[:, ::-1]  # principal axis first
+        lo, hi = np.percentile(proj, [1, 99], axis=0)
+        length, width = float(hi[0] - lo[0]), float(hi[1] - lo[1])
+        length, width = max(length, 1e-4), max(width, 1e-4)
+        fill = min(1.0, area / (length * width))
+        # ---- a stretch of pipe nobody reported: pipe-wide, elongated, no higher than the pipe
+        if (width <= 2.5 * mission.pipe_diameter and length >= 5.0 * width and length >= 3.0 * mission.pipe_diameter
+                and top <= mission.pipe_max_height + 2.0 * mission.pipe_diameter):
+            return None
+        # ---- or a piece of pipe past the end of a reported segment (straight on, or round a bend the
+        # aircraft has not reported yet): no higher than the pipe, on its line or pipe-wide at an end
+        if row_segments.shape[0] and top <= mission.pipe_max_height + pipe_half:
+            on_line = _line_distance(sub, row_segments, plane[:3]) <= pipe_half + mission.pipe_radius
+            if on_line.mean() >= 0.8:
+                return None
+            if width <= 2.5 * mission.pipe_diameter:
+                ends = row_segments.reshape(-1, 3)
+                gap = np.sqrt(((sub[:, None, :] - ends[None, :, :]) ** 2).sum(axis=2)).min()
+                if gap <= 3.0 * mission.pipe_diameter:
+                    return None
+        # ---- image boxes
+        u = idx % w_img
+        v = idx // w_img
+        s = self._step
+        u0, u1, v0, v1 = int(u.min()), int(u.max()), int(v.min()), int(v.max())
+        touches = u0 == 0 or v0 == 0 or u1 >= w_img - 1 or v1 >= h_img - 1
+        bbox_depth = (u0 * s, v0 * s, (u1 - u0 + 1) * s, (v1 - v0 + 1) * s)
+        bbox = bbox_depth
+        roi = roi_mask = None
+        if rgb is not None:
+            uv = cam.project_to_rgb(sub)
+            ok = np.all(np.isfinite(uv), axis=1)
+            if ok.any():
+                rw, rh = rgb.shape[1], rgb.shape[0]
+                (ru0, rv0), (ru1, rv1) = np.percentile(uv[ok], [0.5, 99.5], axis=0)
+                ru0, rv0 = int(np.clip(np.floor(ru0), 0, rw - 1)), int(np.clip(np.floor(rv0), 0, rh - 1))
+                ru1, rv1 = int(np.clip(np.ceil(ru1), 0, rw - 1)), int(np.clip(np.ceil(rv1), 0, rh - 1))
+                bbox = (ru0, rv0, max(1, ru1 - ru0 + 1), max(1, rv1 - rv0 + 1))
+                touches = touches or ru0 == 0 or rv0 == 0 or ru1 >= rw - 1 or rv1 >= rh - 1
+                pad_u, pad_v = max(2, bbox[2] // 8), max(2, bbox[3] // 8)
+                y0, x0 = max(0, rv0 - pad_v), max(0, ru0 - pad_u)
+                roi = rgb[y0: rv1 + pad_v + 1, x0: ru1 + pad_u + 1]
+                roi_mask = np.zeros(roi.shape[:2], dtype=np.uint8)
+                pu = np.clip(np.round(uv[ok, 0]).astype(np.int64) - x0, 0, roi.shape[1] - 1)
+                pv = np.clip(np.round(uv[ok, 1]).astype(np.int64) - y0, 0, roi.shape[0] - 1)
+                roi_mask[pv, pu] = 1
+                grow = max(1, int(round(cam.rgb.fx / cam.depth.fx * s)))
+                roi_mask = cv2.dilate(roi_mask, np.ones((2 * grow + 1, 2 * grow + 1), np.uint8)).astype(bool)
+        # ---- classification
+        ratio = float(np.median(hh)) / top if top > 0 else 1.0
+        cand = ObjectCandidate(size=(length, width, top), scale=self.scale, fill=fill, height_ratio=ratio,
+                               area_m2=area, roi=roi, roi_mask=roi_mask, touches_border=touches)
+        scores = self.classifier.classify(cand) or [("unknown", 0.0)]
+        cls_name, score = scores[0]
+        # ---- localisation and right-of-way
+        centroid = p.mean(axis=0)
+        ground = centroid - (centroid @ plane[:3] + plane[3]) * plane[:3]
+        dist: float | None = None
+        in_row: bool | None = None
+        if row_segments.shape[0]:
+            dist = float(horizontal_segment_distance(sub, row_segments, plane[:3]).min())
+            in_row = dist <= mission.row_distance
+        return Intruder(
+            class_name=cls_name,
+            score=float(score),
+            bbox=tuple(int(x) for x in bbox),  # type: ignore[arg-type]
+            position=centroid.astype(np.float64),
+            distance_to_pipeline=dist,
+            in_row=in_row,
+            size=(length, width, top),
+            bbox_depth=bbox_depth,
+            area_m2=area,
+            fill=fill,
+            height_ratio=ratio,
+            n_pixels=int(idx.size),
+            touches_border=bool(touches),
+            class_scores=dict(scores),
+            ground_position=ground,
+        )
