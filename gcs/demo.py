@@ -4,14 +4,18 @@ Starts, each in its own process group:
 
 1. the ground station: ``python -m gcs serve --open`` (HTTP, UDP ingest, detection, alerts,
    dashboard and 3D view) with a fresh data directory;
-2. the aircraft: the simulated autopilot and the onboard agent flying the thesis scenario with
-   intruders (``python -m onboard fly --sim --scenario flight5 --gcs HOST:PORT``), streaming to
-   the ground station over the authenticated UDP link; when the installed ``onboard fly`` has no
-   ``--gcs`` option, a simulator stream instead (``python -m onboard stream --source sim:flight5``);
+2. the aircraft: the onboard agent flying the thesis scenario with intruders in closed loop
+   (``python -m onboard fly --sim --scenario flight5 --gcs HOST:PORT --key-file K``): it
+   starts the simulated autopilot (its own child), takes off, finds the pipe, follows it and
+   loiters at its end until stopped, streaming every frame with its MAVLink telemetry and
+   navigator state to the ground station over the authenticated UDP link and obeying the
+   dashboard's commands (loiter, resume, RTL, offset); its report is written on exit to
+   ``DATA_DIR/flight/report.json`` (CSV and plot beside it);
 
-prints the dashboard and 3D-view URLs, reports when the first live frame reaches the ground
-station (the dashboard draws it as soon as it is there), and on Ctrl-C / SIGTERM stops every
-child: SIGTERM to each process group, then SIGKILL to whatever is left after a grace period.
+prints the dashboard and 3D-view URLs, reports when the first live frame and the first alert
+reach the ground station, and on Ctrl-C / SIGTERM stops every child: SIGTERM to each process
+group (the agent then writes its report and stops its autopilot), then SIGKILL to whatever is
+left after a grace period.
 """
 
 from __future__ import annotations
@@ -144,27 +148,22 @@ def first_frame_vehicle(http: str) -> str | None:
     return None
 
 
-def _help_text(module_argv: list[str]) -> str:
-    try:
-        out = subprocess.run(module_argv + ["--help"], capture_output=True, text=True, timeout=60)  # noqa: S603
-        return out.stdout + out.stderr
-    except (OSError, subprocess.TimeoutExpired):
-        return ""
+def first_alert(http: str) -> dict[str, object] | None:
+    """The oldest alert the ground station has, else None."""
+    data = _get_json(f"http://{http}/api/v1/alerts?sort=first_seen&limit=1")
+    items = data.get("items") if isinstance(data, dict) else None
+    return items[0] if isinstance(items, list) and items and isinstance(items[0], dict) else None
 
 
-def aircraft_argv(py: str, scenario: str, udp: str, key_file: Path, vehicle: str, extra: list[str]) -> tuple[list[str], str]:
-    """The aircraft command line, and which kind it is (``fly`` or ``stream``)."""
-    fly_help = _help_text([py, "-m", "onboard", "fly"])
-    if "--gcs" in fly_help:
-        argv = [py, "-m", "onboard", "fly", "--sim", "--scenario", scenario, "--gcs", udp, "--key-file", str(key_file)]
-        if "--vehicle" in fly_help:
-            argv += ["--vehicle", vehicle]
-        return argv + extra, "fly"
-    stream_help = _help_text([py, "-m", "onboard", "stream"])
-    argv = [py, "-m", "onboard", "stream", "--source", f"sim:{scenario}", "--gcs", udp, "--key-file", str(key_file)]
-    if "--detect" in stream_help:
-        argv.append("--detect")  # the onboard pipeline detection travels with every frame, as in flight
-    return argv + extra, "stream"
+def aircraft_argv(py: str, scenario: str, udp: str, key_file: Path, data_dir: Path, extra: list[str]) -> list[str]:
+    """The aircraft: ``onboard fly`` in closed loop on the simulator, streaming to ``udp``.
+
+    It holds at the end of the pipeline until stopped (``--end-hold inf``) so the operator can
+    keep commanding it; ``extra`` (``--aircraft-arg``) comes last and so overrides.
+    """
+    return [py, "-m", "onboard", "fly", "--sim", "--scenario", scenario, "--gcs", udp, "--key-file", str(key_file),
+            "--end-hold", "inf", "--max-duration", "inf", "--report", str(data_dir / "flight" / "report.json"),
+            "--sim-log", str(data_dir / "logs" / "autopilot.log"), *extra]
 
 
 def _make_key(path: Path, vehicle: str) -> Path:
@@ -214,30 +213,34 @@ def demo_main(argv: list[str]) -> int:
             print(f"demo: the ground station did not start; see {gcs.log_path}", file=sys.stderr)
             return 1
         t_gcs = time.monotonic() - t0
-        air_argv, kind = aircraft_argv(py, args.scenario, args.udp, key, args.vehicle, args.aircraft_arg)
-        if kind == "stream":
-            log.warning("'onboard fly' has no --gcs option here: streaming the simulator instead of a closed-loop flight")
-        group.start("aircraft", air_argv, logs)
+        group.start("aircraft", aircraft_argv(py, args.scenario, args.udp, key, data_dir, args.aircraft_arg), logs)
         cfg = _get_json(f"http://{args.http}/ui/config.json")
         port = cfg.get("viz3d_port") if isinstance(cfg, dict) else None
         host = args.http.rpartition(":")[0] or "127.0.0.1"
-        print(f"PipeWatch demo: scenario {args.scenario}, vehicle {args.vehicle} ({kind}), data in {data_dir}")
+        print(f"PipeWatch demo: scenario {args.scenario}, vehicle {args.vehicle} flying in closed loop, data in {data_dir}")
         print(f"  dashboard  http://{args.http}/")
         print(f"  3D view    http://{host}:{port}/" if port else "  3D view    (off)")
         print(f"  REST API   http://{args.http}/api/v1/docs")
         print(f"  logs       {logs}/   -- Ctrl-C stops everything", flush=True)
         first: float | None = None
+        alert_seen = False
         air = group.children[-1]
         air_done = False
         while not stop["now"]:
             if not air_done and air.proc is not None and air.proc.poll() is not None:
                 air_done = True
-                print(f"  the aircraft finished (exit {air.proc.returncode}); the ground station keeps running "
-                      "for review -- Ctrl-C to stop", flush=True)
+                print(f"  the aircraft finished (exit {air.proc.returncode}, see {air.log_path}); the ground station "
+                      "keeps running for review -- Ctrl-C to stop", flush=True)
             if first is None and first_frame_vehicle(args.http):
                 first = time.monotonic() - t0
                 print(f"  first live frame at the ground station {first:.1f} s after start "
                       f"(ground station up after {t_gcs:.1f} s)", flush=True)
+            if first is not None and not alert_seen:
+                alert = first_alert(args.http)
+                if alert is not None:
+                    alert_seen = True
+                    print(f"  first alert ({alert.get('class')}, in the right-of-way) "
+                          f"{time.monotonic() - t0:.1f} s after start", flush=True)
             if gcs.proc is not None and gcs.proc.poll() is not None:
                 print(f"demo: the ground station exited ({gcs.proc.returncode}); see {gcs.log_path}", file=sys.stderr)
                 return 1

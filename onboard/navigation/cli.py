@@ -1,11 +1,28 @@
-"""``python -m onboard fly``: follow the pipeline, closed loop in simulation with ``--sim``."""
+"""``python -m onboard fly``: follow the pipeline, closed loop in simulation with ``--sim``.
+
+With ``--gcs HOST:PORT`` the agent also streams every perception frame (images, detection,
+MAVLink telemetry, navigator state) to the ground station and obeys its commands (loiter,
+resume, rtl, set_offset; set_stream is applied by the link), e.g.::
+
+    python -m onboard fly --sim --scenario flight5 --gcs 127.0.0.1:14600 --key-file uav1.key
+
+The link options default to the onboard settings (``ONBOARD_LINK__GCS``, ``..__KEY_FILE``,
+``..__INSECURE``, ``..__MAX_KBPS``, ``..__FPS``, ``ONBOARD_VEHICLE_ID`` or ``--config``); the
+agent streams only when a ground station address is given there or by ``--gcs``. SIGINT /
+SIGTERM end the flight cleanly (report written, simulated autopilot stopped).
+"""
 
 from __future__ import annotations
 
 import argparse
 import json
 import logging
+import math
+import signal
 import sys
+import time
+from pathlib import Path
+from typing import Any
 
 __all__ = ["fly_main", "fixed_wing_main"]
 
@@ -22,8 +39,57 @@ def _windows(text: str, what: str) -> tuple[float, float]:
     return a, b
 
 
+def _link_defaults(config: str | None) -> Any:
+    from onboard.config import load_settings
+
+    return load_settings(config)
+
+
+def _ground_options(ap: argparse.ArgumentParser, args: argparse.Namespace, settings: Any) -> Any:
+    """The ground link options from the command line and settings, or None (no ``--gcs``); exits on bad ones."""
+    from onboard.agent import GroundLinkOptions
+    from onboard.link.auth import KeyFileError, load_key_file
+    from onboard.link.cli import parse_hostport
+
+    if not args.gcs:
+        return None
+    try:
+        gcs = parse_hostport(args.gcs)
+    except ValueError as exc:
+        ap.error(f"--gcs: {exc}")
+    if args.max_kbps <= 0 or args.stream_fps <= 0:
+        ap.error("--max-kbps and --stream-fps must be > 0")
+    vehicle = args.vehicle_id
+    if args.insecure:
+        vehicle = vehicle or settings.vehicle_id
+    else:
+        if not args.key_file:
+            ap.error("--gcs needs --key-file K (or --insecure for lab use)")
+        try:
+            key = load_key_file(args.key_file)
+        except KeyFileError as exc:
+            ap.error(str(exc))
+        if vehicle and vehicle != key.vehicle_id:
+            ap.error(f"--vehicle-id {vehicle} does not match the key file's vehicle {key.vehicle_id}")
+        vehicle = key.vehicle_id
+    where = Path(args.scenario).stem if args.sim else "live"
+    flight = f"{vehicle}-{where}-{time.strftime('%Y%m%dT%H%M%S', time.gmtime())}"
+    return GroundLinkOptions(gcs=gcs, key_file=None if args.insecure else str(args.key_file), insecure=args.insecure,
+                             max_kbps=args.max_kbps, stream_fps=args.stream_fps, vehicle_id=vehicle,
+                             flight=flight[:64])
+
+
 def fly_main(argv: list[str]) -> int:
-    ap = argparse.ArgumentParser(prog="python -m onboard fly", description=__doc__)
+    pre = argparse.ArgumentParser(add_help=False)
+    pre.add_argument("--config", default=None)
+    known, _ = pre.parse_known_args(argv)
+    try:
+        settings = _link_defaults(known.config)
+    except ValueError as exc:
+        print(f"fly: {exc}", file=sys.stderr)
+        return 2
+    link = settings.link
+    ap = argparse.ArgumentParser(prog="python -m onboard fly", description=__doc__.split("\n\n")[0])
     ap.add_argument("--sim", action="store_true", help="start the simulated autopilot and render the scenario")
     ap.add_argument("--scenario", default="rig-3seg", help="simulator scenario (default rig-3seg)")
     ap.add_argument("--report", default=None, help="write the report JSON here (CSV and PNG beside it)")
@@ -44,8 +110,10 @@ def fly_main(argv: list[str]) -> int:
     ap.add_argument("--threat", action="append", default=[], metavar="START:DUR",
                     help="inject a ground-station loiter request (threat) START s after take-off for DUR s")
     ap.add_argument("--wind", type=float, default=0.0, help="gust acceleration sigma, m/s^2")
-    ap.add_argument("--max-duration", type=float, default=150.0, help="give up after this many seconds of flight")
-    ap.add_argument("--end-hold", type=float, default=2.0, help="loiter this long at the end before finishing, s")
+    ap.add_argument("--max-duration", type=float, default=150.0,
+                    help="give up after this many seconds of flight (inf: no limit)")
+    ap.add_argument("--end-hold", type=float, default=2.0,
+                    help="loiter this long at the end before finishing, s (inf: until stopped or a ground RTL)")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--connect", default=None, metavar="CONN",
                     help="fly a real autopilot or ArduPilot SITL (pymavlink connection string); with --sim the "
@@ -53,6 +121,21 @@ def fly_main(argv: list[str]) -> int:
     ap.add_argument("--source", default=None, help="frame source with --connect (e.g. realsense)")
     ap.add_argument("--signing-key", default=None, help="MAVLink2 signing key file (hex key or passphrase)")
     ap.add_argument("--sim-log", default=None, help="write the simulated autopilot's log here")
+    g = ap.add_argument_group("ground station link (stream frames and telemetry, obey commands)")
+    g.add_argument("--gcs", default=link.gcs if "gcs" in link.model_fields_set else None, metavar="HOST:PORT",
+                   help="stream to this ground station (default: ONBOARD_LINK__GCS / the config's link.gcs; "
+                        "none = no streaming)")
+    g.add_argument("--key-file", default=str(link.key_file) if link.key_file else None, metavar="K",
+                   help="this vehicle's pre-shared key file (python -m onboard.link keygen)")
+    g.add_argument("--insecure", action="store_true", default=link.insecure,
+                   help="no authentication (lab use only; logs a warning)")
+    g.add_argument("--max-kbps", type=float, default=link.max_kbps, metavar="N",
+                   help="link bandwidth cap, kbit/s (default %(default)s)")
+    g.add_argument("--stream-fps", type=float, default=link.fps, metavar="N",
+                   help="images per second sent at most; metadata goes with every frame (default %(default)s)")
+    g.add_argument("--vehicle-id", "--vehicle", dest="vehicle_id", default=None, metavar="ID",
+                   help="vehicle id (default: the key file's; with --insecure the config's vehicle_id)")
+    g.add_argument("--config", default=None, help="onboard config file (JSON, see onboard/config.py)")
     args = ap.parse_args(argv)
     try:
         blackouts = [_windows(b, "--blackout") for b in args.blackout]
@@ -65,13 +148,16 @@ def fly_main(argv: list[str]) -> int:
     from onboard.autopilot.client import AutopilotError
     from onboard.navigation.closed_loop import ClosedLoop, FlightConfig
 
+    if math.isnan(args.end_hold) or math.isnan(args.max_duration) or args.max_duration <= 0:
+        ap.error("--end-hold and --max-duration must be numbers (inf allowed), --max-duration > 0")
+    ground = _ground_options(ap, args, settings)
     perception = args.perception or ("detector" if args.render == "sim" else "truth")
     cfg = FlightConfig(scenario=args.scenario, render=args.render, perception=perception,
                        resolution=args.resolution, seed=args.seed, fps=args.fps, altitude=args.altitude,
                        cross_follow=args.cross_follow, speed=args.speed, rate_of_turn=args.rate_of_turn,
                        frame=args.frame, blackouts=blackouts, threats=threats, max_duration=args.max_duration,
                        end_hold=args.end_hold, wind=args.wind, connection=args.connect, signing_key=args.signing_key,
-                       sim_log=args.sim_log)
+                       sim_log=args.sim_log, ground=ground)
     frames = None
     camera = None
     if args.connect and not args.sim:
@@ -87,18 +173,38 @@ def fly_main(argv: list[str]) -> int:
         frames, camera = iter(src), src.camera
         if perception == "truth":
             ap.error("--perception truth needs --sim")
+    from onboard.link.auth import KeyFileError
+
     try:
         loop = ClosedLoop(cfg, frames=frames, camera=camera) if frames is not None else ClosedLoop(cfg)
-        report = loop.run()
-    except (AutopilotError, ValueError, OSError) as exc:
+    except (ValueError, OSError) as exc:
         print(f"fly: {exc}", file=sys.stderr)
         return 1
+
+    def _on_signal(signum: int, _frame: object) -> None:
+        log.warning("%s: ending the flight", signal.Signals(signum).name)
+        loop.request_stop()
+        if loop.phase in ("starting", "taking off"):
+            raise KeyboardInterrupt  # leave the take-off wait; run() cleans up
+
+    old = {s: signal.signal(s, _on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
+    try:
+        report = loop.run()
+    except KeyboardInterrupt:
+        print("fly: interrupted before the flight started", file=sys.stderr)
+        return 130
+    except (AutopilotError, KeyFileError, ValueError, OSError) as exc:
+        print(f"fly: {exc}", file=sys.stderr)
+        return 1
+    finally:
+        for s, h in old.items():
+            signal.signal(s, h)
     if args.report:
         paths = loop.write(report, args.report)
         print(f"report: {paths['report']}\nframes: {paths['csv']}\nplot:   {paths['png']}")
     print(json.dumps({k: v for k, v in report.items() if not isinstance(v, list) or k.endswith("events")
-                      or k == "blackouts"}, indent=2))
-    return 0 if report["completed"] else 3
+                      or k in ("blackouts", "ground_commands")}, indent=2))
+    return 0 if report["completed"] or report.get("ended") == "rtl" else 3
 
 
 def fixed_wing_main(argv: list[str]) -> int:

@@ -12,8 +12,17 @@ off, and then runs two threads:
   simulated autopilot reports its true state) and runs the detector on it, as fast as
   ``fps`` allows. Injected blackouts replace the depth image with zeros (no readings).
 
-It ends when the vehicle has loitered ``end_hold`` s at the end of the pipeline (completed)
-or after ``max_duration`` s, and writes the report JSON, a per-frame CSV and a PNG plot.
+It ends when the vehicle has loitered ``end_hold`` s at the end of the pipeline (completed;
+``end_hold=inf`` holds there until stopped), after ``max_duration`` s, when
+:meth:`ClosedLoop.request_stop` is called (SIGINT/SIGTERM in ``fly``), or when the vehicle has
+landed after a ground-station RTL; it writes the report JSON, a per-frame CSV and a PNG plot.
+
+With ``FlightConfig.ground`` (``fly --gcs HOST:PORT``) a :class:`~onboard.link.LinkSender`
+streams every perception frame to the ground station -- images, the pipeline detection, the
+MAVLink telemetry and the navigator state (:mod:`onboard.agent`) -- submitted from the
+perception worker (``submit`` never blocks, the link queues are bounded), and the ground's
+commands (loiter / resume / rtl / set_offset) are applied by the control loop between two
+navigator steps and acknowledged with their outcome (:class:`onboard.agent.CommandBridge`).
 The same loop flies a real autopilot or ArduPilot SITL with ``connection`` and a real
 ``source`` (frames then come from the sensor and the pose from telemetry).
 """
@@ -25,6 +34,7 @@ import json
 import logging
 import math
 import queue
+import signal
 import socket
 import subprocess
 import sys
@@ -37,6 +47,17 @@ from typing import Any, Protocol
 
 import numpy as np
 
+from onboard.agent import (
+    CommandBridge,
+    GroundControl,
+    GroundLinkOptions,
+    LocalOrigin,
+    link_pending,
+    max_cross_follow,
+    navigator_snapshot,
+    open_ground_link,
+    telemetry_snapshot,
+)
 from onboard.autopilot.client import AutopilotClient, AutopilotError
 from onboard.camera import CameraModel
 from onboard.geometry import Pose, rotation_rpy
@@ -156,6 +177,7 @@ class FlightConfig:
     signing_key: str | None = None
     sim_log: str | None = None  # where the simulated autopilot's output goes
     comp_timeout: float = 3.0
+    ground: GroundLinkOptions | None = None  # stream to a ground station and obey its commands
 
 
 @dataclass
@@ -178,6 +200,27 @@ def _free_udp_port() -> int:
 
 def _in_windows(t: float, windows: list[tuple[float, float]]) -> bool:
     return any(s <= t < s + d for s, d in windows)
+
+
+def _die_with_parent() -> Callable[[], None] | None:
+    """A ``preexec_fn`` (Linux) that has the child SIGTERMed when this process dies, even by SIGKILL.
+
+    libc is loaded here, in the parent, so that the child (forked while other threads run)
+    only makes the one ``prctl(PR_SET_PDEATHSIG)`` system call before exec.
+    """
+    if not sys.platform.startswith("linux"):
+        return None
+    import ctypes
+
+    try:
+        prctl = ctypes.CDLL("libc.so.6", use_errno=True).prctl
+    except (OSError, AttributeError):
+        return None
+
+    def preexec() -> None:
+        prctl(1, int(signal.SIGTERM))
+
+    return preexec
 
 
 class ClosedLoop:
@@ -224,6 +267,23 @@ class ClosedLoop:
         self.mode_changes: list[dict[str, Any]] = []
         self.worker_error: str | None = None
         self.offset = np.zeros(3)  # scene NED = autopilot local NED + offset (external autopilots)
+        self.stop_requested = threading.Event()
+        self.phase = "starting"  # starting, taking off, flying, finished
+        self.ended: str | None = None  # completed, rtl, stopped, max duration, error
+        # ground station link (FlightConfig.ground)
+        self.link: Any = None
+        self.bridge = CommandBridge()
+        self.ground: GroundControl | None = None
+        self.origin = LocalOrigin()
+        self._snapshot: tuple[dict[str, Any], dict[str, Any]] = ({}, {})
+        self.link_pending_max = 0
+        self.link_stats: dict[str, Any] = {}
+        self.offset_changes: list[dict[str, Any]] = []
+        self._threat_window = False
+
+    def request_stop(self) -> None:
+        """End the flight at the next control cycle (thread- and signal-safe); the report says ``stopped``."""
+        self.stop_requested.set()
 
     # ------------------------------------------------------------- autopilot
     def _start_autopilot(self) -> str:
@@ -240,7 +300,8 @@ class ClosedLoop:
         if self.cfg.signing_key:
             cmd += ["--signing-key", self.cfg.signing_key]
         self._sim_out = open(self.cfg.sim_log, "wb") if self.cfg.sim_log else None  # noqa: SIM115
-        self.proc = subprocess.Popen(cmd, stdout=self._sim_out or subprocess.DEVNULL, stderr=subprocess.STDOUT)
+        self.proc = subprocess.Popen(cmd, stdout=self._sim_out or subprocess.DEVNULL, stderr=subprocess.STDOUT,  # noqa: S603
+                                     stdin=subprocess.DEVNULL, preexec_fn=_die_with_parent())
         log.info("simulated autopilot pid %d on udp 127.0.0.1:%d", self.proc.pid, port)
         return f"udpout:127.0.0.1:{port}"
 
@@ -329,6 +390,8 @@ class ClosedLoop:
                 visible = None if frame.truth is None else bool(frame.truth.get("pipeline", False))
                 self.results.put(_FrameResult(self.now(), index, vehicle, det, valid >= 0.05, visible, render_ms,
                                               blackout))
+                if self.link is not None:
+                    self._stream(frame, det, vehicle)
                 index += 1
                 time.sleep(max(0.0, period - (time.monotonic() - tick)))
         except Exception as exc:  # noqa: BLE001 - reported, and the navigator loiters on the silence
@@ -381,65 +444,185 @@ class ClosedLoop:
             from onboard.autopilot.signing import load_signing_key
 
             key = load_signing_key(cfg.signing_key)
-        conn = self._start_autopilot()
-        worker = threading.Thread(target=self._perception_worker, name="perception", daemon=True)
+        if cfg.ground is not None:
+            # before the autopilot: a bad key or address fails the command at once
+            from onboard.mission import Mission
+
+            # the scenario's mission, else the test-rig defaults the onboard detector uses too
+            mission = getattr(self.feed, "mission", None) or Mission()
+            self.link = open_ground_link(cfg.ground, self.camera, mission, self.bridge.on_command)
+            log.info("streaming to the ground station %s:%d as %s", *cfg.ground.gcs, self.link.vehicle_id)
         completed = False
-        end_t: float | None = None
+        worker = threading.Thread(target=self._perception_worker, name="perception", daemon=True)
         try:
+            conn = self._start_autopilot()
             self.client = AutopilotClient(conn, signing_key=key)
+            self.client.listeners.append(self._on_mavlink)
             self.client.connect(timeout=15.0)
             self.client.request_telemetry({32: 50.0, 30: 50.0, 33: 5.0, 1: 1.0})
+            self._request_home()
+            self._set_phase("taking off", False)
             log.info("taking off to %.2f m", self.altitude)
             self.client.takeoff(self.altitude, timeout=30.0, tolerance=0.03)
             self._align()
             self.flight_t0 = self.now()
             with self.state_lock:
                 self.latest = self._vehicle_state()
+            self.ground = GroundControl(self.navigator, self.client,
+                                        max_cross_follow(self.camera, self.altitude), clock=self._flight_time)
+            self._set_phase("flying", True)
+            self._publish(None)
             worker.start()
-            period = 1.0 / cfg.control_hz
-            last_cmd: NavCommand | None = None
-            while self.now() - self.flight_t0 < cfg.max_duration:
-                tick = time.monotonic()
-                self.client.service()
-                hb = self.client.telemetry.heartbeat_t
-                if hb is not None and time.monotonic() - hb > 5.0:
-                    raise AutopilotError(f"{conn}: no autopilot HEARTBEAT for 5 s, flight aborted")
-                vehicle = self._vehicle_state()
-                if vehicle is None:
-                    time.sleep(period)
-                    continue
-                with self.state_lock:
-                    self.latest = vehicle
-                ft = self.now() - self.flight_t0
-                for s, d in cfg.threats:
-                    self.navigator.request_loiter(LoiterReason.THREAT.value, s <= ft < s + d)
-                while True:
-                    try:
-                        r = self.results.get_nowait()
-                    except queue.Empty:
-                        break
-                    self.navigator.observe(r.t, r.detection, r.vehicle, r.sensor_ok)
-                    self._record(r, last_cmd)
-                cmd = self.navigator.step(self.now(), vehicle)
-                last_cmd = cmd
-                self._apply(cmd)
-                assert vehicle.position is not None
-                self.track.append((round(self.now(), 3), float(vehicle.position[0]), float(vehicle.position[1]),
-                                   cmd.state.value, self.client.telemetry.mode_name))
-                if cmd.kind == "loiter" and cmd.reason == LoiterReason.END_OF_PIPELINE.value:
-                    end_t = end_t if end_t is not None else self.now()
-                    if self.now() - end_t >= cfg.end_hold:
-                        completed = True
-                        break
-                time.sleep(max(0.0, period - (time.monotonic() - tick)))
+            completed = self._control_loop(conn)
+        except KeyboardInterrupt:
+            self.ended = "stopped"
+            log.warning("flight interrupted")
         finally:
+            self._set_phase("finished", False)
             self.stop.set()
             if worker.is_alive():
                 worker.join(timeout=5)
+            if self.link is not None:
+                self.link_stats = self.link.stats()
+                self.link.close(flush_timeout=1.0)
             if self.client is not None:
                 self.client.close()
             self._stop_autopilot()
         return self.report(completed)
+
+    def _flight_time(self) -> float:
+        return self.now() - (self.flight_t0 or 0.0)
+
+    def _set_phase(self, phase: str, active: bool) -> None:
+        self.phase = phase
+        self.bridge.set_phase(phase, active)
+
+    def _control_loop(self, conn: str) -> bool:
+        """The control phase (see the module docstring); True when the route was completed."""
+        cfg = self.cfg
+        assert self.client is not None and self.ground is not None and self.flight_t0 is not None
+        period = 1.0 / cfg.control_hz
+        last_cmd: NavCommand | None = None
+        end_t: float | None = None
+        next_stats = 0.0
+        self.ended = "max duration"
+        while self.now() - self.flight_t0 < cfg.max_duration:
+            tick = time.monotonic()
+            if self.stop_requested.is_set():
+                self.ended = "stopped"
+                return False
+            self.client.service()
+            tel = self.client.telemetry
+            hb = tel.heartbeat_t
+            if hb is not None and time.monotonic() - hb > 5.0:
+                raise AutopilotError(f"{conn}: no autopilot HEARTBEAT for 5 s, flight aborted")
+            vehicle = self._vehicle_state()
+            if vehicle is None:
+                time.sleep(period)
+                continue
+            with self.state_lock:
+                self.latest = vehicle
+            self._threat_windows(self.now() - self.flight_t0)
+            done = [(p, *self._ground_command(p.cmd)) for p in self.bridge.take()]
+            while True:
+                try:
+                    r = self.results.get_nowait()
+                except queue.Empty:
+                    break
+                self.navigator.observe(r.t, r.detection, r.vehicle, r.sensor_ok)
+                self._record(r, last_cmd)
+            cmd = self.navigator.step(self.now(), vehicle)
+            last_cmd = cmd
+            if self.ground.override is None:
+                self._apply(cmd)
+            for p, result, message in done:
+                self.bridge.complete(p, result, f"{message}; autopilot {self.client.telemetry.mode_name}")
+            self._publish(cmd)
+            assert vehicle.position is not None
+            self.track.append((round(self.now(), 3), float(vehicle.position[0]), float(vehicle.position[1]),
+                               cmd.state.value, self.client.telemetry.mode_name))
+            if self.link is not None and tick >= next_stats:
+                next_stats = tick + 0.5
+                self.link_pending_max = max(self.link_pending_max, link_pending(self.link.stats()))
+            if self.ground.override == "rtl":
+                if not self.client.telemetry.armed:
+                    log.info("landed after the ground station's RTL")
+                    self.ended = "rtl"
+                    return False
+            elif cmd.kind == "loiter" and cmd.reason == LoiterReason.END_OF_PIPELINE.value:
+                end_t = end_t if end_t is not None else self.now()
+                if self.now() - end_t >= cfg.end_hold:
+                    self.ended = "completed"
+                    return True
+            time.sleep(max(0.0, period - (time.monotonic() - tick)))
+        return False
+
+    def _threat_windows(self, ft: float) -> None:
+        """Injected ground loiter requests (``--threat``): set and cleared on the window edges only,
+        so a real ground station's loiter request is not cleared by them."""
+        active = _in_windows(ft, self.cfg.threats)
+        if active != self._threat_window:
+            self._threat_window = active
+            self.navigator.request_loiter(LoiterReason.THREAT.value, active)
+
+    def _ground_command(self, cmd: Any) -> tuple[Any, str]:
+        assert self.ground is not None
+        before = float(self.nav_config.cross_follow)
+        result, message = self.ground.apply(cmd)
+        if float(self.nav_config.cross_follow) != before:
+            self.offset_changes.append({"t": round(self._flight_time(), 3), "from": before,
+                                        "to": float(self.nav_config.cross_follow)})
+        return result, message
+
+    # ------------------------------------------------------------ ground link
+    def _on_mavlink(self, msg: Any) -> None:
+        """AutopilotClient listener: HOME_POSITION gives the navigation frame's geodetic origin."""
+        if msg.get_type() == "HOME_POSITION":
+            changed = self.origin.from_reference(msg.latitude / 1e7, msg.longitude / 1e7, msg.altitude / 1000.0,
+                                                 np.array([msg.x, msg.y, msg.z]), self.offset, "home_position")
+            if changed:
+                log.info("local NED origin at %.7f, %.7f, %.2f m (HOME_POSITION)", self.origin.lat, self.origin.lon,
+                         self.origin.alt)
+
+    def _request_home(self) -> None:
+        """Ask for HOME_POSITION at 0.5 Hz (the origin for the ground station's geo-reference)."""
+        assert self.client is not None
+        try:
+            ok = self.client.request_message_interval(242, 0.5)  # MAVLINK_MSG_ID_HOME_POSITION
+        except AutopilotError as exc:
+            ok = False
+            log.info("HOME_POSITION not available (%s)", exc)
+        if not ok:
+            log.info("HOME_POSITION refused: the origin is estimated from GLOBAL_POSITION_INT")
+
+    def _publish(self, cmd: NavCommand | None) -> None:
+        """Telemetry and navigator snapshots for the perception worker to send with its frames."""
+        if self.link is None:
+            return
+        assert self.client is not None and self.ground is not None
+        tel = self.client.telemetry
+        if self.origin.source is None and tel.lat is not None and tel.position is not None \
+                and tel.alt_amsl is not None:
+            # no HOME_POSITION: one GLOBAL_POSITION_INT + LOCAL_POSITION_NED pair (~1 cm, the 1e-7 deg units)
+            self.origin.from_reference(tel.lat, tel.lon, tel.alt_amsl, tel.position, self.offset, "global_position")
+        hb = None if tel.heartbeat_t is None else time.monotonic() - tel.heartbeat_t
+        snap = (telemetry_snapshot(tel, self.offset, self.origin, hb),
+                navigator_snapshot(self.navigator, cmd, self.ground.override))
+        with self.state_lock:
+            self._snapshot = snap
+
+    def _stream(self, frame: Frame, det: PipelineDetection, vehicle: VehicleState) -> None:
+        """Submit one perception frame to the link (never blocks); errors are logged, not raised."""
+        with self.state_lock:
+            tel, nav = self._snapshot
+        try:
+            if frame.pose is None and vehicle.position is not None:
+                frame.pose = camera_pose(vehicle.position, vehicle.roll, vehicle.pitch, vehicle.yaw, self.camera)
+            extra = {"flight": self.cfg.ground.flight} if self.cfg.ground and self.cfg.ground.flight else None
+            self.link.submit(frame, detection=det, telemetry=tel, navigator={**nav, "pipeline": bool(det.pipeline)},
+                             extra=extra)
+        except Exception:  # noqa: BLE001 - the flight must not depend on the link
+            log.exception("frame %d: not streamed", frame.index)
 
     # ------------------------------------------------------------------ report
     def report(self, completed: bool) -> dict[str, Any]:
@@ -456,10 +639,7 @@ class ClosedLoop:
             "frames": len(self.rows),
         }
         if self.route is not None and len(track):
-            course = offset_course(self.route, R)
-            tads = corner_tads(course, self.nav_config.speed, self.nav_config.rate_of_turn)
-            dist, leg, straight = course_errors(track[:, 1:3], course, tads, settle=self.nav_config.speed * 1.0,
-                                                end_margin=0.05)
+            dist, straight = self._errors_by_offset(track)
             active = np.array([s in (NavState.FOLLOWING.value, NavState.TURNING.value, NavState.LOITERING.value)
                                for s in states])
             first = int(np.argmax(active)) if active.any() else len(active)
@@ -475,6 +655,7 @@ class ClosedLoop:
             out["cross_track_samples"] = int(sel.size)
             allsel = dist[first:end_idx]
             out["cross_track_max_all_m"] = round(float(allsel.max()), 4) if allsel.size else None
+            course = offset_course(self.route, R)  # the offset in force at the end
             out["end_distance_m"] = round(float(np.linalg.norm(track[-1, 1:3] - course[-1])), 4)
         rows = [r for r in self.rows if r["t"] >= ft0]
         vis = [r["visible"] for r in rows if r["visible"] != "" and not r["blackout"]
@@ -497,7 +678,46 @@ class ClosedLoop:
         out["perception_hz"] = round((len(fr) - 1) / (fr[-1] - fr[0]), 2) if len(fr) > 1 else None
         if self.worker_error:
             out["perception_error"] = self.worker_error
+        out["ended"] = self.ended or ("completed" if completed else "error")
+        if self.offset_changes:
+            out["offset_changes"] = list(self.offset_changes)
+        if self.cfg.ground is not None:
+            out["ground_commands"] = list(self.ground.log) if self.ground is not None else []
+            st = self.link_stats
+            out["link"] = {
+                "gcs": f"{self.cfg.ground.gcs[0]}:{self.cfg.ground.gcs[1]}",
+                "vehicle_id": getattr(self.link, "vehicle_id", None),
+                "secure": not self.cfg.ground.insecure,
+                "pending_max": self.link_pending_max,
+                "pending_end": link_pending(st) if st else None,
+                **{k: st.get(k) for k in ("frames_submitted", "metadata_records", "metadata_dropped", "images_sent",
+                                          "images_skipped_rate", "images_replaced", "images_over_budget",
+                                          "datagrams_sent", "bytes_sent", "send_errors", "commands_received",
+                                          "acks_sent", "rx_auth_failures", "jpeg_quality", "depth_codec")},
+            }
         return out
+
+    def _errors_by_offset(self, track: np.ndarray, settle_s: float = 3.0) -> tuple[np.ndarray, np.ndarray]:
+        """Cross-track distance (m) and straight-phase mask of ``track`` (t, n, e) against the course
+        of the cross-follow offset in force at each sample (ground ``set_offset`` changes it);
+        the ``settle_s`` s after a change, while the vehicle moves to the new course, are not straight."""
+        ft0 = self.flight_t0 or 0.0
+        changes = [(c["t"] + ft0, c["from"], c["to"]) for c in self.offset_changes]
+        R_now = np.full(len(track), self.nav_config.cross_follow if not changes else changes[0][1])
+        settling = np.zeros(len(track), dtype=bool)
+        for t, _, to in changes:
+            R_now[track[:, 0] >= t] = to
+            settling |= (track[:, 0] >= t) & (track[:, 0] < t + settle_s)
+        dist = np.zeros(len(track))
+        straight = np.zeros(len(track), dtype=bool)
+        for R in np.unique(R_now):
+            sel = R_now == R
+            course = offset_course(self.route, float(R))
+            tads = corner_tads(course, self.nav_config.speed, self.nav_config.rate_of_turn)
+            d, _, st = course_errors(track[sel, 1:3], course, tads, settle=self.nav_config.speed * 1.0,
+                                     end_margin=0.05)
+            dist[sel], straight[sel] = d, st
+        return dist, straight & ~settling
 
     def _end_loiter_at(self, t: float) -> bool:
         return any(abs(et - t) < 0.11 and s == NavState.LOITERING.value and r == LoiterReason.END_OF_PIPELINE.value
