@@ -1,0 +1,880 @@
+"""Pipeline verification (thesis 4.3.2.6-4.3.2.7): line pairs -> pipe axes -> visible segments.
+
+Everything is in the depth camera frame, metres, with the ground plane ``[A, B, C, D]`` (unit
+normal, camera side positive). A pipe axis is expressed in a plane-aligned frame: origin ``o`` on
+the ground, ``e_s`` along the pipe (parallel to the ground), ``e_l`` lateral, ``n`` the plane
+normal; a point ``p`` has ``(s, l, h)`` with ``h`` its height above the ground, and the axis is
+``l(s) = a0 + a1 s``, ``h(s) = b0 + b1 s``.
+
+Steps and where they differ from the thesis:
+
+1. :func:`lift_lines` -- each image line becomes a 3-D line by a PCA fit of the in-band 3-D points
+   under it (the thesis lifts only the two Hough endpoints, whose depth is the noisiest value of
+   the line, often on the ground side of the step).
+2. :func:`pair_lines` -- Eq. 4-17: the point-to-line distance ``|V_L x V_P| / |V_L|`` of both ends
+   of one line to the other, their mean compared with the pipe diameter (the rim pixels lie half
+   a pixel inside each silhouette, so the expected spacing is ``D - footprint``), their difference
+   with a parallelism margin; directions within an angle; overlapping extents.
+3. Eq. 4-18 centre line and Eq. 4-19 length, then :func:`fit_axis`: a cylinder of the known
+   radius fitted by robust Gauss-Newton to the full-resolution 3-D points around the centre
+   line -- this is what gives millimetre heights (the mean of two rim lines sits a few mm above
+   the axis and follows the rim noise).
+4. :func:`extend_axis` -- the pair only covers where both rims were found; the axis is fitted on
+   the pair's points (initial slope from the pair's 3-D direction, start one radius below the
+   median height so the fit cannot fall into the mirrored solution above the surface), then
+   followed from the middle of the pair along the whole image line, re-fitted on the run and
+   followed again until the run stops growing. A row of the strip says the pipe is *absent*
+   when, on the pixels whose viewing rays pass through the pipe's centre line, readings that are
+   not on the cylinder's surface outnumber those that are -- the ground behind it (its end) or
+   something in front of it (an occluder: the labels end a segment there) -- or when an object
+   reaches the pipe's height on both sides of its silhouette (a bucket or an arm lying across
+   it). Three absent rows end the run (the labels bridge gaps of up to 2 px); holes and shadows
+   are unknown and bridged. When the run reaches the image border, or only unknown pixels lie
+   between it and the border, the end is the axis clipped to the image frustum -- how the labels
+   define a visible segment. A part of the pair beyond an occluder is queued as a new candidate.
+5. Acceptance (the thesis's "vicinity" RANSAC count, plus the bait tests): the length (Eq. 4-19),
+   the pipe's bottom clear of the local ground by a radius (a hose lies on the ground: its
+   axis is at its radius), its top below ``pipe_max_height`` plus a margin, an axis along the
+   ground (not an excavator's boom), enough inlier pixels for the length (``support``), nothing
+   solid under it (a wall's face) nor standing over it (a building's face sliced by the height
+   band), a radial residual of a cylinder, and -- where the depth quantisation is fine enough
+   to see it -- a round, not flat, top profile.
+6. :func:`join_bends` -- segments whose ends meet with a change of direction are cut at the
+   intersection of their axes (the thesis's multi-segment step), each straight piece reported
+   and both sharing the vertex.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from onboard.camera import CameraModel
+
+__all__ = [
+    "Axis",
+    "PairCandidate",
+    "Tolerances",
+    "clip_to_frustum",
+    "covered",
+    "dedupe_axes",
+    "extend_axis",
+    "fit_axis",
+    "join_bends",
+    "leftovers",
+    "lift_lines",
+    "pair_lines",
+    "plane_frame",
+    "point_line_distance",
+]
+
+
+# ---------------------------------------------------------------------------- geometry helpers
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``np.cross`` over the last axis without its per-call overhead (broadcasting)."""
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
+
+
+def point_line_distance(points: np.ndarray, origin: np.ndarray, direction: np.ndarray) -> np.ndarray:
+    """Eq. 4-17: distance ``|V_L x V_P| / |V_L|`` of ``(N, 3)`` points to the infinite line, metres."""
+    p = np.asarray(points, dtype=np.float64).reshape(-1, 3)
+    d = np.asarray(direction, dtype=np.float64)
+    vp = p - np.asarray(origin, dtype=np.float64)
+    return np.linalg.norm(_cross(d[None, :], vp), axis=1) / np.linalg.norm(d)
+
+
+def clip_to_frustum(p0: np.ndarray, p1: np.ndarray, camera: CameraModel, near: float = 1e-3) -> tuple[np.ndarray, np.ndarray] | None:
+    """Part of the segment ``p0``-``p1`` (depth camera frame) whose projection lies in the image.
+
+    The image is ``[-0.5, W - 0.5] x [-0.5, H - 0.5]`` pixels (pixel edges); points must be at
+    least ``near`` in front of the camera. Liang-Barsky on the five half-spaces; None when the
+    segment is not visible at all.
+    """
+    d = camera.depth
+    ax0, ax1 = (-0.5 - d.cx) / d.fx, (d.width - 0.5 - d.cx) / d.fx
+    ay0, ay1 = (-0.5 - d.cy) / d.fy, (d.height - 0.5 - d.cy) / d.fy
+    a = np.asarray(p0, dtype=np.float64)
+    b = np.asarray(p1, dtype=np.float64)
+    cons = ((1.0, 0.0, -ax0, 0.0), (-1.0, 0.0, ax1, 0.0), (0.0, 1.0, -ay0, 0.0), (0.0, -1.0, ay1, 0.0),
+            (0.0, 0.0, 1.0, -near))
+    lo, hi = 0.0, 1.0
+    for cx, cy, cz, c0 in cons:
+        f0 = cx * a[0] + cy * a[1] + cz * a[2] + c0
+        f1 = cx * b[0] + cy * b[1] + cz * b[2] + c0
+        if f0 < 0 and f1 < 0:
+            return None
+        if f0 < 0:
+            lo = max(lo, f0 / (f0 - f1))
+        elif f1 < 0:
+            hi = min(hi, f0 / (f0 - f1))
+    if hi <= lo:
+        return None
+    return a + lo * (b - a), a + hi * (b - a)
+
+
+def plane_frame(plane: np.ndarray, direction: np.ndarray, through: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Origin on the ground below ``through`` and axes ``e_s`` (along ``direction``, in the plane), ``e_l``, ``n``."""
+    n = np.asarray(plane[:3], dtype=np.float64)
+    d = np.asarray(direction, dtype=np.float64)
+    es = d - (d @ n) * n
+    ln = np.linalg.norm(es)
+    if ln < 1e-9:  # direction along the normal: any in-plane axis
+        es = np.cross(n, [1.0, 0.0, 0.0] if abs(n[0]) < 0.9 else [0.0, 1.0, 0.0])
+        ln = np.linalg.norm(es)
+    es = es / ln
+    el = np.cross(n, es)
+    c = np.asarray(through, dtype=np.float64)
+    o = c - (n @ c + plane[3]) * n
+    return o, es, el, n
+
+
+# ---------------------------------------------------------------------------- tolerances
+@dataclass(frozen=True)
+class Tolerances:
+    """Every threshold of the verification, in metres / radians, derived by the detector from
+    the mission (pipe diameter, max height), the camera and the frame's measured noise."""
+
+    radius: float  # pipe radius
+    sigma: float  # depth noise at the pipe's range
+    footprint: float  # size of one full-resolution pixel on the ground
+    band: tuple[float, float]  # in-band heights of Algorithm 2
+    spacing: tuple[float, float]  # admissible 3-D rim-line spacing
+    parallel: float  # max |d1 - d2| of Eq. 4-17 at the two ends
+    angle: float  # max angle between paired lines / duplicate axes
+    min_length: float  # Eq. 4-19 t_l
+    radial: float  # inlier band around the cylinder surface
+    clearance: float  # min gap between the pipe's bottom and the ground
+    top: float  # max height of the pipe's top
+    min_support: float  # inlier pixels / expected pixels
+    max_rms: float  # radial residual RMS of a pipe
+    join: float  # how far a segment end may be from a bend's intersection
+    min_bend: float  # smallest direction change treated as a bend, radians
+    max_slope: float = 0.1  # axis slope against the ground plane (pipes run along the ground)
+    max_below: float = 0.25  # share of the run with something solid under the pipe (a wall)
+    max_above: float = 0.25  # share of the run with something standing over it (a building face)
+    min_crown: float = 0.1  # top-profile curvature, in 1/r (a cylinder gives ~0.6, a flat top 0)
+    crown_test: bool = False  # only meaningful when the depth quantisation is finer than the crown
+
+
+# ---------------------------------------------------------------------------- lines in 3-D
+@dataclass
+class Lines3D:
+    """``N`` lifted lines: centroid, unit direction, extent (t0, t1) along it, mean height, samples."""
+
+    c: np.ndarray
+    d: np.ndarray
+    t: np.ndarray
+    h: np.ndarray  # mean height above the local ground
+    n: np.ndarray
+
+    def __len__(self) -> int:
+        return self.c.shape[0]
+
+    def endpoints(self) -> tuple[np.ndarray, np.ndarray]:
+        return self.c + self.t[:, :1] * self.d, self.c + self.t[:, 1:] * self.d
+
+
+def _points_at(camera: CameraModel, z: np.ndarray, u: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """3-D points at integer pixels (clipped to the image) and their validity."""
+    dpt = camera.depth
+    u = np.clip(u, 0, dpt.width - 1)
+    v = np.clip(v, 0, dpt.height - 1)
+    zz = z[v, u]
+    pts = np.empty(zz.shape + (3,), np.float64)
+    pts[..., 0] = (u - dpt.cx) / dpt.fx * zz
+    pts[..., 1] = (v - dpt.cy) / dpt.fy * zz
+    pts[..., 2] = zz
+    return pts, zz > 0
+
+
+def lift_lines(segs: np.ndarray, stride: int, z: np.ndarray, camera: CameraModel, plane: np.ndarray,
+               band: tuple[float, float], ground: np.ndarray | None = None, min_samples: int = 6) -> Lines3D:
+    """3-D lines under the image segments ``(N, 4)`` (pixels of the stride-``stride`` image).
+
+    Samples every full-resolution pixel along each segment, keeps valid points whose height above
+    the local ground (``ground``: full-resolution map of the ground above the plane, or None)
+    is in ``band``, and fits a line by PCA (batched over segments).
+    """
+    empty = Lines3D(np.zeros((0, 3)), np.zeros((0, 3)), np.zeros((0, 2)), np.zeros(0), np.zeros(0, int))
+    if segs.shape[0] == 0:
+        return empty
+    s = segs.astype(np.float64) * stride
+    length = np.hypot(s[:, 2] - s[:, 0], s[:, 3] - s[:, 1])
+    ns = np.maximum(np.ceil(length).astype(int) + 1, 2)
+    ids = np.repeat(np.arange(len(s)), ns)
+    start = np.concatenate([[0], np.cumsum(ns)[:-1]])
+    frac = (np.arange(ids.size) - start[ids]) / (ns[ids] - 1)
+    u = np.rint(s[ids, 0] + frac * (s[ids, 2] - s[ids, 0])).astype(np.int64)
+    v = np.rint(s[ids, 1] + frac * (s[ids, 3] - s[ids, 1])).astype(np.int64)
+    pts, ok = _points_at(camera, z, u, v)
+    hh = pts @ plane[:3] + plane[3]
+    hl = hh if ground is None else hh - ground[np.clip(v, 0, z.shape[0] - 1), np.clip(u, 0, z.shape[1] - 1)]
+    ok &= (hl >= band[0]) & (hl <= band[1])
+    ids, pts, hl = ids[ok], pts[ok], hl[ok]
+    m = len(s)
+    n = np.bincount(ids, minlength=m)
+    good = n >= np.maximum(min_samples, 0.4 * ns)
+    if not good.any():
+        return empty
+    sel = good[ids]
+    ids, pts, hl = ids[sel], pts[sel], hl[sel]
+    cnt = np.maximum(n, 1).astype(np.float64)
+    mean = np.stack([np.bincount(ids, pts[:, k], m) for k in range(3)], axis=1) / cnt[:, None]
+    q = pts - mean[ids]
+    cov = np.empty((m, 3, 3))
+    for a in range(3):
+        for b in range(a, 3):
+            cov[:, a, b] = cov[:, b, a] = np.bincount(ids, q[:, a] * q[:, b], m)
+    keep = np.flatnonzero(good)
+    _, vecs = np.linalg.eigh(cov[keep])
+    d = vecs[:, :, 2]
+    remap = np.full(m, -1)
+    remap[keep] = np.arange(keep.size)
+    j = remap[ids]
+    tt = np.einsum("ij,ij->i", q, d[j])
+    order = np.argsort(j, kind="stable")
+    js, ts = j[order], tt[order]
+    starts = np.flatnonzero(np.r_[True, js[1:] != js[:-1]])
+    t0 = np.minimum.reduceat(ts, starts)
+    t1 = np.maximum.reduceat(ts, starts)
+    hm = np.bincount(j, hl, keep.size) / n[keep]
+    mean = mean[keep]
+    return Lines3D(mean, d, np.stack([t0, t1], axis=1), hm, n[keep])
+
+
+@dataclass
+class PairCandidate:
+    """A centre line (Eq. 4-18) from a pair of rim lines: two 3-D endpoints and the pair's spacing."""
+
+    p0: np.ndarray
+    p1: np.ndarray
+    spacing: float
+    pair: tuple[int, int] = (-1, -1)
+    rim_heights: tuple[float, float] = (0.0, 0.0)  # above the local ground
+
+    @property
+    def length(self) -> float:  # Eq. 4-19
+        return float(np.linalg.norm(self.p1 - self.p0))
+
+    @property
+    def direction(self) -> np.ndarray:
+        v = self.p1 - self.p0
+        return v / max(np.linalg.norm(v), 1e-12)
+
+
+def pair_lines(lines: Lines3D, tol: Tolerances) -> list[PairCandidate]:
+    """All pairs of lifted lines passing Eq. 4-17 (spacing, parallelism), the angle and overlap tests.
+
+    Returns their centre lines (Eq. 4-18) at least ``tol.min_length / 2`` long (Eq. 4-19 is
+    applied to the extended segment later), longest first, with duplicates (same axis) removed.
+    """
+    m = len(lines)
+    if m < 2:
+        return []
+    a, b = lines.endpoints()
+    d = lines.d
+    cosang = np.abs(d @ d.T)
+    # distances of both ends of line j to line i (Eq. 4-17), (m, m)
+    def dist_to(i_c: np.ndarray, i_d: np.ndarray, p: np.ndarray) -> np.ndarray:
+        vp = p[None, :, :] - i_c[:, None, :]
+        return np.linalg.norm(_cross(i_d[:, None, :], vp), axis=2)
+
+    da = dist_to(lines.c, d, a)
+    db = dist_to(lines.c, d, b)
+    spacing = 0.5 * (da + db)
+    par = np.abs(da - db)
+    # overlap of j's projection on i with i's extent
+    ta = np.einsum("ijk,ik->ij", a[None, :, :] - lines.c[:, None, :], d)
+    tb = np.einsum("ijk,ik->ij", b[None, :, :] - lines.c[:, None, :], d)
+    lo = np.maximum(np.minimum(ta, tb), lines.t[:, :1])
+    hi = np.minimum(np.maximum(ta, tb), lines.t[:, 1:])
+    overlap = hi - lo
+    ok = (
+        (cosang >= math.cos(tol.angle))
+        & (spacing >= tol.spacing[0])
+        & (spacing <= tol.spacing[1])
+        & (par <= tol.parallel)
+        & (overlap >= 0.25 * tol.min_length)
+    )
+    # judge each pair from its longer line (the better direction): the short line's ends are
+    # measured against it, never the long line's ends against a short fragment's direction
+    length = lines.t[:, 1] - lines.t[:, 0]
+    ref_i = length[:, None] >= length[None, :]
+    ok = np.where(ref_i, ok, ok.T)
+    spacing = np.where(ref_i, spacing, spacing.T)
+    # both rims of a pipe lie near its equator: at least clearance + r above the local ground
+    # and its top, one radius above the rims, is below the maximum height (a rim at the band's
+    # upper limit is where a tall object's face leaves the band, not a pipe)
+    rim_ok = (lines.h >= 0.75 * (tol.clearance + tol.radius)) & (lines.h <= tol.top - tol.radius)
+    ok &= rim_ok[:, None] & rim_ok[None, :]
+    iu = np.triu_indices(m, 1)
+    sel = ok[iu]
+    pi, pj = iu[0][sel], iu[1][sel]
+    if pi.size == 0:
+        return []
+    swap = ~ref_i[pi, pj]  # make pi the longer line of each pair
+    pi, pj = np.where(swap, pj, pi), np.where(swap, pi, pj)
+    sign = np.where(np.einsum("ij,ij->i", d[pi], d[pj]) >= 0, 1.0, -1.0)
+    dc = length[pi, None] * d[pi] + (sign * length[pj])[:, None] * d[pj]  # length-weighted direction
+    dc /= np.linalg.norm(dc, axis=1, keepdims=True)
+    lo_p, hi_p = lo[pi, pj], hi[pi, pj]
+    mid_i = lines.c[pi] + (0.5 * (lo_p + hi_p))[:, None] * d[pi]
+    c = 0.5 * (lines.c[pi] + lines.c[pj])  # Eq. 4-18 on the common part
+    c = c + np.einsum("ij,ij->i", mid_i - c, dc)[:, None] * dc
+    half = 0.5 * (hi_p - lo_p)
+    order = np.argsort(-half)
+    cos_tol = math.cos(tol.angle)
+    kept: list[int] = []
+    for k in order:  # greedy duplicate removal, longest first
+        if kept:
+            kk = np.asarray(kept)
+            par = np.abs(dc[kk] @ dc[k]) >= cos_tol
+            off = np.linalg.norm(_cross(dc[kk], (c[k] - c[kk])), axis=1)
+            along = np.abs(np.einsum("ij,ij->i", c[k] - c[kk], dc[kk]))
+            if np.any(par & (off <= 2 * tol.radius) & (along <= half[kk] + half[k])):
+                continue
+        kept.append(int(k))
+    return [PairCandidate(c[k] - half[k] * dc[k], c[k] + half[k] * dc[k], float(spacing[pi[k], pj[k]]),
+                          (int(pi[k]), int(pj[k])), (float(lines.h[pi[k]]), float(lines.h[pj[k]]))) for k in kept]
+
+
+# ---------------------------------------------------------------------------- cylinder axis
+@dataclass
+class Axis:
+    """A fitted pipe axis in its plane-aligned frame; ``s0``/``s1`` the visible extent."""
+
+    o: np.ndarray
+    es: np.ndarray
+    el: np.ndarray
+    n: np.ndarray
+    coef: np.ndarray  # a0, a1, b0, b1
+    s0: float = 0.0
+    s1: float = 0.0
+    rms: float = 0.0
+    support: float = 0.0
+    inliers: int = 0
+    clipped: tuple[bool, bool] = (False, False)
+    meta: dict = field(default_factory=dict)
+
+    def point(self, s: float | np.ndarray) -> np.ndarray:
+        s = np.asarray(s, dtype=np.float64)
+        a0, a1, b0, b1 = self.coef
+        return (self.o + s[..., None] * self.es + (a0 + a1 * s)[..., None] * self.el
+                + (b0 + b1 * s)[..., None] * self.n)
+
+    @property
+    def direction(self) -> np.ndarray:
+        v = self.es + self.coef[1] * self.el + self.coef[3] * self.n
+        return v / np.linalg.norm(v)
+
+    def height_at(self, s: float | np.ndarray) -> np.ndarray:
+        return self.coef[2] + self.coef[3] * np.asarray(s, dtype=np.float64)
+
+    @property
+    def endpoints(self) -> np.ndarray:
+        """``(2, 3)`` ends at ``s0`` / ``s1``; a bend vertex set by :func:`join_bends` replaces its end."""
+        e = self.point(np.array([self.s0, self.s1]))
+        for k in (0, 1):
+            v = self.meta.get(f"vertex{k}")
+            if v is not None:
+                e[k] = v
+        return e
+
+    @property
+    def length(self) -> float:
+        return float(np.linalg.norm(self.endpoints[1] - self.endpoints[0]))
+
+    def coords(self, pts: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        q = pts - self.o
+        return q @ self.es, q @ self.el, q @ self.n
+
+    def radial(self, s: np.ndarray, lat: np.ndarray, h: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        a0, a1, b0, b1 = self.coef
+        dl = lat - (a0 + a1 * s)
+        dh = h - (b0 + b1 * s)
+        return np.hypot(dl, dh), dl, dh
+
+
+def fit_axis(s: np.ndarray, lat: np.ndarray, h: np.ndarray, radius: float, sigma: float, init: np.ndarray,
+             iterations: int = 6, max_points: int = 400, _mirror_guard: bool = True
+             ) -> tuple[np.ndarray, float, np.ndarray]:
+    """Known-radius cylinder fit: axis ``l = a0 + a1 s``, ``h = b0 + b1 s`` to points ``(s, l, h)``.
+
+    Robust Gauss-Newton (Cauchy weights, scale from the pipe radius down to ``2 sigma``) on an
+    even subsample of at most ``max_points``. Returns the coefficients, the RMS of the radial residual ``|p - axis| - r``
+    of the points within 3 scales, and that inlier mask (of the subsample).
+    """
+    coef = np.asarray(init, dtype=np.float64).copy()
+    c = max(2.0 * sigma, 1e-6)
+    s = np.asarray(s, dtype=np.float64)
+    if s.size > max_points:  # an even subsample is plenty for 4 parameters
+        k = np.linspace(0, s.size - 1, max_points).astype(np.int64)
+        s, lat, h = s[k], lat[k], h[k]
+    J = np.empty((s.size, 4))
+    span = max(float(np.abs(s).max()), 1e-9) if s.size else 1.0
+    for k in range(iterations):
+        # graduated robustness: the Cauchy scale starts at the pipe radius and halves down to 2 sigma,
+        # so that a poor start (wrong slope) is not frozen by down-weighting the points it misses
+        ck = max(c, radius * 0.5**k)
+        gate = 3 * ck + 0.5 * radius
+        dl = lat - (coef[0] + coef[1] * s)
+        dh = h - (coef[2] + coef[3] * s)
+        rho = np.maximum(np.hypot(dl, dh), 1e-9)
+        res = rho - radius
+        w = (np.abs(res) <= gate) / (1.0 + (res / ck) ** 2)
+        ul = dl / rho
+        uh = dh / rho
+        J[:, 0] = ul
+        J[:, 1] = ul * s
+        J[:, 2] = uh
+        J[:, 3] = uh * s
+        JW = J * w[:, None]
+        try:
+            step = np.linalg.solve(JW.T @ J + np.eye(4) * 1e-12, JW.T @ res)
+        except np.linalg.LinAlgError:
+            break
+        coef += step
+        moved = abs(step[0]) + abs(step[2]) + span * (abs(step[1]) + abs(step[3]))  # at the ends of the span
+        if ck <= c and moved < 0.05 * sigma:  # converged well below the noise
+            break
+    dl = lat - (coef[0] + coef[1] * s)
+    dh = h - (coef[2] + coef[3] * s)
+    res = np.hypot(dl, dh) - radius
+    keep = np.abs(res) <= 3 * c
+    if _mirror_guard and keep.sum() >= 8 and float(np.median(dh[keep])) < 0.0:
+        # the mirrored minimum (axis above the seen surface, points on the circle's far half):
+        # restart one radius lower, where only the true solution is downhill
+        lower = coef.copy()
+        lower[2] -= radius
+        return fit_axis(s, lat, h, radius, sigma, lower, iterations, max_points, _mirror_guard=False)
+    rms = float(np.sqrt(np.mean(res[keep] ** 2))) if keep.any() else math.inf
+    return coef, rms, keep
+
+
+def _strip(camera: CameraModel, z: np.ndarray, a_px: np.ndarray, b_px: np.ndarray, half: int
+           ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Pixels of a strip along the image segment ``a_px``-``b_px`` (1 px steps, ``2 half + 1`` wide).
+
+    Returns the depth ``(L, K)`` float32 (0 outside the image or invalid), the ray slopes
+    ``(u - cx) / fx`` and ``(v - cy) / fy`` ``(L, K)`` float32, the flat pixel index ``(L, K)`` and
+    whether each row lies wholly inside the image ``(L,)``.
+    """
+    v = b_px - a_px
+    length = float(np.hypot(*v))
+    n_along = max(int(math.ceil(length)) + 1, 2)
+    t = np.linspace(0.0, 1.0, n_along, dtype=np.float32)
+    nrm = np.array([-v[1], v[0]], np.float32) / np.float32(max(length, 1e-9))
+    off = np.arange(-half, half + 1, dtype=np.float32)
+    dpt = camera.depth
+    uf = np.float32(a_px[0]) + t[:, None] * np.float32(v[0]) + off[None, :] * nrm[0]
+    vf = np.float32(a_px[1]) + t[:, None] * np.float32(v[1]) + off[None, :] * nrm[1]
+    u = np.rint(uf).astype(np.int32)
+    w = np.rint(vf).astype(np.int32)
+    inside = (u >= 0) & (u < dpt.width) & (w >= 0) & (w < dpt.height)
+    np.clip(u, 0, dpt.width - 1, out=u)
+    np.clip(w, 0, dpt.height - 1, out=w)
+    flat = w * dpt.width + u
+    zz = z.reshape(-1)[flat]
+    zz *= inside  # 0 outside the image
+    rx = (u.astype(np.float32) - np.float32(dpt.cx)) * np.float32(1.0 / dpt.fx)
+    ry = (w.astype(np.float32) - np.float32(dpt.cy)) * np.float32(1.0 / dpt.fy)
+    return zz, rx, ry, flat, inside.all(axis=1)
+
+
+def _coord(zz: np.ndarray, rx: np.ndarray, ry: np.ndarray, e: np.ndarray, off: float) -> np.ndarray:
+    """``e . p - off`` for the points ``p = z (rx, ry, 1)``, float32."""
+    a = rx * np.float32(e[0])
+    a += ry * np.float32(e[1])
+    a += np.float32(e[2])
+    a *= zz
+    a -= np.float32(off)
+    return a
+
+
+def _ray_axis_distance(rx: np.ndarray, ry: np.ndarray, axis: Axis) -> np.ndarray:
+    """Signed distance (metres; the sign tells the side) between each pixel's viewing ray
+    ``(rx, ry, 1)`` and the axis line, for a strip ``(L, K)`` of pixels.
+
+    ``((r x u) . p0) / |r x u|``: the numerator is linear in the ray; the denominator changes by
+    well under 0.1 % across a strip row and is taken at the row's centre pixel.
+    """
+    p0 = axis.point(0.0)
+    u = axis.direction
+    alpha = u[1] * p0[2] - u[2] * p0[1]
+    beta = u[2] * p0[0] - u[0] * p0[2]
+    gamma = u[0] * p0[1] - u[1] * p0[0]
+    num = rx * np.float32(alpha)
+    num += ry * np.float32(beta)
+    num += np.float32(gamma)
+    c = rx.shape[1] // 2
+    cx, cy = rx[:, c].astype(np.float64), ry[:, c].astype(np.float64)
+    n = np.stack([cy * u[2] - u[1], u[0] - cx * u[2], cx * u[1] - cy * u[0]], axis=1)
+    den = np.maximum(np.linalg.norm(n, axis=1), 1e-9).astype(np.float32)
+    num /= den[:, None]
+    return num
+
+
+def _dilate_rows(flags: np.ndarray, k: int) -> np.ndarray:
+    """Boolean 1-D dilation by ``k`` samples each way."""
+    if k <= 0 or not flags.any():
+        return flags
+    c = np.concatenate([[0], np.cumsum(flags, dtype=np.int32)])
+    n = flags.size
+    idx = np.arange(n)
+    return (c[np.minimum(idx + k + 1, n)] - c[np.maximum(idx - k, 0)]) > 0
+
+
+def _trim_drift(inl: np.ndarray, dl: np.ndarray, thr: float, whole: np.ndarray, min_rows: int = 3) -> tuple[int, int]:
+    """First and last row to keep of a run: drop an end whose rows' mean lateral offset of the
+    inliers departs from the run's median by more than ``thr`` for ``min_rows`` rows or more
+    (rows with fewer than 2 inliers, or cut by the image border (``whole`` False), are neutral)."""
+    cnt = inl.sum(axis=1)
+    mean = np.where(cnt > 0, np.where(inl, dl, 0).sum(axis=1) / np.maximum(cnt, 1), 0.0)
+    valid = (cnt >= 2) & whole
+    n = cnt.size
+    if valid.sum() < 2 * min_rows + 1:
+        return 0, n - 1
+    dev = valid & (np.abs(mean - np.median(mean[valid])) > thr)
+    keep = valid & ~dev
+    good = np.flatnonzero(keep)
+    if good.size == 0:
+        return 0, n - 1
+    first, last = int(good[0]), int(good[-1])
+    # trim only a genuine drifting tail (enough deviating rows beyond the last good one)
+    t0 = first if dev[:first].sum() >= min_rows else 0
+    t1 = last if dev[last + 1 :].sum() >= min_rows else n - 1
+    return t0, t1
+
+
+def _follow(inl: np.ndarray, absent: np.ndarray, i0: int, i1: int) -> tuple[int, int] | None:
+    """Rows of the run of inlier rows containing ``[i0, i1]``; it ends where 3 consecutive rows show
+    the pipe absent (ground behind it or an occluder in front)."""
+    has = inl.any(axis=1)
+    L = has.size
+    ab2 = absent[:-2] & absent[1:-1] & absent[2:]  # 3 rows: gaps of <= 2 px are bridged (as the labels)
+    fwd = np.flatnonzero(ab2[i1:])
+    stop_f = i1 + int(fwd[0]) if fwd.size else L
+    bwd = np.flatnonzero(ab2[:i0][::-1])
+    stop_b = i0 - int(bwd[0]) - 1 if bwd.size else -1
+    ls = np.flatnonzero(has[stop_b + 1 : stop_f]) + stop_b + 1
+    if ls.size == 0:
+        return None
+    return int(ls[0]), int(ls[-1])
+
+
+def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: np.ndarray, tol: Tolerances,
+                ground: np.ndarray | None = None) -> Axis | None:
+    """Fit the pipe axis around a pair's centre line and follow it to the visible ends.
+
+    ``ground``: full-resolution local ground above the plane (or None for a flat ground); the
+    band, clearance, "ground seen" and "occluded" tests use heights above it, the axis and the
+    reported heights are above the plane.
+
+    Returns the accepted :class:`Axis` (``meta['reason']`` unset) or, for a rejected candidate,
+    an Axis with ``meta['reason']`` saying which test failed, or None when it cannot be
+    evaluated (axis outside the image).
+    """
+    r = tol.radius
+    mid = 0.5 * (cand.p0 + cand.p1)
+    o, es, el, n = plane_frame(plane, cand.direction, mid)
+    far = 2.0 * camera.depth.max_depth if np.isfinite(camera.depth.max_depth) else 100.0
+    h_mid = float(n @ mid + plane[3])
+    axis = Axis(o, es, el, n, np.array([0.0, 0.0, max(h_mid - 0.3 * r, r), 0.0]))
+
+    def image_span(ax: Axis) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray] | None:
+        clip = clip_to_frustum(ax.point(-far), ax.point(far), camera)
+        if clip is None:
+            return None
+        uv = camera.project_depth(np.stack(clip))
+        if not np.all(np.isfinite(uv)):
+            return None
+        return clip[0], clip[1], uv[0], uv[1]
+
+    span = image_span(axis)
+    if span is None:
+        return None
+    zc = max(float(mid[2]), 1e-6)
+    fp_pipe = zc / camera.depth.fx  # one pixel at the pipe, metres
+    width_px = 2 * r * camera.depth.fx / zc
+    shift = camera.depth.fx * 0.6 * r / zc  # parallax of the pipe's top vs its axis, px
+    # a cylinder's silhouette is symmetric about its projected axis: half its width plus the
+    # "beside" band of 2.5 px each side
+    half = int(math.ceil(0.5 * width_px + 2.5))
+    reach = max(1, int(round(r / fp_pipe)))  # rows: an object crossing obliquely meets both sides within ~r
+    zz, rx, ry, flat, whole = _strip(camera, z, span[2], span[3], half)
+    ok = zz > 0
+    s = _coord(zz, rx, ry, es, float(o @ es))
+    lat = _coord(zz, rx, ry, el, float(o @ el))
+    hh = _coord(zz, rx, ry, n, float(o @ n))
+    hl = hh - ground.reshape(-1)[flat] if ground is not None else hh  # above the local ground
+    gl = hh - hl
+    # seed: the pair's extent; initial axis from the in-band points there
+    sc0, sc1 = sorted((float((cand.p0 - o) @ es), float((cand.p1 - o) @ es)))
+    in_seed = ok & (s >= sc0) & (s <= sc1) & (np.abs(lat) <= r + 2 * tol.footprint) & (hl >= tol.band[0])
+    in_seed &= hl <= tol.band[1]
+    if np.count_nonzero(in_seed) < 8:
+        return Axis(o, es, el, n, axis.coef, meta={"reason": "no points around the centre line"})
+    # initial axis: the pair's own 3-D direction gives the slope against the plane
+    d = cand.direction
+    slope = float(d @ n) / max(float(d @ es), 1e-9)
+    hs = hh[in_seed] - np.float32(slope) * s[in_seed]
+    # the median height of a cylinder's top seen from above is ~0.87 r over the axis: starting one
+    # radius below the median keeps the fit clear of the mirrored solution above the surface
+    axis.coef = np.array([float(np.median(lat[in_seed])), 0.0, float(np.median(hs)) - r, slope])
+    # early exits for the commonest bait (a hose on the ground) and tall objects, from the seed's
+    # median height above the local ground (~0.87 r over the axis), with a margin
+    h0 = float(np.median(hl[in_seed])) - 0.87 * r
+    margin = max(3.0 * tol.sigma, 0.5 * r)
+    if h0 - r < tol.clearance - margin:
+        return Axis(o, es, el, n, axis.coef, meta={"reason": f"on the ground (axis {h0:.3f} m)"})
+    if h0 + r > tol.top + margin:
+        return Axis(o, es, el, n, axis.coef, meta={"reason": f"too high (top {h0 + r:.3f} m)"})
+    # fit on the seed points first, so that the first follow already tests against the pipe
+    axis.coef, rms, _ = fit_axis(s[in_seed], lat[in_seed], hh[in_seed], r, tol.sigma, axis.coef, max_points=300)
+    rows = np.flatnonzero(in_seed.any(axis=1))
+    # follow from the middle of the seed: the pair's extent may straddle an occluder
+    mid_row = int(rows[np.argmin(np.abs(rows - 0.5 * (rows[0] + rows[-1])))])
+    i0 = i1 = mid_row
+    run = None
+    for _ in range(3):
+        a0, a1, b0, b1 = (float(c) for c in axis.coef)  # python floats keep the arrays float32
+        dl = lat - (a0 + a1 * s)
+        dh = hh - (b0 + b1 * s)
+        rho = np.hypot(dl, dh)
+        inl = ok & (rho <= r + tol.radial)
+        # the pipe is not there where a reading lies on a ray that would cross the pipe but is
+        # not on its surface: ground behind it (its end) or something in front (an occluder, as
+        # the labels define visibility); holes and shadows are unknown and bridged
+        # judged on the pixels on the centre line's projection (where the labels test visibility),
+        # by majority of surface vs. non-surface readings
+        rd = _ray_axis_distance(rx, ry, axis)
+        ard = np.abs(rd)
+        core = ok & (ard <= max(0.25 * r, fp_pipe))
+        shell = core & (np.abs(rho - r) <= tol.radial)
+        absent = np.count_nonzero(core & ~shell, axis=1) > np.count_nonzero(shell, axis=1)
+        # an object lying across the pipe (a bucket, an arm) shows on both sides of the silhouette
+        # reaching at least the pipe's bottom; a post or an object beside the pipe shows on one
+        # side only, a wall or hose passing under it stays below its bottom
+        beside = ok & (ard > r + 0.5 * fp_pipe) & (ard <= r + 2.5 * fp_pipe)
+        beside &= dh >= -(r + max(3.0 * tol.sigma, 0.25 * r))
+        left = _dilate_rows((beside & (rd > 0)).any(axis=1), reach)
+        right = _dilate_rows((beside & (rd < 0)).any(axis=1), reach)
+        absent |= left & right
+        new_run = _follow(inl, absent, i0, i1)
+        if new_run is None:
+            return Axis(o, es, el, n, axis.coef, meta={"reason": "no inliers on the axis"})
+        if new_run == run:
+            break
+        run = new_run
+        j0, j1 = run
+        # known-radius cylinder fit on the whole run, then follow again from it
+        fs = ok[j0 : j1 + 1] & (rho[j0 : j1 + 1] <= r + 3 * tol.radial)
+        if np.count_nonzero(fs) < 8:
+            return Axis(o, es, el, n, axis.coef, meta={"reason": "too few inliers"})
+        old_coef = axis.coef
+        axis.coef, rms, _ = fit_axis(s[j0 : j1 + 1][fs], lat[j0 : j1 + 1][fs], hh[j0 : j1 + 1][fs],
+                                     r, tol.sigma, axis.coef)
+        i0, i1 = j0, j1
+        # an axis that moved by well under the noise over the run cannot change the run: done
+        sr = s[j0 : j1 + 1][fs]
+        reach_s = float(max(abs(sr.min()), abs(sr.max())))
+        dc = np.abs(axis.coef - old_coef)
+        if dc[0] + dc[2] + reach_s * (dc[1] + dc[3]) < 0.5 * tol.sigma:
+            break
+    assert run is not None
+    j0, j1 = run
+    # past a bend the next arm's points stay inside the inlier tube for (r + tol) / sin(angle), but
+    # their lateral centroid drifts off the axis: trim such a drifting end (the join puts the vertex)
+    t0, t1 = _trim_drift(inl[j0 : j1 + 1], dl[j0 : j1 + 1], max(0.3 * r, 0.5 * fp_pipe), whole[j0 : j1 + 1])
+    bent0, bent1 = t0 > 0, t1 < j1 - j0
+    j0, j1 = j0 + t0, j0 + t1
+    sel = inl[j0 : j1 + 1]
+    ss = s[j0 : j1 + 1][sel]
+    if ss.size < 8:
+        return Axis(o, es, el, n, axis.coef, meta={"reason": "too few inliers"})
+    s0, s1 = float(ss.min()), float(ss.max())
+    # clipped by the image: the run reaches the strip's end, or only unknown pixels remain
+    L = ok.shape[0]
+    border = max(3, int(math.ceil(shift)) + 2)
+    clip0 = not bent0 and (j0 <= border or not absent[:j0].any())
+    clip1 = not bent1 and (j1 >= L - 1 - border or not absent[j1 + 1 :].any())
+    span = image_span(axis)
+    if span is not None and (clip0 or clip1):
+        sa, sb = sorted((float((span[0] - o) @ es), float((span[1] - o) @ es)))
+        s0, s1 = (sa if clip0 else s0), (sb if clip1 else s1)
+    axis.s0, axis.s1 = s0, s1
+    axis.clipped = (clip0, clip1)
+    # acceptance: Eq. 4-19 length, support ("vicinity" count), bait tests
+    axis.inliers = int(np.count_nonzero(sel))
+    axis.support = axis.inliers / ((j1 - j0 + 1) * max(0.85 * width_px, 1.0))
+    axis.rms = rms
+    h_c = float(axis.height_at(0.5 * (s0 + s1)))
+    g_run = float(np.median(gl[j0 : j1 + 1][sel]))
+    h_loc = h_c - g_run  # axis above the local ground
+    # something solid under the axis (a wall's face seen obliquely); a pipe has only its posts
+    lo_r = j0, j1 + 1
+    dl_r = dl[lo_r[0] : lo_r[1]]
+    dh_r = dh[lo_r[0] : lo_r[1]]
+    near = ok[lo_r[0] : lo_r[1]] & (np.abs(dl_r) <= r + tol.footprint)
+    margin = max(3.0 * tol.sigma, 0.25 * r)
+    solid = near & (hl[lo_r[0] : lo_r[1]] >= tol.band[0]) & (dh_r < -(r + margin))
+    below = float(solid.any(axis=1).mean())
+    # something standing over the pipe (a face rising above it); a real pipe has open sky
+    tall = near & (dh_r > r + max(margin, r))
+    above = float(tall.any(axis=1).mean())
+    axis.meta["below"] = below
+    axis.meta["above"] = above
+    # cross-section profile: a round top drops towards its shoulders, a flat (wall) top does not;
+    # curvature of a least-squares parabola over the top, relative to the pipe's (about 0.6 / r)
+    top = near & (np.abs(dl_r) <= 0.9 * r) & (dh_r > -0.3 * r) & (dh_r < 1.5 * r)
+    crown, crown_sd = math.nan, math.inf
+    if np.count_nonzero(top) >= 20:
+        x = dl_r[top].astype(np.float64) / r
+        y = dh_r[top].astype(np.float64) / r
+        A = np.stack([np.ones_like(x), x, x * x], axis=1)
+        AtA = A.T @ A
+        try:
+            inv = np.linalg.inv(AtA)
+            c2 = inv @ (A.T @ y)
+            res = y - A @ c2
+            crown = float(-c2[2])
+            crown_sd = float(np.sqrt(max(res @ res / max(len(y) - 3, 1), 0.0) * inv[2, 2]))
+        except np.linalg.LinAlgError:
+            pass
+    axis.meta["crown"] = crown
+    axis.meta["crown_sd"] = crown_sd
+    axis.meta["height"] = h_c
+    axis.meta["local_height"] = h_loc
+    reason = None
+    if axis.length < tol.min_length:
+        reason = f"too short ({axis.length:.3f} m)"
+    elif h_loc - r < tol.clearance:
+        reason = f"on the ground (axis {h_loc:.3f} m above the local ground)"
+    elif h_loc + r > tol.top:
+        reason = f"too high (top {h_loc + r:.3f} m)"
+    elif abs(float(axis.coef[3])) > tol.max_slope:
+        reason = f"not along the ground (slope {float(axis.coef[3]):.2f})"
+    elif axis.support < tol.min_support:
+        reason = f"weak support ({axis.support:.2f})"
+    elif below > tol.max_below:
+        reason = f"solid below ({100 * below:.0f} % of the run)"
+    elif above > tol.max_above:
+        reason = f"under a taller object ({100 * above:.0f} % of the run)"
+    elif tol.crown_test and not crown >= max(tol.min_crown, 2.5 * crown_sd):
+        reason = f"flat top, not round (curvature {crown:.2f} +- {crown_sd:.2f})"
+    elif rms > tol.max_rms:
+        reason = f"not a cylinder (rms {rms * 1000:.1f} mm)"
+    if reason:
+        axis.meta["reason"] = reason
+    return axis
+
+
+def leftovers(cand: PairCandidate, axis: Axis, min_length: float) -> list[PairCandidate]:
+    """Parts of a candidate's centre line beyond the axis's visible extent (past an occluder),
+    at least ``min_length`` long, as new candidates."""
+    out = []
+    sa = float((cand.p0 - axis.o) @ axis.es)
+    sb = float((cand.p1 - axis.o) @ axis.es)
+    if abs(sb - sa) < 1e-12:
+        return out
+    lo, hi = sorted((axis.s0, axis.s1))
+    for u0, u1 in ((min(sa, sb), lo), (hi, max(sa, sb))):
+        if u1 - u0 >= min_length:
+            t0, t1 = (u0 - sa) / (sb - sa), (u1 - sa) / (sb - sa)
+            q0 = cand.p0 + t0 * (cand.p1 - cand.p0)
+            q1 = cand.p0 + t1 * (cand.p1 - cand.p0)
+            out.append(PairCandidate(q0, q1, cand.spacing, cand.pair, cand.rim_heights))
+    return out
+
+
+def covered(cand: PairCandidate, axes: list[Axis], tol: Tolerances) -> bool:
+    """True when the candidate lies on an accepted axis within its visible extent (already found)."""
+    mid = 0.5 * (cand.p0 + cand.p1)
+    for a in axes:
+        if abs(float(cand.direction @ a.direction)) < math.cos(tol.angle):
+            continue
+        e = a.endpoints
+        if point_line_distance(mid[None], e[0], a.direction)[0] > 2 * tol.radius + 2 * tol.footprint:
+            continue
+        t = float((mid - e[0]) @ a.direction)
+        if 0.0 <= t <= a.length:
+            return True
+    return False
+
+
+def dedupe_axes(axes: list[Axis], tol: Tolerances) -> list[Axis]:
+    """Keep one axis per pipe stretch: later axes collinear with and overlapping an earlier one go."""
+    out: list[Axis] = []
+    for a in sorted(axes, key=lambda x: -x.length):
+        ea = a.endpoints
+        dup = False
+        for b in out:
+            if abs(float(a.direction @ b.direction)) < math.cos(tol.angle):
+                continue
+            dist = point_line_distance(ea, b.endpoints[0], b.direction)
+            if dist.max() > 2 * tol.radius + 2 * tol.footprint:
+                continue
+            t = (ea - b.endpoints[0]) @ b.direction
+            if min(t.max(), b.length) - max(t.min(), 0.0) > 0.3 * min(a.length, b.length):
+                dup = True
+                break
+        if not dup:
+            out.append(a)
+    return out
+
+
+def _closest_points(p: np.ndarray, u: np.ndarray, q: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray] | None:
+    w = p - q
+    a, b, c = u @ u, u @ v, v @ v
+    d, e = u @ w, v @ w
+    den = a * c - b * b
+    if den < 1e-12:
+        return None
+    sc = (b * e - c * d) / den
+    tc = (a * e - b * d) / den
+    return p + sc * u, q + tc * v
+
+
+def join_bends(axes: list[Axis], tol: Tolerances) -> list[tuple[int, int]]:
+    """Cut segments that meet at a bend at the intersection of their axes; returns the joined pairs.
+
+    For every two segments whose directions differ by at least ``tol.min_bend``, the closest
+    points of the two axes are computed; when they are within ``2 r`` of each other and within
+    ``tol.join`` of an end of each segment, both ends move to their midpoint, the shared vertex.
+    """
+    joined: list[tuple[int, int]] = []
+    for i in range(len(axes)):
+        for j in range(i + 1, len(axes)):
+            a, b = axes[i], axes[j]
+            if abs(float(a.direction @ b.direction)) > math.cos(tol.min_bend):
+                continue
+            ea, eb = a.endpoints, b.endpoints
+            cp = _closest_points(ea[0], ea[1] - ea[0], eb[0], eb[1] - eb[0])
+            if cp is None:
+                continue
+            x = 0.5 * (cp[0] + cp[1])
+            if np.linalg.norm(cp[0] - cp[1]) > 2 * tol.radius + 2 * tol.footprint:
+                continue
+            ka = int(np.argmin(np.linalg.norm(ea - x, axis=1)))
+            kb = int(np.argmin(np.linalg.norm(eb - x, axis=1)))
+            if np.linalg.norm(ea[ka] - x) > tol.join or np.linalg.norm(eb[kb] - x) > tol.join:
+                continue
+            for ax, k in ((a, ka), (b, kb)):
+                sx = float((x - ax.o) @ ax.es)
+                other = ax.s1 if k == 0 else ax.s0
+                if (k == 0 and sx >= other) or (k == 1 and sx <= other):
+                    break
+                if k == 0:
+                    ax.s0 = sx
+                else:
+                    ax.s1 = sx
+                ax.meta[f"vertex{k}"] = x  # both segments report the same vertex
+                cl = list(ax.clipped)
+                cl[k] = False
+                ax.clipped = (cl[0], cl[1])
+            joined.append((i, j))
+    return joined

@@ -1,0 +1,160 @@
+"""The depth detector end to end on analytic scenes whose answer is known."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from synthscene import VGA, Pipe, Scene, camera_pose, render
+
+from onboard.camera import CameraModel, DepthIntrinsics, Intrinsics
+from onboard.mission import Mission
+from onboard.perception import PipelineDetector
+from onboard.perception.evaluate import evaluate
+from onboard.sources import Frame
+
+
+def _errors(det, label) -> tuple[float, float]:
+    """Worst endpoint error (m) over matched segments, worst segment height error (m)."""
+    ev = evaluate([det], [{"frame": det.frame, **label}], Mission(), VGA)
+    assert ev.missed_segments == 0 and ev.spurious_segments == 0, ev
+    worst = max(abs(v) for v in ev.endpoints.mean[:2]) + max(ev.endpoints.std[:2])
+    return worst, abs(ev.segment_height_error[0]) + ev.segment_height_error[1]
+
+
+def test_rig_scene_pipe_with_a_bend_is_found_to_millimetres(rig_render) -> None:
+    det = PipelineDetector(VGA, Mission())
+    res = det.detect(rig_render.depth, index=0)
+    assert res.pipeline and res.reason is None
+    assert len(res.segments) == 2  # the bend is reported as two straight segments
+    xy_err, h_err = _errors(res, rig_render.label)
+    assert xy_err < 0.006 and h_err < 0.002
+    np.testing.assert_allclose(res.plane, rig_render.label["plane"], atol=2e-3)
+    # the segments meet at the bend vertex
+    ends = np.array([s.endpoints for s in res.segments]).reshape(-1, 3)
+    d = np.linalg.norm(ends[:, None] - ends[None], axis=2) + np.eye(4) * 9
+    assert d.min() < 1e-6
+
+
+def test_bait_objects_are_not_pipes(bait_render) -> None:
+    """A hose of the pipe's own diameter lying on the ground, the simulator's low wall (7.6 mm
+    coping), a wide low wall and a building edge."""
+    det = PipelineDetector(VGA, Mission())
+    res = det.detect(bait_render.depth, index=0)
+    assert not res.pipeline and res.segments == []
+    assert res.reason
+
+
+@pytest.mark.parametrize(
+    "case",
+    [
+        dict(roll=math.radians(10), pitch=0.0, slope=0.0, holes=0.0),
+        dict(roll=0.0, pitch=math.radians(-10), slope=0.0, holes=0.0),
+        dict(roll=math.radians(-7), pitch=math.radians(7), slope=math.radians(10), holes=0.05),
+    ],
+    ids=["roll10", "pitch-10", "tilt7-slope10-holes5"],
+)
+def test_robust_to_attitude_slope_and_holes(case) -> None:
+    scene = Scene(pipes=[Pipe([(-1.5, 0.02), (1.5, -0.05)], height=0.05)], slope=case["slope"])
+    pose = camera_pose((0.0, 0.0, 1.0), yaw=0.3, roll=case["roll"], pitch=case["pitch"])
+    r = render(scene, pose, holes=case["holes"], seed=11, rgb=False)
+    det = PipelineDetector(VGA, Mission())
+    res = det.detect(r.depth)
+    assert res.pipeline, res.reason
+    xy_err, h_err = _errors(res, r.label)
+    assert xy_err < 0.01 and h_err < 0.005
+
+
+def test_temporal_prior_is_used_on_the_next_frame(rig_render) -> None:
+    det = PipelineDetector(VGA, Mission())
+    det.debug = {}
+    det.detect(rig_render.depth, index=0)
+    first = det.debug["fit"]
+    det.detect(rig_render.depth, index=1)
+    second = det.debug["fit"]
+    assert second.from_prior and second.iterations < first.iterations
+    det.reset()
+    det.detect(rig_render.depth, index=2)
+    assert not det.debug["fit"].from_prior
+
+
+def test_frame_objects_and_metric_depth_are_accepted(rig_render) -> None:
+    det = PipelineDetector(VGA, Mission())
+    res = det.detect(Frame(index=7, timestamp=0.0, depth=rig_render.depth))
+    assert res.frame == 7 and res.pipeline
+    z = rig_render.depth.astype(np.float32) / 1000.0
+    res2 = PipelineDetector(VGA, Mission()).detect(z, index=3)
+    assert res2.pipeline and len(res2.segments) == len(res.segments)
+    assert set(res.stages_ms) >= {"depth", "plane", "height", "edges", "lines", "verify"}
+
+
+@pytest.mark.parametrize(
+    ("depth", "reason"),
+    [
+        (np.zeros((480, 640), np.uint16), "no valid depth"),
+        (np.zeros((240, 320), np.uint16), "320x240"),
+        (np.where(np.random.default_rng(0).random((480, 640)) < 0.01, 1000, 0).astype(np.uint16), "too little valid"),
+        (np.zeros((480, 640, 3), np.uint8), "640x480x3"),
+        (np.full((480, 640), "x"), "unsupported type"),
+        (None, "a scalar"),
+    ],
+    ids=["all-zero", "wrong-size", "1pct-valid", "rgb-given", "strings", "none"],
+)
+def test_bad_frames_give_a_reason_not_an_exception(depth, reason) -> None:
+    res = PipelineDetector(VGA, Mission()).detect(depth, index=0)
+    assert not res.pipeline and res.segments == []
+    assert reason in res.reason
+
+
+def test_a_wall_filling_the_view_gives_no_ground_plane() -> None:
+    det = PipelineDetector(VGA, Mission())
+    xr = (np.arange(640) - 319.5) / 570.3
+    z = np.broadcast_to((0.8 / (1.0 + 0.9 * xr))[None, :], (480, 640))  # a plane tilted 42 deg: not the ground
+    res = det.detect((z * 1000).astype(np.uint16))
+    assert not res.pipeline and res.reason == "no ground plane"
+
+
+def test_unknown_parameter_is_rejected() -> None:
+    with pytest.raises(TypeError, match="unknown detector parameter"):
+        PipelineDetector(VGA, Mission(), pipe_diameter=0.01)
+    with pytest.raises(ValueError):
+        PipelineDetector(VGA, Mission(), line_method="sobel")
+
+
+def test_same_code_at_full_scale() -> None:
+    """1.2 m pipe 2.5 m above the ground seen from 50 m by a long-range sensor (noise / 50)."""
+    cam = CameraModel(depth=DepthIntrinsics(640, 480, 570.3, 570.3, 319.5, 239.5, 500.0, 10.0, 100.0),
+                      rgb=Intrinsics(640, 480, 570.3, 570.3, 319.5, 239.5))
+    mission = Mission(pipe_diameter=1.2, pipe_max_height=4.0, row_distance=10.0, min_visible_length=15.0)
+    scene = Scene(pipes=[Pipe([(-80.0, 1.0), (10.0, -2.0), (60.0, 20.0)], diameter=1.2, height=2.5,
+                              post_spacing=12.0, post_diameter=0.45),
+                         Pipe([(-30.0, -12.0), (30.0, -14.0)], diameter=0.8, lying=True)])
+    r = render(scene, camera_pose((0.0, 0.0, 50.0), yaw=0.1, roll=math.radians(4)), cam, holes=0.01, seed=4,
+               min_visible_length=15.0, rgb=False, noise_scale=50.0)
+    res = PipelineDetector(cam, mission).detect(r.depth)
+    assert res.pipeline, res.reason
+    ev = evaluate([res], [{"frame": 0, **r.label}], mission, cam)
+    assert ev.spurious_segments == 0 and ev.matched_segments >= 1
+    assert max(abs(v) for v in ev.endpoints.mean[:2]) + max(ev.endpoints.std[:2]) < 0.5  # 1 cm at 1:50
+    assert abs(ev.segment_height_error[0]) < 0.25
+
+
+def test_another_camera_and_depth_scale() -> None:
+    """A RealSense-like 848x480 camera with TUM's depth scale (5000 units per metre), from 0.8 m."""
+    cam = CameraModel(depth=DepthIntrinsics(848, 480, 425.0, 425.0, 423.5, 239.5, 5000.0, 0.2, 6.0),
+                      rgb=Intrinsics(848, 480, 425.0, 425.0, 423.5, 239.5))
+    scene = Scene(pipes=[Pipe([(-1.0, 0.0), (1.0, 0.05)], height=0.05)])
+    r = render(scene, camera_pose((0.0, 0.0, 0.8), yaw=1.2, pitch=math.radians(5)), cam, holes=0.03, seed=8,
+               rgb=False, noise_scale=2.0)
+    res = PipelineDetector(cam, Mission()).detect(r.depth)
+    assert res.pipeline, res.reason
+    xy_err, h_err = _errors_cam(res, r.label, cam)
+    assert xy_err < 0.01 and h_err < 0.005
+
+
+def _errors_cam(det, label, cam) -> tuple[float, float]:
+    ev = evaluate([det], [{"frame": det.frame, **label}], Mission(), cam)
+    assert ev.missed_segments == 0 and ev.spurious_segments == 0, ev
+    return (max(abs(v) for v in ev.endpoints.mean[:2]) + max(ev.endpoints.std[:2]),
+            abs(ev.segment_height_error[0]) + ev.segment_height_error[1])
