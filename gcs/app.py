@@ -6,8 +6,11 @@ One process runs UDP ingest (``gcs.ingest``), interference detection and alert t
 
 Authentication is one dependency, :func:`require`, asking the backend in ``app.state.auth``
 (:class:`AuthBackend`): ``--open`` installs :class:`OpenAuth` (everyone is an operator, logged as
-a warning); otherwise :class:`TokenAuth` (static bearer tokens; see docs/api.md). The hardening
-issue replaces the backend (accounts, roles, sessions) without touching the routes.
+a warning); otherwise :mod:`gcs.auth` (operator accounts with roles, session cookies, scoped API
+tokens, static tokens; :func:`gcs.auth.install_auth`), whose gate leaves nothing but ``/healthz``
+and the login form open to anonymous callers and audits every state change. Vehicle link keys
+come from ``--key-file`` plus ``DATA_DIR/vehicle-keys`` (issued by admins, reloaded live), and
+retention (:mod:`gcs.retention`) runs with the app.
 
 Errors are RFC 7807 ``application/problem+json``; bad input is a 4xx, never a 500.
 """
@@ -33,6 +36,7 @@ from typing import Annotated, Any, Literal, Protocol
 
 import uvicorn
 from fastapi import APIRouter, Depends, FastAPI, Query, Request, WebSocket, WebSocketDisconnect
+from fastapi import Path as FastAPIPath
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import FileResponse, JSONResponse, Response, StreamingResponse
 from pydantic import BaseModel, Field
@@ -211,6 +215,10 @@ Operator = Annotated[Principal, Depends(require("operator"))]
 
 
 # ===================================================================== models
+#: row ids fit a signed 64-bit integer (SQLite INTEGER, PostgreSQL BIGINT): larger ones are a 422, not a 500
+MAX_ID = 2**63 - 1
+RowId = Annotated[int, FastAPIPath(ge=1, le=MAX_ID)]
+
 class AlertPatch(BaseModel):
     """Body of ``PATCH /alerts/{id}``."""
 
@@ -270,7 +278,7 @@ def alert_filter(
     classes: Annotated[list[str] | None, Query(alias="class", max_length=32)] = None,
     status: Annotated[list[Literal["new", "acknowledged", "dismissed", "resolved"]] | None, Query()] = None,
     vehicle: Annotated[str | None, Query(max_length=64)] = None,
-    flight: Annotated[int | None, Query(ge=1)] = None,
+    flight: Annotated[int | None, Query(ge=1, le=MAX_ID)] = None,
     min_score: Annotated[float | None, Query(ge=0, le=1)] = None,
     active: bool | None = None,
     near: Annotated[str | None, Query(description="LAT,LON")] = None,
@@ -338,7 +346,7 @@ def build_router() -> APIRouter:
                                  headers={"Content-Disposition": f'attachment; filename="alerts-{stamp}.{ext}"'})
 
     @r.get("/alerts/{alert_id}", tags=["alerts"], summary="One alert")
-    def get_alert(request: Request, alert_id: int, _: Viewer) -> dict[str, Any]:
+    def get_alert(request: Request, alert_id: RowId, _: Viewer) -> dict[str, Any]:
         with _session(request) as s:
             a = s.get(Alert, alert_id)
             if a is None:
@@ -346,7 +354,7 @@ def build_router() -> APIRouter:
             return q.alert_to_dict(a)
 
     @r.get("/alerts/{alert_id}/history", tags=["alerts"], summary="Status changes and sampled observations")
-    def alert_history(request: Request, alert_id: int, _: Viewer) -> dict[str, Any]:
+    def alert_history(request: Request, alert_id: RowId, _: Viewer) -> dict[str, Any]:
         with _session(request) as s:
             try:
                 return q.alert_history(s, alert_id)
@@ -369,16 +377,16 @@ def build_router() -> APIRouter:
 
     @r.get("/alerts/{alert_id}/snapshot.jpg", tags=["alerts"], summary="Best snapshot (JPEG)",
            response_class=FileResponse)
-    def alert_snapshot(request: Request, alert_id: int, _: Viewer) -> FileResponse:
+    def alert_snapshot(request: Request, alert_id: RowId, _: Viewer) -> FileResponse:
         return _image(request, alert_id, "snapshot_path")
 
     @r.get("/alerts/{alert_id}/thumbnail.jpg", tags=["alerts"], summary="Thumbnail (JPEG)",
            response_class=FileResponse)
-    def alert_thumbnail(request: Request, alert_id: int, _: Viewer) -> FileResponse:
+    def alert_thumbnail(request: Request, alert_id: RowId, _: Viewer) -> FileResponse:
         return _image(request, alert_id, "thumbnail_path")
 
     @r.patch("/alerts/{alert_id}", tags=["alerts"], summary="Change status and/or add a note (audited)")
-    def patch_alert(request: Request, alert_id: int, body: AlertPatch, who: Operator) -> dict[str, Any]:
+    def patch_alert(request: Request, alert_id: RowId, body: AlertPatch, who: Operator) -> dict[str, Any]:
         with _session(request) as s:
             try:
                 a, change = q.change_status(s, alert_id, body.status, body.note, who.name)
@@ -509,7 +517,7 @@ def build_router() -> APIRouter:
                     "limit": limit, "offset": offset}
 
     @r.get("/flights/{flight_id}", tags=["flights"], summary="One flight")
-    def get_flight(request: Request, flight_id: int, _: Viewer) -> dict[str, Any]:
+    def get_flight(request: Request, flight_id: RowId, _: Viewer) -> dict[str, Any]:
         with _session(request) as s:
             f = s.get(Flight, flight_id)
             if f is None:
@@ -614,24 +622,22 @@ ReceiverFactory = Callable[[GCSSettings, GroundStation], Any]
 def default_receiver(settings: GCSSettings, station: GroundStation) -> Any:
     """Start the UDP receiver of ``gcs.ingest`` (its own event-loop thread) feeding ``station.submit``.
 
-    Without ``--key-file`` datagrams are only accepted with ``--insecure`` (lab use); with
-    neither, the receiver still starts but every datagram fails authentication (logged).
+    The keyring is the live one of the app (``station.keyring``, :func:`gcs.auth.live_keyring`):
+    ``--key-file`` plus the admin-issued keys in ``DATA_DIR/vehicle-keys``, reloaded without a
+    restart. With no key at all and not ``--insecure`` the receiver still runs and refuses every
+    datagram until an admin issues a key (logged).
     """
     from gcs.ingest import start_receiver_thread
 
     host, port = settings.udp_address
-    keyring = None
-    key_file = settings.key_file
-    if key_file is None and (settings.data_dir / "vehicle-keys").exists():
-        key_file = settings.data_dir / "vehicle-keys"  # a key file or a directory of them
-    if key_file is not None:
-        from onboard.link import load_keyring
+    keyring = getattr(station, "keyring", None)
+    if keyring is None:
+        from gcs.auth import live_keyring
 
-        keyring = load_keyring(key_file)
-    elif not settings.insecure_link:
-        log.error("no vehicle keys (--key-file, or DATA_DIR/vehicle-keys) and not --insecure: "
-                  "UDP ingest is OFF, serving stored alerts only")
-        return None
+        keyring = live_keyring(settings)
+    if not len(keyring) and not settings.insecure_link:
+        log.warning("no vehicle keys yet (--key-file, or issue one: python -m gcs keys issue VEHICLE --out FILE): "
+                    "every datagram is refused until a key exists")
     return start_receiver_thread(host, port, keyring, on_frame=station.submit, insecure=settings.insecure_link)
 
 
@@ -686,12 +692,16 @@ def create_app(settings: GCSSettings | None = None, *, receiver_factory: Receive
     app.state.metrics = metrics_reg
     app.state.station = station
     app.state.stopping = threading.Event()
+    from gcs.auth import install_auth, install_retention, live_keyring, safe_viz3d_address
+
+    keyring = live_keyring(settings)
+    station.keyring = keyring  # type: ignore[attr-defined] - the receiver's (default_receiver)
+    app.state.keyring = keyring
     if settings.open:
         log.warning("--open: operator authentication is OFF (lab use only)")
         app.state.auth = OpenAuth()
-    else:
-        app.state.auth = TokenAuth.from_settings(settings)
     install_problem_handlers(app)
+    install_auth(app, settings, keyring)
     app.include_router(build_router())
     app.add_api_route("/healthz", healthz, methods=["GET"], include_in_schema=False)
     app.add_api_route("/metrics", metrics, methods=["GET"], include_in_schema=False)
@@ -702,9 +712,11 @@ def create_app(settings: GCSSettings | None = None, *, receiver_factory: Receive
             log.info("dashboard not installed (%s)", exc)
         else:
             try:
-                mount_dashboard(app, viz3d=settings.viz3d)
+                viz3d = settings.viz3d if settings.viz3d is not None else os.environ.get("GCS_VIZ3D")
+                mount_dashboard(app, viz3d=safe_viz3d_address(viz3d, settings.open))
             except RuntimeError as exc:
                 log.error("dashboard not served: %s", exc)
+    install_retention(app, settings, keyring)
     return app
 
 

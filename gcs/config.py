@@ -16,12 +16,17 @@ from typing import Any
 from pydantic import BaseModel, Field, field_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
+from gcs.auth.settings import AuthSettings
+from gcs.retention import RetentionSettings
+
 __all__ = [
     "AlertSettings",
+    "AuthSettings",
     "DBSettings",
     "DetectSettings",
     "EventSettings",
     "GCSSettings",
+    "RetentionSettings",
     "load_settings",
     "parse_hostport",
 ]
@@ -132,6 +137,8 @@ class GCSSettings(BaseSettings):
     alerts: AlertSettings = Field(default_factory=AlertSettings)
     db: DBSettings = Field(default_factory=DBSettings)
     events: EventSettings = Field(default_factory=EventSettings)
+    auth: AuthSettings = Field(default_factory=AuthSettings)
+    retention: RetentionSettings = Field(default_factory=RetentionSettings)
 
     @field_validator("http", "udp")
     @classmethod

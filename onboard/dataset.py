@@ -53,7 +53,11 @@ def read_list(path: Path) -> list[tuple[float, str]]:
 def read_groundtruth(path: Path) -> list[tuple[float, Pose]]:
     """TUM ``groundtruth.txt``: ``timestamp tx ty tz qx qy qz qw`` per line, sorted by time."""
     out: list[tuple[float, Pose]] = []
-    for lineno, line in enumerate(path.read_text().splitlines(), 1):
+    try:
+        text = path.read_text()
+    except (OSError, UnicodeDecodeError) as exc:
+        raise SourceError(f"{path}: cannot read ground truth ({exc})") from exc
+    for lineno, line in enumerate(text.splitlines(), 1):
         line = line.strip()
         if not line or line.startswith("#"):
             continue
@@ -79,6 +83,31 @@ def read_labels(flight_dir: str | Path) -> list[dict[str, Any]]:
             except json.JSONDecodeError as exc:
                 raise SourceError(f"{path}:{lineno}: invalid JSON ({exc.msg})") from exc
     return labels
+
+
+def image_header_size(data: np.ndarray | bytes) -> tuple[int, int] | None:
+    """``(width, height)`` from a PNG IHDR or a JPEG SOF header without decoding, else None.
+
+    Lets the reader refuse an image whose header claims an absurd size before the decoder
+    allocates memory for it (a 30000 x 30000 16-bit PNG would need 1.8 GB).
+    """
+    b = bytes(data[:65536])
+    if b[:8] == b"\x89PNG\r\n\x1a\n" and len(b) >= 24 and b[12:16] == b"IHDR":
+        return int.from_bytes(b[16:20], "big"), int.from_bytes(b[20:24], "big")
+    if b[:2] == b"\xff\xd8":
+        i = 2
+        while i + 9 < len(b):
+            if b[i] != 0xFF:
+                return None
+            marker = b[i + 1]
+            if marker in (0xD8, 0x01) or 0xD0 <= marker <= 0xD7:
+                i += 2
+                continue
+            seg = int.from_bytes(b[i + 2:i + 4], "big")
+            if 0xC0 <= marker <= 0xCF and marker not in (0xC4, 0xC8, 0xCC):
+                return int.from_bytes(b[i + 7:i + 9], "big"), int.from_bytes(b[i + 5:i + 7], "big")
+            i += 2 + seg
+    return None
 
 
 def _nearest(stamps: list[float], t: float, max_dt: float) -> int | None:
@@ -124,11 +153,14 @@ class FlightReader:
     def close(self) -> None:
         pass
 
-    def _load(self, rel: str, flags: int, kind: str) -> np.ndarray:
+    def _load(self, rel: str, flags: int, kind: str, expect: tuple[int, int] | None = None) -> np.ndarray:
         path = self.dir / rel
         if not path.is_file():
             raise SourceError(f"{path}: {kind} image not found")
         data = np.fromfile(path, dtype=np.uint8)
+        size = image_header_size(data) if expect is not None else None
+        if size is not None and expect is not None and size != expect:
+            raise SourceError(f"{path}: {kind} image is {size[0]}x{size[1]}, camera.json says {expect[0]}x{expect[1]}")
         img = cv2.imdecode(data, flags) if data.size else None
         if img is None:
             raise SourceError(f"{path}: corrupt or unreadable {kind} image")
@@ -137,11 +169,11 @@ class FlightReader:
     def read_frame(self, index: int) -> Frame:
         """Load frame ``index`` (0-based line of depth.txt); raises :class:`SourceError`."""
         t, rel = self.depth_list[index]
-        depth = self._load(rel, cv2.IMREAD_UNCHANGED, "depth")
+        d = self.camera.depth
+        depth = self._load(rel, cv2.IMREAD_UNCHANGED, "depth", (d.width, d.height))
         path = self.dir / rel
         if depth.dtype != np.uint16 or depth.ndim != 2:
             raise SourceError(f"{path}: depth must be 16-bit single-channel, got {depth.dtype} x{depth.shape[2:] or 1}")
-        d = self.camera.depth
         if depth.shape != (d.height, d.width):
             raise SourceError(
                 f"{path}: depth image is {depth.shape[1]}x{depth.shape[0]}, camera.json says {d.width}x{d.height}"
@@ -150,8 +182,8 @@ class FlightReader:
         j = _nearest(self._rgb_stamps, t, MAX_ASSOCIATION_DT)
         if j is not None:
             rgb_rel = self.rgb_list[j][1]
-            rgb = self._load(rgb_rel, cv2.IMREAD_COLOR, "rgb")
             r = self.camera.rgb
+            rgb = self._load(rgb_rel, cv2.IMREAD_COLOR, "rgb", (r.width, r.height))
             if rgb.shape[:2] != (r.height, r.width):
                 raise SourceError(
                     f"{self.dir / rgb_rel}: rgb image is {rgb.shape[1]}x{rgb.shape[0]}, "

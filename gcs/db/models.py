@@ -18,6 +18,7 @@ from typing import Any
 
 from sqlalchemy import (
     JSON,
+    BigInteger,
     Boolean,
     Double,
     ForeignKey,
@@ -35,10 +36,15 @@ __all__ = [
     "Alert",
     "AlertObservation",
     "AlertStatusChange",
+    "ApiToken",
+    "AuditEntry",
     "Base",
     "Flight",
     "LinkStat",
+    "Operator",
+    "OperatorSession",
     "Vehicle",
+    "VehicleKey",
 ]
 
 ALERT_STATUSES = ("new", "acknowledged", "dismissed", "resolved")
@@ -99,6 +105,12 @@ class Alert(Base):
     __table_args__ = (
         Index("ix_alerts_vehicle_flight", "vehicle_id", "flight_id"),
         Index("ix_alerts_lat_lon", "lat", "lon"),
+        # GET /alerts filters by these and sorts by time: the page comes straight off the index
+        Index("ix_alerts_class_first_seen", "class_name", "first_seen"),
+        Index("ix_alerts_status_first_seen", "status", "first_seen"),
+        Index("ix_alerts_status_class_first_seen", "status", "class_name", "first_seen"),
+        Index("ix_alerts_vehicle_first_seen", "vehicle_id", "first_seen"),
+        Index("ix_alerts_last_first_seen", "last_seen", "first_seen"),  # time-range overlap, index-only count
     )
 
     id: Mapped[int] = mapped_column(Integer, primary_key=True, autoincrement=True)
@@ -207,3 +219,96 @@ class LinkStat(Base):
     latency_ms: Mapped[float | None] = mapped_column(Double)
     kbps: Mapped[float | None] = mapped_column(Double)
     stats: Mapped[dict[str, Any] | None] = mapped_column(JSON)
+
+
+# ====================================================== operators and authentication (gcs.auth)
+# No secret is stored in clear: passwords as argon2id hashes, session cookies and API token
+# secrets as SHA-256 digests (256-bit random values: a fast digest is enough, a slow hash would
+# only slow every request). Vehicle link keys live in key files (mode 0600) under the data
+# directory, because the receiver needs them in clear; ``vehicle_keys`` records who issued and
+# retired which key id, and when.
+
+
+class Operator(Base):
+    """A person who uses the ground station."""
+
+    __tablename__ = "operators"
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True, autoincrement=True)
+    username: Mapped[str] = mapped_column(String(64), unique=True)
+    role: Mapped[str] = mapped_column(String(16))
+    password_hash: Mapped[str] = mapped_column(String(255))
+    disabled: Mapped[bool] = mapped_column(Boolean, default=False)
+    created_at: Mapped[float] = mapped_column(Double)
+    created_by: Mapped[str | None] = mapped_column(String(128))
+    password_changed_at: Mapped[float] = mapped_column(Double)
+    last_login_at: Mapped[float | None] = mapped_column(Double)
+
+
+class OperatorSession(Base):
+    """A dashboard login (the cookie holds the secret; the row its SHA-256)."""
+
+    __tablename__ = "operator_sessions"
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True, autoincrement=True)
+    secret_hash: Mapped[str] = mapped_column(String(64), unique=True)
+    operator_id: Mapped[int] = mapped_column(ForeignKey("operators.id", ondelete="CASCADE"), index=True)
+    created_at: Mapped[float] = mapped_column(Double)
+    expires_at: Mapped[float] = mapped_column(Double)
+    last_seen_at: Mapped[float] = mapped_column(Double)
+    revoked_at: Mapped[float | None] = mapped_column(Double)
+    client: Mapped[str | None] = mapped_column(String(64))
+    user_agent: Mapped[str | None] = mapped_column(String(256))
+
+
+class ApiToken(Base):
+    """A bearer token for scripts and exports: ``gcs_<token_id>_<secret>``."""
+
+    __tablename__ = "api_tokens"
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True, autoincrement=True)
+    token_id: Mapped[str] = mapped_column(String(16), unique=True)
+    secret_hash: Mapped[str] = mapped_column(String(64))
+    name: Mapped[str] = mapped_column(String(128))
+    operator_id: Mapped[int | None] = mapped_column(ForeignKey("operators.id", ondelete="CASCADE"), index=True)
+    role: Mapped[str] = mapped_column(String(16))
+    scopes: Mapped[list[Any]] = mapped_column(JSON)
+    created_at: Mapped[float] = mapped_column(Double)
+    created_by: Mapped[str | None] = mapped_column(String(128))
+    expires_at: Mapped[float | None] = mapped_column(Double)
+    revoked_at: Mapped[float | None] = mapped_column(Double)
+    revoked_by: Mapped[str | None] = mapped_column(String(128))
+    last_used_at: Mapped[float | None] = mapped_column(Double)
+
+
+class AuditEntry(Base):
+    """One state change (or attempt): who, what, on what, outcome."""
+
+    __tablename__ = "audit_log"
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True, autoincrement=True)
+    at: Mapped[float] = mapped_column(Double, index=True)
+    actor: Mapped[str] = mapped_column(String(128), index=True)
+    actor_kind: Mapped[str] = mapped_column(String(16))  # session | token | static | open | cli | system | anonymous
+    action: Mapped[str] = mapped_column(String(64), index=True)
+    target: Mapped[str | None] = mapped_column(String(512))
+    status: Mapped[int | None] = mapped_column(Integer)
+    client: Mapped[str | None] = mapped_column(String(64))
+    details: Mapped[dict[str, Any] | None] = mapped_column(JSON)
+
+
+class VehicleKey(Base):
+    """Register of link keys issued to vehicles (the key material is in the key file)."""
+
+    __tablename__ = "vehicle_keys"
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True, autoincrement=True)
+    key_id: Mapped[int] = mapped_column(BigInteger, unique=True)
+    vehicle_id: Mapped[str] = mapped_column(String(64), index=True)
+    file: Mapped[str] = mapped_column(String(512))
+    created_at: Mapped[float] = mapped_column(Double)
+    created_by: Mapped[str | None] = mapped_column(String(128))
+    retire_at: Mapped[float | None] = mapped_column(Double, doc="scheduled retirement (after a rotation)")
+    retired_at: Mapped[float | None] = mapped_column(Double)
+    retired_by: Mapped[str | None] = mapped_column(String(128))
+    note: Mapped[str | None] = mapped_column(Text)

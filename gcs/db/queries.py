@@ -124,39 +124,48 @@ class AlertFilter:
             raise ValueError("radius_m must be > 0")
 
     def statement(self) -> Select:
-        q = select(Alert)
+        """The page query: the filter's conditions and its sort (with ``id`` as the tie-break)."""
+        q = select(Alert).where(*self.conditions())
+        desc = self.sort.startswith("-")
+        col = getattr(Alert, self.sort.lstrip("-"))
+        return q.order_by(col.desc() if desc else col.asc(), Alert.id.desc() if desc else Alert.id.asc())
+
+    def count_statement(self) -> Select:
+        """``count(id)`` under the same conditions, without a subquery (index-only where it can)."""
+        return select(func.count(Alert.id)).where(*self.conditions())
+
+    def conditions(self) -> list[Any]:
+        """The SQL conditions of the filter (the geographic ones as a bounding box; see :meth:`exact`)."""
+        q: list[Any] = []
         if self.since is not None:
-            q = q.where(Alert.last_seen >= self.since)
+            q.append(Alert.last_seen >= self.since)
         if self.until is not None:
-            q = q.where(Alert.first_seen <= self.until)
+            q.append(Alert.first_seen <= self.until)
         if self.classes:
-            q = q.where(Alert.class_name.in_(self.classes))
+            q.append(Alert.class_name.in_(self.classes))
         if self.statuses:
-            q = q.where(Alert.status.in_(self.statuses))
+            q.append(Alert.status.in_(self.statuses))
         if self.vehicle is not None:
-            q = q.where(Alert.vehicle_id == self.vehicle)
+            q.append(Alert.vehicle_id == self.vehicle)
         if self.flight is not None:
-            q = q.where(Alert.flight_id == self.flight)
+            q.append(Alert.flight_id == self.flight)
         if self.min_score is not None:
-            q = q.where(Alert.score_max >= self.min_score)
+            q.append(Alert.score_max >= self.min_score)
         if self.active is not None:
-            q = q.where(Alert.active.is_(self.active))
+            q.append(Alert.active.is_(self.active))
         if self.bbox is not None:
             lo_lon, lo_lat, hi_lon, hi_lat = self.bbox
-            q = q.where(Alert.lat >= lo_lat, Alert.lat <= hi_lat)
+            q += [Alert.lat >= lo_lat, Alert.lat <= hi_lat]
             # a box crossing the antimeridian has min_lon > max_lon (RFC 7946 5.2)
-            q = q.where((Alert.lon >= lo_lon) | (Alert.lon <= hi_lon)) if lo_lon > hi_lon else q.where(
-                Alert.lon >= lo_lon, Alert.lon <= hi_lon)
+            q += [(Alert.lon >= lo_lon) | (Alert.lon <= hi_lon)] if lo_lon > hi_lon else [
+                Alert.lon >= lo_lon, Alert.lon <= hi_lon]
         if self.near is not None:
             lat, lon = self.near
             dlat = math.degrees(self.radius_m / EARTH_RADIUS_M)
             dlon = dlat / max(math.cos(math.radians(lat)), 1e-6)
-            q = q.where(Alert.lat.between(lat - dlat, lat + dlat))
+            q.append(Alert.lat.between(lat - dlat, lat + dlat))
             if dlon < 180:
-                q = q.where(Alert.lon.between(lon - dlon, lon + dlon))
-        desc = self.sort.startswith("-")
-        col = getattr(Alert, self.sort.lstrip("-"))
-        q = q.order_by(col.desc() if desc else col.asc(), Alert.id.desc() if desc else Alert.id.asc())
+                q.append(Alert.lon.between(lon - dlon, lon + dlon))
         return q
 
     def exact(self, a: Alert) -> bool:
@@ -253,7 +262,7 @@ def vehicle_row_to_dict(v: Vehicle) -> dict[str, Any]:
 def list_alerts(session: Session, flt: AlertFilter) -> tuple[list[Alert], int]:
     """``(page, total)`` for a filter."""
     if flt.near is None:
-        total = session.execute(select(func.count()).select_from(flt.statement().order_by(None).subquery())).scalar_one()
+        total = session.execute(flt.count_statement()).scalar_one()
         q = flt.statement().offset(flt.offset)
         if flt.limit is not None:
             q = q.limit(flt.limit)

@@ -334,7 +334,8 @@ class PipelineDetector:
         lap("lines")
 
         # ---- f) verification, g) endpoints
-        lines3 = lift_lines(segs, stride, z, cam, plane, tol.band, ground)
+        lines3 = lift_lines(segs, stride, z, cam, plane, tol.band, ground, chunk_px=max(6.0 * min_len_px * stride, 80.0),
+                            max_rms=r + 2.0 * sigma, max_slope=p.max_slope)  # a rim lies within ~r of its fit
         cands = pair_lines(lines3, tol)
         axes: list[Axis] = []
         rejected: list[str] = []

@@ -191,18 +191,60 @@ def _points_at(camera: CameraModel, z: np.ndarray, u: np.ndarray, v: np.ndarray)
     return pts, zz > 0
 
 
+def _chunks(segs: np.ndarray, chunk_px: float) -> np.ndarray:
+    """Split segments ``(N, 4)`` longer than ``chunk_px`` into equal pieces no longer than it."""
+    if not np.isfinite(chunk_px) or chunk_px <= 0:
+        return segs
+    length = np.hypot(segs[:, 2] - segs[:, 0], segs[:, 3] - segs[:, 1])
+    k = np.maximum(np.ceil(length / chunk_px).astype(int), 1)
+    if (k == 1).all():
+        return segs
+    idx = np.repeat(np.arange(len(segs)), k)
+    start = np.concatenate([[0], np.cumsum(k)[:-1]])
+    j = np.arange(idx.size) - start[idx]
+    f0, f1 = j / k[idx], (j + 1) / k[idx]
+    a, b = segs[idx, :2], segs[idx, 2:]
+    return np.concatenate([a + f0[:, None] * (b - a), a + f1[:, None] * (b - a)], axis=1)
+
+
 def lift_lines(segs: np.ndarray, stride: int, z: np.ndarray, camera: CameraModel, plane: np.ndarray,
-               band: tuple[float, float], ground: np.ndarray | None = None, min_samples: int = 6) -> Lines3D:
+               band: tuple[float, float], ground: np.ndarray | None = None, min_samples: int = 6,
+               chunk_px: float = math.inf, max_rms: float = math.inf, max_slope: float = math.inf) -> Lines3D:
     """3-D lines under the image segments ``(N, 4)`` (pixels of the stride-``stride`` image).
 
     Samples every full-resolution pixel along each segment, keeps valid points whose height above
-    the local ground (``ground``: full-resolution map of the ground above the plane, or None)
-    is in ``band``, and fits a line by PCA (batched over segments).
+    the local ground (``ground``: full-resolution map of the ground above the plane, or None) is in
+    ``band``, and fits a line by PCA (batched over segments). A line detector may fuse a pipe's rim
+    with something collinear in the image (a hose converging on it), and one PCA over both fits
+    neither: a line whose points lie more than ``max_rms`` (metres, RMS) off its 3-D fit, or whose
+    fit climbs steeper than ``max_slope`` against the plane (the fit follows the change from one
+    object to the other; a pipe's rim runs along the ground), is lifted again in pieces of at most
+    ``chunk_px`` full-resolution pixels.
     """
-    empty = Lines3D(np.zeros((0, 3)), np.zeros((0, 3)), np.zeros((0, 2)), np.zeros(0), np.zeros(0, int))
     if segs.shape[0] == 0:
-        return empty
-    s = segs.astype(np.float64) * stride
+        return _lift(np.zeros((0, 4)), z, camera, plane, band, ground, min_samples)[0]
+    full = segs.astype(np.float64) * stride
+    lines, rms, src = _lift(full, z, camera, plane, band, ground, min_samples)
+    length = np.hypot(full[:, 2] - full[:, 0], full[:, 3] - full[:, 1])
+    vert = np.abs(lines.d @ np.asarray(plane[:3], dtype=np.float64))
+    slope = vert / np.maximum(np.sqrt(np.maximum(1.0 - vert * vert, 0.0)), 1e-9)
+    bad = src[((rms > max_rms) | (slope > max_slope)) & (length[src] > 1.5 * chunk_px)]
+    if bad.size == 0:
+        return lines
+    keep = ~np.isin(src, bad)
+    pieces, _, _ = _lift(_chunks(full[bad], chunk_px), z, camera, plane, band, ground, min_samples)
+    return Lines3D(np.concatenate([lines.c[keep], pieces.c]), np.concatenate([lines.d[keep], pieces.d]),
+                   np.concatenate([lines.t[keep], pieces.t]), np.concatenate([lines.h[keep], pieces.h]),
+                   np.concatenate([lines.n[keep], pieces.n]))
+
+
+def _lift(s: np.ndarray, z: np.ndarray, camera: CameraModel, plane: np.ndarray, band: tuple[float, float],
+          ground: np.ndarray | None, min_samples: int) -> tuple[Lines3D, np.ndarray, np.ndarray]:
+    """:func:`lift_lines` on full-resolution segments; also each line's RMS distance to its fit and
+    the index of the segment it came from."""
+    empty = Lines3D(np.zeros((0, 3)), np.zeros((0, 3)), np.zeros((0, 2)), np.zeros(0), np.zeros(0, int))
+    if s.shape[0] == 0:
+        return empty, np.zeros(0), np.zeros(0, int)
     length = np.hypot(s[:, 2] - s[:, 0], s[:, 3] - s[:, 1])
     ns = np.maximum(np.ceil(length).astype(int) + 1, 2)
     ids = np.repeat(np.arange(len(s)), ns)
@@ -219,7 +261,7 @@ def lift_lines(segs: np.ndarray, stride: int, z: np.ndarray, camera: CameraModel
     n = np.bincount(ids, minlength=m)
     good = n >= np.maximum(min_samples, 0.4 * ns)
     if not good.any():
-        return empty
+        return empty, np.zeros(0), np.zeros(0, int)
     sel = good[ids]
     ids, pts, hl = ids[sel], pts[sel], hl[sel]
     cnt = np.maximum(n, 1).astype(np.float64)
@@ -230,8 +272,9 @@ def lift_lines(segs: np.ndarray, stride: int, z: np.ndarray, camera: CameraModel
         for b in range(a, 3):
             cov[:, a, b] = cov[:, b, a] = np.bincount(ids, q[:, a] * q[:, b], m)
     keep = np.flatnonzero(good)
-    _, vecs = np.linalg.eigh(cov[keep])
+    evals, vecs = np.linalg.eigh(cov[keep])
     d = vecs[:, :, 2]
+    rms = np.sqrt(np.maximum(evals[:, 0] + evals[:, 1], 0.0) / n[keep])  # off-line spread
     remap = np.full(m, -1)
     remap[keep] = np.arange(keep.size)
     j = remap[ids]
@@ -242,8 +285,7 @@ def lift_lines(segs: np.ndarray, stride: int, z: np.ndarray, camera: CameraModel
     t0 = np.minimum.reduceat(ts, starts)
     t1 = np.maximum.reduceat(ts, starts)
     hm = np.bincount(j, hl, keep.size) / n[keep]
-    mean = mean[keep]
-    return Lines3D(mean, d, np.stack([t0, t1], axis=1), hm, n[keep])
+    return Lines3D(mean[keep], d, np.stack([t0, t1], axis=1), hm, n[keep]), rms, keep
 
 
 @dataclass
@@ -528,26 +570,53 @@ def _dilate_rows(flags: np.ndarray, k: int) -> np.ndarray:
     return (c[np.minimum(idx + k + 1, n)] - c[np.maximum(idx - k, 0)]) > 0
 
 
-def _trim_drift(inl: np.ndarray, dl: np.ndarray, thr: float, whole: np.ndarray, min_rows: int = 3) -> tuple[int, int]:
-    """First and last row to keep of a run: drop an end whose rows' mean lateral offset of the
-    inliers departs from the run's median by more than ``thr`` for ``min_rows`` rows or more
-    (rows with fewer than 2 inliers, or cut by the image border (``whole`` False), are neutral)."""
+def _trim_drift(inl: np.ndarray, dl: np.ndarray, thr: float, whole: np.ndarray, srow: np.ndarray,
+                min_slope: float, min_rows: int = 3) -> tuple[int, int, float | None, float | None]:
+    """Rows to keep of a run, and where a bend starts at either end (``s``, or None).
+
+    An end is bent when its rows' mean lateral offset of the inliers departs from the run's median
+    by more than ``thr`` on one side for ``min_rows`` rows or more and reaches ``2 thr`` (rows with
+    fewer than 2 inliers, or cut by the image border (``whole`` False), are neutral): a bend's
+    drift keeps one side and grows until its points leave the tube, a hole or a shadow on one side
+    of the silhouette shifts the centroid by at most ~r/2. The bend's start is the zero crossing
+    of the offset's least-squares line over the drifting rows (``srow``: each row's ``s``), whose
+    slope must exceed a quarter of ``min_slope`` (``sin`` of the smallest bend) and grow away from
+    the straight part.
+    """
     cnt = inl.sum(axis=1)
     mean = np.where(cnt > 0, np.where(inl, dl, 0).sum(axis=1) / np.maximum(cnt, 1), 0.0)
     valid = (cnt >= 2) & whole
     n = cnt.size
     if valid.sum() < 2 * min_rows + 1:
-        return 0, n - 1
-    dev = valid & (np.abs(mean - np.median(mean[valid])) > thr)
-    keep = valid & ~dev
-    good = np.flatnonzero(keep)
+        return 0, n - 1, None, None
+    off = mean - np.median(mean[valid])
+    dev = valid & (np.abs(off) > thr)
+    good = np.flatnonzero(valid & ~dev)
     if good.size == 0:
-        return 0, n - 1
+        return 0, n - 1, None, None
     first, last = int(good[0]), int(good[-1])
-    # trim only a genuine drifting tail (enough deviating rows beyond the last good one)
-    t0 = first if dev[:first].sum() >= min_rows else 0
-    t1 = last if dev[last + 1 :].sum() >= min_rows else n - 1
-    return t0, t1
+
+    def bend_start(tail: np.ndarray, edge: float) -> float | None:
+        rows = tail[dev[tail]]
+        t = off[rows]
+        if t.size < min_rows or not (np.all(t > 0) or np.all(t < 0)) or float(np.abs(t).max()) < 2.0 * thr:
+            return None
+        x = srow[rows].astype(np.float64)
+        if np.ptp(x) <= 0:
+            return None
+        k, b = np.polyfit(x, t.astype(np.float64), 1)
+        # the centroid of a bent arm drifts at about sin(angle) / 2 per metre along the axis, away
+        # from the straight part; a one-sided hole or shadow gives a constant shift
+        away = np.sign(x.mean() - edge) * np.sign(t[0])
+        if not np.isfinite(k) or abs(k) < 0.25 * min_slope or np.sign(k) != away:
+            return None
+        sv = -b / k
+        lo, hi = sorted((edge, float(x[np.argmax(np.abs(t))])))
+        return float(np.clip(sv, lo, hi))  # between the last straight row and the strongest drift
+
+    b0 = bend_start(np.arange(0, first), float(srow[first]))
+    b1 = bend_start(np.arange(last + 1, n), float(srow[last]))
+    return (first if b0 is not None else 0), (last if b1 is not None else n - 1), b0, b1
 
 
 def _follow(inl: np.ndarray, absent: np.ndarray, i0: int, i1: int) -> tuple[int, int] | None:
@@ -635,9 +704,12 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
         return Axis(o, es, el, n, axis.coef, meta={"reason": f"too high (top {h0 + r:.3f} m)"})
     # fit on the seed points first, so that the first follow already tests against the pipe
     axis.coef, rms, _ = fit_axis(s[in_seed], lat[in_seed], hh[in_seed], r, tol.sigma, axis.coef, max_points=300)
-    rows = np.flatnonzero(in_seed.any(axis=1))
-    # follow from the middle of the seed: the pair's extent may straddle an occluder
-    mid_row = int(rows[np.argmin(np.abs(rows - 0.5 * (rows[0] + rows[-1])))])
+    # follow from the middle of the seed (the pair's extent may straddle an occluder): the seed row
+    # whose points' along-axis coordinate is nearest the pair's centre
+    cnt_seed = in_seed.sum(axis=1)
+    rows = np.flatnonzero(cnt_seed)
+    row_s = np.where(in_seed[rows], s[rows], 0).sum(axis=1) / cnt_seed[rows]
+    mid_row = int(rows[np.argmin(np.abs(row_s - 0.5 * (sc0 + sc1)))])
     i0 = i1 = mid_row
     run = None
     for _ in range(3):
@@ -687,11 +759,28 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
             break
     assert run is not None
     j0, j1 = run
-    # past a bend the next arm's points stay inside the inlier tube for (r + tol) / sin(angle), but
-    # their lateral centroid drifts off the axis: trim such a drifting end (the join puts the vertex)
-    t0, t1 = _trim_drift(inl[j0 : j1 + 1], dl[j0 : j1 + 1], max(0.3 * r, 0.5 * fp_pipe), whole[j0 : j1 + 1])
-    bent0, bent1 = t0 > 0, t1 < j1 - j0
-    j0, j1 = j0 + t0, j0 + t1
+    # past a bend the next arm's points stay inside the inlier tube for (r + tol) / sin(angle) and
+    # their lateral centroid drifts off the axis; they pull the fit towards the next arm. Refit on
+    # the straight part when an end drifts. The run keeps its ends: moving an end on this evidence
+    # alone mistakes sensor holes near the border for bends; a detected next arm is cut at the
+    # true vertex by join_bends.
+    sub = inl[j0 : j1 + 1]
+    srow = np.where(sub, s[j0 : j1 + 1], 0).sum(axis=1) / np.maximum(sub.sum(axis=1), 1)
+    tail_rows = max(3, int(math.ceil(r / fp_pipe)))  # a bent arm stays in the tube >= r along the axis
+    t0, t1, bs0, bs1 = _trim_drift(sub, dl[j0 : j1 + 1], 0.3 * r, whole[j0 : j1 + 1], srow, math.sin(tol.min_bend),
+                                   tail_rows)
+    if bs0 is not None or bs1 is not None:
+        k0, k1 = j0 + t0, j0 + t1
+        a0_, a1_, b0_, b1_ = (float(c) for c in axis.coef)
+        fs = ok[k0 : k1 + 1] & (np.hypot(lat[k0 : k1 + 1] - (a0_ + a1_ * s[k0 : k1 + 1]),
+                                          hh[k0 : k1 + 1] - (b0_ + b1_ * s[k0 : k1 + 1])) <= r + 3 * tol.radial)
+        if np.count_nonzero(fs) >= 8:
+            axis.coef, rms, _ = fit_axis(s[k0 : k1 + 1][fs], lat[k0 : k1 + 1][fs], hh[k0 : k1 + 1][fs], r, tol.sigma,
+                                         axis.coef)
+            a0_, a1_, b0_, b1_ = (float(c) for c in axis.coef)
+            dl = lat - (a0_ + a1_ * s)
+            dh = hh - (b0_ + b1_ * s)
+            inl = ok & (np.hypot(dl, dh) <= r + tol.radial)
     sel = inl[j0 : j1 + 1]
     ss = s[j0 : j1 + 1][sel]
     if ss.size < 8:
@@ -700,8 +789,8 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     # clipped by the image: the run reaches the strip's end, or only unknown pixels remain
     L = ok.shape[0]
     border = max(3, int(math.ceil(shift)) + 2)
-    clip0 = not bent0 and (j0 <= border or not absent[:j0].any())
-    clip1 = not bent1 and (j1 >= L - 1 - border or not absent[j1 + 1 :].any())
+    clip0 = j0 <= border or not absent[:j0].any()
+    clip1 = j1 >= L - 1 - border or not absent[j1 + 1 :].any()
     span = image_span(axis)
     if span is not None and (clip0 or clip1):
         sa, sb = sorted((float((span[0] - o) @ es), float((span[1] - o) @ es)))

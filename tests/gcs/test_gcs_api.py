@@ -213,4 +213,6 @@ def test_token_auth_is_the_default(tmp_path: Path) -> None:
         assert httpx.get(srv.url + "/api/v1/alerts", headers={"Authorization": f"Bearer {token}"}).status_code == 200
         assert httpx.get(srv.url + "/api/v1/alerts", params={"token": "wrong"}).status_code == 401
         assert httpx.get(srv.url + "/healthz").status_code == 200
-        assert httpx.get(srv.url + "/metrics").status_code == 200
+        # the hardening issue: nothing but /healthz answers without authentication
+        assert httpx.get(srv.url + "/metrics").status_code == 401
+        assert httpx.get(srv.url + "/metrics", headers={"Authorization": f"Bearer {token}"}).status_code == 200

@@ -1,0 +1,51 @@
+"""The third-party classes the shipped cascades recognise, and how each one's crops are made.
+
+Windows follow each class's top-down shape with the major axis horizontal (thesis 5.2.2
+trained one cascade per object type; the window sizes here are ours): cars are about 2.4:1,
+rigid trucks 3-4:1, excavators with boom and arm 2-3:1 (the swing widens them), and a person
+seen from above is an ellipse of shoulders about 1.7:1 that covers only ~6 x 4 pixels at the
+operating altitudes (1:50 rig at 1.0-1.2 m, or full size at 40-60 m), hence its small window.
+
+``forward`` is the direction, in the canonical crop, that the object's front is turned to in
+the training crops: vehicles face +x (the major axis runs front to back); a person faces +y
+(the shoulders are the major axis).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from gcs.classify.canonical import CropSpec
+
+__all__ = ["ClassSpec", "CLASS_SPECS", "CLASS_NAMES", "MODELS_DIR", "class_spec"]
+
+#: Where the shipped cascade XML files live (package data).
+MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
+
+
+@dataclass(frozen=True)
+class ClassSpec:
+    name: str
+    crop: CropSpec
+    forward: tuple[float, float] = (1.0, 0.0)
+
+    @property
+    def model_path(self) -> Path:
+        return MODELS_DIR / f"{self.name}.xml"
+
+
+CLASS_SPECS: dict[str, ClassSpec] = {
+    "excavator": ClassSpec("excavator", CropSpec(40, 16)),
+    "truck": ClassSpec("truck", CropSpec(48, 14)),
+    "car": ClassSpec("car", CropSpec(36, 16)),
+    "person": ClassSpec("person", CropSpec(14, 8, margin=0.2), forward=(0.0, 1.0)),
+}
+CLASS_NAMES: tuple[str, ...] = tuple(CLASS_SPECS)
+
+
+def class_spec(name: str) -> ClassSpec:
+    try:
+        return CLASS_SPECS[name]
+    except KeyError:
+        raise ValueError(f"unknown class {name!r} (known: {', '.join(CLASS_NAMES)})") from None

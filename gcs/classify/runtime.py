@@ -1,0 +1,151 @@
+"""Run time: classify one object's RGB region with the shipped cascades (thesis 5.2.2).
+
+The ground station finds objects in depth and crops each one's RGB region (the object's box
+padded by ``max(2, size // 8)``); the question for the cascades is "which class is this
+region". Per region:
+
+1. orientation once: the depth blob's ``mask`` moments when given, else a rotated-rectangle fit
+   to the box (:func:`gcs.classify.canonical.axes_from_image`);
+2. per class, for both 180-degree directions of the axis: the canonical search image (object
+   box at ``box_scale`` x the class window inside ``slack`` x the window) and one
+   ``cv2.CascadeClassifier.detectMultiScale`` call over scales 1 .. slack (``scale_factor``
+   1.06, no grouping) -- a few dozen windows, all of them in OpenCV's C++;
+3. the class fires when at least ``min_hits`` windows (both directions together) pass every
+   stage; its score is ``hits / (hits + min_hits)`` (0.5 at the threshold, towards 1 with
+   more agreeing windows).
+
+``classify_roi(bgr_roi, mask=None) -> [(class, score), ...]`` (best first, empty when no
+cascade fires) uses the cascades in ``gcs/models`` and is what ``gcs.detect`` calls. About
+0.3-1 ms per region on one core (measured by ``bench/bench_classify.py``).
+"""
+
+from __future__ import annotations
+
+import logging
+import threading
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import cv2
+import numpy as np
+
+from gcs.classify.canonical import Axes, axes_from_image, object_axes, search_images, to_gray
+from gcs.classify.classes import CLASS_NAMES, MODELS_DIR, ClassSpec, class_spec
+
+__all__ = ["ClassModel", "RoiClassifier", "classify_roi", "default_classifier", "DEFAULT_MIN_HITS"]
+
+log = logging.getLogger(__name__)
+
+#: Accepted windows needed for a class to fire (chosen on the training regions; see README).
+DEFAULT_MIN_HITS = 2
+
+
+@dataclass
+class ClassModel:
+    """One class's cascade and crop geometry."""
+
+    spec: ClassSpec
+    cascade: cv2.CascadeClassifier
+    path: Path
+
+    @classmethod
+    def load(cls, spec: ClassSpec, path: str | Path | None = None) -> ClassModel:
+        p = Path(path) if path is not None else spec.model_path
+        if not p.is_file():
+            raise FileNotFoundError(f"{p}: cascade not found (run `make models`)")
+        cc = cv2.CascadeClassifier(str(p))
+        if cc.empty():
+            raise ValueError(f"{p}: not a loadable OpenCV cascade")
+        w, h = cc.getOriginalWindowSize()
+        if (w, h) != (spec.crop.width, spec.crop.height):
+            raise ValueError(f"{p}: window {w}x{h}, class {spec.name} expects {spec.crop.width}x{spec.crop.height}")
+        return cls(spec, cc, p)
+
+    def search_images(self, gray: np.ndarray, axes: Axes) -> list[np.ndarray]:
+        return search_images(gray, axes, self.spec.crop)
+
+    def hits(self, gray: np.ndarray, axes: Axes, scale_factor: float = 1.06) -> int:
+        """Windows accepted by every stage, over both directions of the axis (``gray``: the
+        region in 8-bit grey)."""
+        c = self.spec.crop
+        n = 0
+        for img in self.search_images(gray, axes):
+            r = self.cascade.detectMultiScale(
+                img, scaleFactor=scale_factor, minNeighbors=0, minSize=(c.width, c.height), maxSize=img.shape[1::-1]
+            )
+            n += len(r)
+        return n
+
+
+@dataclass
+class RoiClassifier:
+    """The class cascades together; ``classify`` answers "which class is this region"."""
+
+    models: dict[str, ClassModel]
+    min_hits: dict[str, int] = field(default_factory=dict)
+    scale_factor: float = 1.06
+
+    def __post_init__(self) -> None:
+        self._lock = threading.Lock()  # cv2.CascadeClassifier is not documented thread-safe
+
+    @classmethod
+    def load(cls, directory: str | Path | None = None, classes: tuple[str, ...] = CLASS_NAMES,
+             min_hits: int | dict[str, int] = DEFAULT_MIN_HITS) -> RoiClassifier:
+        """Load ``DIR/<class>.xml`` for each class (default: the shipped ``gcs/models``)."""
+        d = Path(directory) if directory is not None else MODELS_DIR
+        models = {c: ClassModel.load(class_spec(c), d / f"{c}.xml") for c in classes}
+        mh = min_hits if isinstance(min_hits, dict) else {c: int(min_hits) for c in classes}
+        return cls(models, mh)
+
+    @staticmethod
+    def axes(bgr_roi: np.ndarray, mask: np.ndarray | None = None) -> Axes:
+        """Orientation of the object in the region: mask moments, else the rectangle fit."""
+        if mask is not None:
+            m = np.asarray(mask, bool)
+            if m.shape != bgr_roi.shape[:2]:
+                raise ValueError(f"mask {m.shape} does not match the region {bgr_roi.shape[:2]}")
+            if m.any():
+                return object_axes(m)
+        return axes_from_image(bgr_roi if bgr_roi.ndim == 3 else cv2.cvtColor(bgr_roi, cv2.COLOR_GRAY2BGR))
+
+    def hits(self, bgr_roi: np.ndarray, mask: np.ndarray | None = None) -> dict[str, int]:
+        """Accepted-window counts per class for one region."""
+        roi = np.asarray(bgr_roi)
+        if roi.ndim not in (2, 3) or roi.shape[0] < 2 or roi.shape[1] < 2 or roi.dtype != np.uint8:
+            raise ValueError(f"region must be an (H, W[, 3]) uint8 image, got {roi.shape} {roi.dtype}")
+        axes = self.axes(roi, mask)
+        gray = to_gray(roi)
+        with self._lock:
+            return {name: m.hits(gray, axes, self.scale_factor) for name, m in self.models.items()}
+
+    def classify(self, bgr_roi: np.ndarray, mask: np.ndarray | None = None) -> list[tuple[str, float]]:
+        """``[(class, score)]`` of the classes whose cascade fires, best first."""
+        out = []
+        for name, n in self.hits(bgr_roi, mask).items():
+            k = self.min_hits.get(name, DEFAULT_MIN_HITS)
+            if n >= k:
+                out.append((name, n / (n + k)))
+        return sorted(out, key=lambda cs: -cs[1])
+
+
+_default: RoiClassifier | None = None
+_default_lock = threading.Lock()
+
+
+def default_classifier() -> RoiClassifier:
+    """The shipped cascades (loaded once); raises FileNotFoundError when they are missing."""
+    global _default
+    with _default_lock:
+        if _default is None:
+            _default = RoiClassifier.load()
+        return _default
+
+
+def classify_roi(bgr_roi: np.ndarray, mask: np.ndarray | None = None) -> list[tuple[str, float]]:
+    """Classify one object region (BGR uint8, the detector's padded box) with the shipped cascades.
+
+    ``mask``: the object's pixels in the region (e.g. its depth blob projected into RGB), used
+    for the orientation when given. Returns ``[(class, score)]`` best first (scores 0.5..1),
+    empty when no class fires.
+    """
+    return default_classifier().classify(bgr_roi, mask)

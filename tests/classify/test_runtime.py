@@ -1,0 +1,92 @@
+"""The shipped cascades at run time: loading, the blank-region probe, accuracy and speed."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from gcs.classify import classify_roi
+from gcs.classify.classes import CLASS_NAMES, CLASS_SPECS
+from gcs.classify.data import render_scene_rois
+from gcs.classify.runtime import ClassModel, RoiClassifier, default_classifier
+
+
+def test_shipped_models_load_with_their_windows():
+    for name, spec in CLASS_SPECS.items():
+        m = ClassModel.load(spec)
+        assert tuple(m.cascade.getOriginalWindowSize()) == (spec.crop.width, spec.crop.height), name
+
+
+def test_blank_and_bad_regions():
+    # gcs.detect probes the cascades with a black 24x24 region when it loads them
+    assert classify_roi(np.zeros((24, 24, 3), np.uint8)) == []
+    assert classify_roi(np.full((40, 70, 3), 128, np.uint8)) == []
+    with pytest.raises(ValueError):
+        classify_roi(np.zeros((24, 24, 3), np.float32))
+    with pytest.raises(ValueError):
+        classify_roi(np.zeros((20, 30, 3), np.uint8), mask=np.ones((5, 5), bool))
+
+
+def test_missing_models_are_reported(tmp_path):
+    with pytest.raises(FileNotFoundError, match="make models"):
+        RoiClassifier.load(tmp_path)
+
+
+@pytest.fixture(scope="module")
+def regions():
+    """Fresh renders (a seed the training data never used): two scenes, ~40 regions."""
+    return [r for i in range(2) for r in render_scene_rois(987654, i)]
+
+
+def test_rendered_regions_are_classified(regions):
+    clf = default_classifier()
+    right = wrong_fires = n_pos = n_neg = 0
+    for r in regions:
+        out = clf.classify(r.bgr, r.mask)
+        fired = {c for c, _ in out}
+        if r.kind in CLASS_NAMES:
+            n_pos += 1
+            right += r.kind in fired
+            wrong_fires += len(fired - {r.kind})
+        else:
+            n_neg += 1
+            wrong_fires += len(fired)
+        assert all(0.5 <= s <= 1.0 for _, s in out)
+    assert n_pos >= 20 and n_neg >= 10
+    assert right >= 0.9 * n_pos
+    assert wrong_fires <= 0.1 * (n_pos + n_neg)
+
+
+def test_classification_is_fast(regions):
+    clf = default_classifier()
+    clf.classify(regions[0].bgr)  # warm up
+    t0 = time.perf_counter()
+    for r in regions:
+        clf.classify(r.bgr)
+    ms = (time.perf_counter() - t0) * 1000.0 / len(regions)
+    assert ms < 5.0, f"{ms:.2f} ms per region"
+
+
+def test_eval_cli_region_and_detection_modes(regions, tmp_path, capsys):
+    import json
+
+    import cv2
+
+    from gcs.classify.cli import eval_main
+    from gcs.classify.data import write_roi_set
+
+    d = write_roi_set(tmp_path / "test", regions)
+    out = tmp_path / "car.json"
+    assert eval_main([str(CLASS_SPECS["car"].model_path), "--test", str(d), "--json", str(out)]) == 0
+    text = capsys.readouterr().out
+    assert "sensitivity" in text and "ROC" in text
+    res = json.loads(out.read_text())
+    assert res["mode"] == "regions" and res["positives"] >= 4 and len(res["roc"]) == 10
+    fullbody = Path(cv2.data.haarcascades) / "haarcascade_fullbody.xml"
+    assert eval_main([str(fullbody), "--test", str(d), "--detect", "person"]) == 0
+    assert "minNeighbors" in capsys.readouterr().out
+    assert eval_main([str(tmp_path / "none.xml"), "--test", str(d)]) == 1
+    assert "cascade not found" in capsys.readouterr().err
