@@ -16,9 +16,8 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
+from harness import PG_STATE as _PG  # noqa: E402
 from harness import create_database, drop_database, start_postgres  # noqa: E402
-
-_PG: dict[str, str | None] = {}
 
 
 @pytest.fixture(scope="session")

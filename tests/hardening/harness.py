@@ -24,6 +24,9 @@ ROOT = Path(__file__).resolve().parents[2]
 PY = sys.executable
 ADMIN_TOKEN = "hardening-admin-token-0123456789abcdef"
 
+# Which PostgreSQL server the session uses: {"url": URL or None, "why": reason}, filled by conftest.
+PG_STATE: dict[str, str | None] = {}
+
 
 def free_port(kind: int = socket.SOCK_STREAM) -> int:
     with socket.socket(socket.AF_INET, kind) as s:

@@ -80,9 +80,10 @@ def test_sigkill_and_restart_mid_flight(tmp_path: Path, uav1: tuple[Path, Any]) 
         gcs.kill()  # SIGKILL: no shutdown code runs
         time.sleep(1.0)
         gcs.start()  # same ports, same data directory; the aircraft never stopped
-        assert air.sent > sent_at_kill, "the aircraft stopped streaming"
-        # one more whole pass: every box seen again after the restart, the third for the first time
-        wait_until(lambda: air.sent >= sent_at_kill + air.frames_per_pass + 20, 60, 0.5, "a pass after the restart")
+        sent_at_restart = air.sent
+        assert sent_at_restart > sent_at_kill, "the aircraft stopped streaming"
+        # one more whole pass with the server up: every box seen again, the third for the first time
+        wait_until(lambda: air.sent >= sent_at_restart + air.frames_per_pass + 20, 60, 0.5, "a pass after the restart")
         assert air._thread is not None and air._thread.is_alive()
         air.stop()
         _quiet(gcs)
@@ -124,9 +125,9 @@ def _outage_seconds(kind: str) -> float:
     """30 s for PostgreSQL; the SQLite lock is shorter when PostgreSQL ran (time budget), else 30 s too."""
     if kind.startswith("postgresql"):
         return OUTAGE_S
-    from conftest import _PG
+    from harness import PG_STATE
 
-    pg_ran = bool(_PG.get("url"))
+    pg_ran = bool(PG_STATE.get("url"))
     return float(os.environ.get("HARDENING_SQLITE_LOCK_S", "15")) if pg_ran else OUTAGE_S
 
 
