@@ -27,8 +27,8 @@ Steps and where they differ from the thesis:
    when, on the pixels whose viewing rays pass through the pipe's centre line, readings that are
    not on the cylinder's surface outnumber those that are -- the ground behind it (its end) or
    something in front of it (an occluder: the labels end a segment there) -- or when an object
-   reaches the pipe's height on both sides of its silhouette (a bucket or an arm lying across
-   it). Three absent rows end the run (the labels bridge gaps of up to 2 px); holes and shadows
+   reaches the pipe's bottom on both sides of its silhouette (a bucket or an arm lying across
+   it, often at the pipe top's own depth, so depth alone cannot see it on the centre line). Three absent rows end the run (the labels bridge gaps of up to 2 px); holes and shadows
    are unknown and bridged. When the run reaches the image border, or only unknown pixels lie
    between it and the border, the end is the axis clipped to the image frustum -- how the labels
    define a visible segment. A part of the pair beyond an occluder is queued as a new candidate.
