@@ -31,7 +31,8 @@ system-deps:
 	@scripts/apt-install.sh /usr/bin/chromium chromium
 
 test: setup $(MAVPROXY) system-deps
-	$(PY) -m pytest -q
+	@PGURL=$$(bash scripts/postgres.sh 2>.postgres.log) || { echo "PostgreSQL unavailable (see .postgres.log): its tests are skipped"; PGURL=; }; \
+	GCS_TEST_POSTGRES_URL=$$PGURL $(PY) -m pytest -q
 
 demo: setup
 	$(PY) -m gcs demo

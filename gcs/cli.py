@@ -18,6 +18,9 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "train-cascade": ("gcs.classify.cli:train_main", "train a Haar cascade (OpenCV XML)"),
     "eval-cascade": ("gcs.classify.cli:eval_main", "evaluate a Haar cascade on a test set"),
     "replay": ("gcs.replay:replay_main", "stream a recorded flight into a ground station"),
+    "users": ("gcs.auth.cli:users_main", "operator accounts: add | list | remove | passwd | set-role | disable | enable"),
+    "tokens": ("gcs.auth.cli:tokens_main", "API tokens: create | list | revoke"),
+    "keys": ("gcs.auth.cli:keys_main", "vehicle link keys: issue | rotate | retire | list"),
     "demo": ("gcs.demo:demo_main", "the whole system: ground station + simulated aircraft with intruders, until Ctrl-C"),
 }
 

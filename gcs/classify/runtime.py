@@ -93,7 +93,15 @@ class RoiClassifier:
              min_hits: int | dict[str, int] = DEFAULT_MIN_HITS) -> RoiClassifier:
         """Load ``DIR/<class>.xml`` for each class (default: the shipped ``gcs/models``)."""
         d = Path(directory) if directory is not None else MODELS_DIR
-        models = {c: ClassModel.load(class_spec(c), d / f"{c}.xml") for c in classes}
+        missing = [c for c in classes if not (d / f"{c}.xml").is_file()]
+        if len(missing) == len(classes):
+            raise FileNotFoundError(f"{d}: no cascade found for {', '.join(classes)} (run `make models`)")
+        for c in missing:
+            # A ground station with one model missing still classifies the other classes; the
+            # size classifier of gcs.detect remains the second opinion for the missing one.
+            log.warning("%s: cascade not found (run `make models`); class %r is not classified by a cascade",
+                        d / f"{c}.xml", c)
+        models = {c: ClassModel.load(class_spec(c), d / f"{c}.xml") for c in classes if c not in missing}
         mh = min_hits if isinstance(min_hits, dict) else {c: int(min_hits) for c in classes}
         return cls(models, mh)
 

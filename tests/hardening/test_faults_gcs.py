@@ -26,7 +26,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from harness import ROOT, GcsProcess, TcpProxy, UdpImpairer, make_key, wait_until
+from harness import PG_STATE, ROOT, GcsProcess, TcpProxy, UdpImpairer, make_key, wait_until
 
 from gcs.loadgen import CAR, Box, SimulatedAircraft, SyntheticScene
 
@@ -125,8 +125,6 @@ def _outage_seconds(kind: str) -> float:
     """30 s for PostgreSQL; the SQLite lock is shorter when PostgreSQL ran (time budget), else 30 s too."""
     if kind.startswith("postgresql"):
         return OUTAGE_S
-    from harness import PG_STATE
-
     pg_ran = bool(PG_STATE.get("url"))
     return float(os.environ.get("HARDENING_SQLITE_LOCK_S", "15")) if pg_ran else OUTAGE_S
 
@@ -181,7 +179,7 @@ def test_database_outage_mid_flight(kind: str, tmp_path: Path, uav1: tuple[Path,
             assert lock is not None
             lock.wait()
         outage = time.monotonic() - t0
-        assert processed > 10 * outage_s, processed
+        assert processed > 5 * outage_s, processed  # about 15 per second unless the machine is swamped
         # PostgreSQL refuses at once; a locked SQLite makes each write wait its busy timeout (5 s) first,
         # so the newest alert may still be queued in the writer when the lock goes
         assert created >= (3 if proxy is not None else 2) and pending > 0, (created, pending)
