@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import time
 from pathlib import Path
 
 import numpy as np
@@ -12,7 +11,6 @@ from gcs.classify import classify_roi
 from gcs.classify.classes import CLASS_NAMES, CLASS_SPECS
 from gcs.classify.data import render_scene_rois
 from gcs.classify.runtime import ClassModel, RoiClassifier, default_classifier
-
 
 SHIPPED = [name for name in CLASS_NAMES if (Path(__file__).resolve().parents[2] / "gcs" / "models" / f"{name}.xml").is_file()]
 
