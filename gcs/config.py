@@ -18,6 +18,7 @@ from pydantic_settings import BaseSettings, SettingsConfigDict
 
 from gcs.auth.settings import AuthSettings
 from gcs.retention import RetentionSettings
+from onboard.config import deep_merge
 
 __all__ = [
     "AlertSettings",
@@ -186,13 +187,7 @@ def load_settings(config_file: str | Path | None = None, **overrides: Any) -> GC
         if not isinstance(file_values, dict):
             raise ValueError(f"{path}: ground station config must be a JSON object")
     env = GCSSettings().model_dump(exclude_unset=True)
-    merged = _deep_merge(file_values, env)
-    merged = _deep_merge(merged, {k: v for k, v in overrides.items() if v is not None})
+    merged = deep_merge(file_values, env)
+    merged = deep_merge(merged, {k: v for k, v in overrides.items() if v is not None})
     return GCSSettings.model_validate(merged)
 
-
-def _deep_merge(base: dict[str, Any], top: dict[str, Any]) -> dict[str, Any]:
-    out = dict(base)
-    for k, v in top.items():
-        out[k] = _deep_merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
-    return out

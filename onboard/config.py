@@ -16,7 +16,7 @@ from typing import Any
 from pydantic import BaseModel, Field
 from pydantic_settings import BaseSettings, SettingsConfigDict
 
-__all__ = ["LinkSettings", "MavlinkSettings", "NavigationSettings", "OnboardSettings", "load_settings"]
+__all__ = ["LinkSettings", "deep_merge", "MavlinkSettings", "NavigationSettings", "OnboardSettings", "load_settings"]
 
 
 class LinkSettings(BaseModel):
@@ -70,13 +70,14 @@ def load_settings(config_file: str | Path | None = None, **overrides: Any) -> On
         except (OSError, json.JSONDecodeError) as exc:
             raise ValueError(f"{path}: cannot read onboard config ({exc})") from exc
     env = OnboardSettings().model_dump(exclude_unset=True)
-    merged = _deep_merge(file_values, env)
-    merged = _deep_merge(merged, {k: v for k, v in overrides.items() if v is not None})
+    merged = deep_merge(file_values, env)
+    merged = deep_merge(merged, {k: v for k, v in overrides.items() if v is not None})
     return OnboardSettings.model_validate(merged)
 
 
-def _deep_merge(base: dict[str, Any], top: dict[str, Any]) -> dict[str, Any]:
+def deep_merge(base: dict[str, Any], top: dict[str, Any]) -> dict[str, Any]:
+    """``base`` updated by ``top``, recursing into nested dicts (used by the GCS settings too)."""
     out = dict(base)
     for k, v in top.items():
-        out[k] = _deep_merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+        out[k] = deep_merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
     return out
