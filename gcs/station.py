@@ -207,11 +207,10 @@ class _Worker:
                     self.cv.wait(0.5)
                 if not self.running and not any(self.pending.values()):
                     return
-                item = None
-                for q in self.pending.values():
-                    if q:
-                        item = q.popleft()
-                        break
+                # Oldest frame first across vehicles: serving the first vehicle with frames waiting
+                # starved the others under load (8 aircraft: 0 drops for uav1, 1079 for uav7).
+                ready = [q for q in self.pending.values() if q]
+                item = min(ready, key=lambda q: getattr(q[0], "t_received", 0.0) or 0.0).popleft() if ready else None
                 self.busy = True
             if item is not None:
                 try:
