@@ -41,6 +41,20 @@ bench: setup
 	$(PIP) install -q -c constraints.txt -e ".[bench]"
 	@for b in bench/bench_*.py; do echo "== $$b"; $(PY) $$b || exit 1; done
 
+# Retrain the shipped cascades from seeds (gcs/models/README.md: recipe, numbers, ~20 min of
+# training plus ~20 min of rendering on 2 cores). Training data goes to var/ and is not committed.
+CASCADE_DATA := var/cascade-data
+CASCADE_TRAIN := --stages 20 --max-features 30000 --seed 1 --quiet
+models: setup
+	$(PY) -m gcs.classify.data --out $(CASCADE_DATA) --n 1500 --test 400 --extra-person 3000 --seed 1 --reuse
+	@for c in excavator truck car; do \
+	  $(PY) -m gcs train-cascade --class $$c --pos $(CASCADE_DATA)/$$c/pos.npy --neg $(CASCADE_DATA)/$$c/neg.npy \
+	    --out gcs/models/$$c.xml --work var/cascade-work/$$c --num-pos 2000 --num-neg 2000 $(CASCADE_TRAIN) || exit 1; \
+	done
+	$(PY) -m gcs train-cascade --class person --pos $(CASCADE_DATA)/person/pos.npy --neg $(CASCADE_DATA)/person/neg.npy \
+	  --out gcs/models/person.xml --work var/cascade-work/person --num-pos 4000 --num-neg 3000 $(CASCADE_TRAIN)
+	$(PY) bench/bench_classify.py --no-kernels --json gcs/models/evaluation.json
+
 lint: setup
 	$(PY) -m ruff check onboard gcs tests bench
 

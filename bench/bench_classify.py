@@ -11,6 +11,7 @@ machine are noisy; the script prints what it measured.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import sys
 import time
@@ -97,19 +98,27 @@ def bench_runtime(clf: RoiClassifier, rois) -> dict:
     return out
 
 
+def _dilated(rois, px: int):
+    k = np.ones((2 * px + 1, 2 * px + 1), np.uint8)
+    return [dataclasses.replace(r, mask=cv2.dilate(r.mask.astype(np.uint8), k).astype(bool)) for r in rois]
+
+
 def bench_accuracy(models: dict[str, ClassModel], clf: RoiClassifier, rois) -> dict:
     out: dict = {"classes": {}}
-    print(f"\nper-class results on {len(rois)} held-back regions (min_hits {DEFAULT_MIN_HITS}):")
-    print(f"  {'class':10s} {'orient':7s} {'pos':>5s} {'neg':>5s} {'sensitivity':>11s} {'specificity':>11s} "
+    print(f"\nper-class results on {len(rois)} held-back regions (min_hits {DEFAULT_MIN_HITS}); orientation from the")
+    print("exact mask, the mask grown by 2 px (like a dilated depth blob), or the box fit without a mask:")
+    print(f"  {'class':10s} {'orient':8s} {'pos':>5s} {'neg':>5s} {'sensitivity':>11s} {'specificity':>11s} "
           f"{'ms/region':>9s}  false positives")
+    grown = _dilated(rois, 2)
     for name, m in models.items():
         out["classes"][name] = {}
-        for use_mask in (True, False):
-            ev = evaluate_regions(m, rois, use_mask=use_mask)
+        for key, label, regions, use_mask in (("mask", "mask", rois, True), ("mask_grown2", "mask+2px", grown, True),
+                                              ("no_mask", "fit", rois, False)):
+            ev = evaluate_regions(m, regions, use_mask=use_mask)
             s = ev.summary(DEFAULT_MIN_HITS)
-            out["classes"][name]["mask" if use_mask else "no_mask"] = s
+            out["classes"][name][key] = s
             fp = ", ".join(f"{k} {v}" for k, v in sorted(s["false_positives_by_kind"].items())) or "-"
-            print(f"  {name:10s} {'mask' if use_mask else 'fit':7s} {s['positives']:5d} {s['negatives']:5d} "
+            print(f"  {name:10s} {label:8s} {s['positives']:5d} {s['negatives']:5d} "
                   f"{s['sensitivity']:11.4f} {s['specificity']:11.4f} {s['ms_mean']:9.2f}  {fp}")
     for use_mask in (True, False):
         table, _ = confusion(clf, rois, use_mask=use_mask)

@@ -38,6 +38,7 @@ __all__ = [
     "detector_pad",
     "estimate_mask",
     "inner_box",
+    "mask_axes",
     "object_axes",
     "to_gray",
 ]
@@ -113,6 +114,26 @@ def object_axes(mask: np.ndarray) -> Axes:
     mu, mv = (u0 + u1) / 2.0, (v0 + v1) / 2.0
     cx, cy = cx + mu * c - mv * s, cy + mu * s + mv * c
     return Axes(cx, cy, angle, max(length, 1.0), max(width, 1.0))
+
+
+def mask_axes(mask: np.ndarray) -> Axes:
+    """:func:`object_axes` of a depth-blob mask in a detector region, extents corrected for growth.
+
+    A mask made from projected depth points and dilated over their spacing is a pixel or two
+    larger than the object, which shrinks the object in the canonical crop (a 2-pixel growth
+    is +50 % on a 8-pixel person). The region's padding tells the object's box
+    (:func:`inner_box`, from the points' 0.5-99.5 % extent); the mask's own box exceeds it by
+    about twice the growth (minus ~1 pixel for an exact silhouette), and the length and width
+    are reduced by that much (at most 4 pixels a side).
+    """
+    axes = object_axes(mask)
+    ys, xs = np.nonzero(mask)
+    _, _, bw, bh = inner_box(mask.shape)
+    excess = ((int(xs.max() - xs.min()) + 1 - bw) + (int(ys.max() - ys.min()) + 1 - bh)) / 4.0
+    g = float(np.clip(excess - 0.5, 0.0, 4.0))
+    if g == 0.0:
+        return axes
+    return Axes(axes.cx, axes.cy, axes.angle, max(1.0, axes.length - 2 * g), max(1.0, axes.width - 2 * g))
 
 
 def detector_pad(size: int) -> int:

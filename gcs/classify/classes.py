@@ -9,6 +9,13 @@ operating altitudes (1:50 rig at 1.0-1.2 m, or full size at 40-60 m), hence its 
 ``forward`` is the direction, in the canonical crop, that the object's front is turned to in
 the training crops: vehicles face +x (the major axis runs front to back); a person faces +y
 (the shoulders are the major axis).
+
+``size_px`` is the object length (major axis, region pixels) over which a class's cascade is
+consulted at all: the 0.5-99.5 % range of the training objects at the operating altitudes
+(person 5-15, car 31-60, excavator 61-126, truck 63-133 px) widened by 0.6x / 1.7x. A cascade
+trained on 6-pixel people has no business judging a building shrunk to its window -- the
+same prior ``detectMultiScale`` expresses with ``minSize``/``maxSize``. At another altitude
+scale the range (``RoiClassifier(size_scale=...)``): objects twice as large in pixels, 2.0.
 """
 
 from __future__ import annotations
@@ -28,7 +35,12 @@ MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
 class ClassSpec:
     name: str
     crop: CropSpec
+    size_px: tuple[float, float]
     forward: tuple[float, float] = (1.0, 0.0)
+
+    def in_range(self, length_px: float, size_scale: float = 1.0) -> bool:
+        """Whether an object of ``length_px`` (major axis, pixels) is within the class's size prior."""
+        return self.size_px[0] * size_scale <= length_px <= self.size_px[1] * size_scale
 
     @property
     def model_path(self) -> Path:
@@ -36,10 +48,10 @@ class ClassSpec:
 
 
 CLASS_SPECS: dict[str, ClassSpec] = {
-    "excavator": ClassSpec("excavator", CropSpec(40, 16)),
-    "truck": ClassSpec("truck", CropSpec(48, 14)),
-    "car": ClassSpec("car", CropSpec(36, 16)),
-    "person": ClassSpec("person", CropSpec(14, 8, margin=0.2), forward=(0.0, 1.0)),
+    "excavator": ClassSpec("excavator", CropSpec(40, 16), (37.0, 215.0)),
+    "truck": ClassSpec("truck", CropSpec(48, 14), (38.0, 225.0)),
+    "car": ClassSpec("car", CropSpec(36, 16), (18.5, 102.0)),
+    "person": ClassSpec("person", CropSpec(14, 8, margin=0.2), (3.0, 26.0), forward=(0.0, 1.0)),
 }
 CLASS_NAMES: tuple[str, ...] = tuple(CLASS_SPECS)
 

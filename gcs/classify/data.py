@@ -40,7 +40,7 @@ from gcs.classify.canonical import (
     axes_from_image,
     canonical_crop,
     detector_pad,
-    object_axes,
+    mask_axes,
     search_images,
     to_gray,
 )
@@ -340,7 +340,7 @@ def _roi_axes(roi: RoiSample, use_mask: bool, rng: np.random.Generator) -> Axes 
     try:
         if use_mask:
             m = _jitter_mask(roi.mask, rng)
-            return object_axes(m if m.any() else roi.mask)
+            return mask_axes(m if m.any() else roi.mask)
         return axes_from_image(roi.bgr)
     except ValueError:
         return None
@@ -373,7 +373,8 @@ def positive_windows(rois: list[RoiSample], spec: ClassSpec, rng: np.random.Gene
 
 def negative_images(rois: list[RoiSample], spec: ClassSpec, rng: np.random.Generator) -> np.ndarray:
     """Run-time search images ``(M, h, w)`` of every region not of ``spec``'s class:
-    both orientations through both orientation paths (mask and rectangle fit)."""
+    both orientations through both orientation paths (mask and rectangle fit), for the
+    regions the class is consulted on at all (its size prior, ``ClassSpec.size_px``)."""
     out = []
     for roi in rois:
         if roi.kind == spec.name:
@@ -381,7 +382,7 @@ def negative_images(rois: list[RoiSample], spec: ClassSpec, rng: np.random.Gener
         gray = to_gray(roi.bgr)
         for use_mask in (True, False):
             axes = _roi_axes(roi, use_mask, rng)
-            if axes is None:
+            if axes is None or not spec.in_range(axes.length):
                 continue
             out += search_images(gray, axes, spec.crop)
     if not out:

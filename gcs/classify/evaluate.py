@@ -72,13 +72,13 @@ class RegionEval:
 
 
 def evaluate_regions(model: ClassModel, rois: list[RoiSample], *, use_mask: bool = True,
-                     scale_factor: float = 1.06) -> RegionEval:
+                     scale_factor: float = 1.06, size_scale: float = 1.0) -> RegionEval:
     """Run one class cascade on every region the way :class:`RoiClassifier` does."""
     hp, hn, kinds, ms = [], [], [], []
     for r in rois:
         t0 = time.perf_counter()
         axes = RoiClassifier.axes(r.bgr, r.mask if use_mask else None)
-        n = model.hits(to_gray(r.bgr), axes, scale_factor)
+        n = model.hits(to_gray(r.bgr), axes, scale_factor, size_scale)
         ms.append((time.perf_counter() - t0) * 1000.0)
         if r.kind == model.spec.name:
             hp.append(n)

@@ -4,8 +4,10 @@ The ground station finds objects in depth and crops each one's RGB region (the o
 padded by ``max(2, size // 8)``); the question for the cascades is "which class is this
 region". Per region:
 
-1. orientation once: the depth blob's ``mask`` moments when given, else a rotated-rectangle fit
-   to the box (:func:`gcs.classify.canonical.axes_from_image`);
+1. orientation once: the depth blob's ``mask`` moments when given (extents corrected for a
+   dilated mask), else a rotated-rectangle fit
+   to the box (:func:`gcs.classify.canonical.axes_from_image`); a class is only consulted for
+   objects whose length lies in its size prior (``ClassSpec.size_px``);
 2. per class, for both 180-degree directions of the axis: the canonical search image (object
    box at ``box_scale`` x the class window inside ``slack`` x the window) and one
    ``cv2.CascadeClassifier.detectMultiScale`` call over scales 1 .. slack (``scale_factor``
@@ -15,8 +17,8 @@ region". Per region:
    more agreeing windows).
 
 ``classify_roi(bgr_roi, mask=None) -> [(class, score), ...]`` (best first, empty when no
-cascade fires) uses the cascades in ``gcs/models`` and is what ``gcs.detect`` calls. About
-0.3-1 ms per region on one core (measured by ``bench/bench_classify.py``).
+cascade fires) uses the cascades in ``gcs/models`` and is what ``gcs.detect`` calls: 0.7 ms
+per region with a mask, 1.2 ms without, for all four classes (``bench/bench_classify.py``).
 """
 
 from __future__ import annotations
@@ -29,14 +31,15 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-from gcs.classify.canonical import Axes, axes_from_image, object_axes, search_images, to_gray
+from gcs.classify.canonical import Axes, axes_from_image, mask_axes, search_images, to_gray
 from gcs.classify.classes import CLASS_NAMES, MODELS_DIR, ClassSpec, class_spec
 
 __all__ = ["ClassModel", "RoiClassifier", "classify_roi", "default_classifier", "DEFAULT_MIN_HITS"]
 
 log = logging.getLogger(__name__)
 
-#: Accepted windows needed for a class to fire (chosen on the training regions; see README).
+#: Accepted windows needed for a class to fire (fixed beforehand; the ROC over it is in
+#: ``gcs/models/README.md``).
 DEFAULT_MIN_HITS = 2
 
 
@@ -64,9 +67,11 @@ class ClassModel:
     def search_images(self, gray: np.ndarray, axes: Axes) -> list[np.ndarray]:
         return search_images(gray, axes, self.spec.crop)
 
-    def hits(self, gray: np.ndarray, axes: Axes, scale_factor: float = 1.06) -> int:
+    def hits(self, gray: np.ndarray, axes: Axes, scale_factor: float = 1.06, size_scale: float = 1.0) -> int:
         """Windows accepted by every stage, over both directions of the axis (``gray``: the
-        region in 8-bit grey)."""
+        region in 8-bit grey); 0 for an object outside the class's size prior."""
+        if not self.spec.in_range(axes.length, size_scale):
+            return 0
         c = self.spec.crop
         n = 0
         for img in self.search_images(gray, axes):
@@ -84,14 +89,19 @@ class RoiClassifier:
     models: dict[str, ClassModel]
     min_hits: dict[str, int] = field(default_factory=dict)
     scale_factor: float = 1.06
+    size_scale: float = 1.0  # object pixel size relative to the operating altitudes (see classes.py)
 
     def __post_init__(self) -> None:
         self._lock = threading.Lock()  # cv2.CascadeClassifier is not documented thread-safe
 
     @classmethod
     def load(cls, directory: str | Path | None = None, classes: tuple[str, ...] = CLASS_NAMES,
-             min_hits: int | dict[str, int] = DEFAULT_MIN_HITS) -> RoiClassifier:
-        """Load ``DIR/<class>.xml`` for each class (default: the shipped ``gcs/models``)."""
+             min_hits: int | dict[str, int] = DEFAULT_MIN_HITS, size_scale: float = 1.0) -> RoiClassifier:
+        """Load ``DIR/<class>.xml`` for each class (default: the shipped ``gcs/models``).
+
+        ``size_scale``: how much larger objects appear in pixels than at the operating
+        altitudes the cascades were trained for (1:50 rig at ~1.1 m, full size at ~50 m).
+        """
         d = Path(directory) if directory is not None else MODELS_DIR
         missing = [c for c in classes if not (d / f"{c}.xml").is_file()]
         if len(missing) == len(classes):
@@ -103,17 +113,18 @@ class RoiClassifier:
                         d / f"{c}.xml", c)
         models = {c: ClassModel.load(class_spec(c), d / f"{c}.xml") for c in classes if c not in missing}
         mh = min_hits if isinstance(min_hits, dict) else {c: int(min_hits) for c in classes}
-        return cls(models, mh)
+        return cls(models, mh, size_scale=size_scale)
 
     @staticmethod
     def axes(bgr_roi: np.ndarray, mask: np.ndarray | None = None) -> Axes:
-        """Orientation of the object in the region: mask moments, else the rectangle fit."""
+        """Orientation of the object in the region: mask moments (:func:`mask_axes`), else the
+        rectangle fit (:func:`axes_from_image`)."""
         if mask is not None:
             m = np.asarray(mask, bool)
             if m.shape != bgr_roi.shape[:2]:
                 raise ValueError(f"mask {m.shape} does not match the region {bgr_roi.shape[:2]}")
             if m.any():
-                return object_axes(m)
+                return mask_axes(m)
         return axes_from_image(bgr_roi if bgr_roi.ndim == 3 else cv2.cvtColor(bgr_roi, cv2.COLOR_GRAY2BGR))
 
     def hits(self, bgr_roi: np.ndarray, mask: np.ndarray | None = None) -> dict[str, int]:
@@ -124,7 +135,7 @@ class RoiClassifier:
         axes = self.axes(roi, mask)
         gray = to_gray(roi)
         with self._lock:
-            return {name: m.hits(gray, axes, self.scale_factor) for name, m in self.models.items()}
+            return {name: m.hits(gray, axes, self.scale_factor, self.size_scale) for name, m in self.models.items()}
 
     def classify(self, bgr_roi: np.ndarray, mask: np.ndarray | None = None) -> list[tuple[str, float]]:
         """``[(class, score)]`` of the classes whose cascade fires, best first."""

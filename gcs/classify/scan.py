@@ -4,11 +4,11 @@
 factor accumulated in double, stored as float) while the scaled window fits both the image
 and ``maxSize`` (those below ``minSize`` are skipped); each level is the image resized to
 ``cvRound(size / (float)scale)`` -- bilinearly, bit-exactly as ``INTER_LINEAR_EXACT`` (found
-empirically on OpenCV 5.1: plain ``INTER_LINEAR`` differs in a few pixels); windows on a grid of step 2 (step 1 from
-scale 2 up) with ``x <= level_width - W`` and the rows of OpenCV's parallel stripes
-(:func:`scan_levels`); when a window is rejected by stage 0 the next one in the row is
-skipped. A detection is reported as ``(cvRound(x * s), cvRound(y * s), cvRound(W * s),
-cvRound(H * s))`` clipped to the image.
+empirically on OpenCV 5.1: plain ``INTER_LINEAR`` differs in a few pixels); windows on a grid
+of step 2 (step 1 from scale 2 up) with ``x <= level_width - W`` and the rows of OpenCV's
+parallel stripes (:func:`scan_levels`); when a window is rejected by stage 0 the next one in
+the row is skipped. A detection is reported as ``(cvRound(x * s), cvRound(y * s),
+cvRound(W * s), cvRound(H * s))`` clipped to the image.
 
 :func:`emulate_detect` reproduces the raw (ungrouped) detections with the Python evaluator;
 the tests compare it with OpenCV window for window.

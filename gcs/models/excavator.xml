@@ -21,2304 +21,2091 @@
     <!-- stage 0 -->
     <_>
       <maxWeakCount>10</maxWeakCount>
-      <stageThreshold>-1.478988886e+00</stageThreshold>
+      <stageThreshold>-1.385618687e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 0 2.847114205e-02</internalNodes>
+            0 -1 0 -2.079236880e-02</internalNodes>
           <leafValues>
-            -4.353859425e-01 5.926800370e-01</leafValues></_>
+            5.841372013e-01 -5.107778907e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 1 -2.292294055e-02</internalNodes>
+            0 -1 1 2.794338949e-02</internalNodes>
           <leafValues>
-            5.353538394e-01 -4.090138376e-01</leafValues></_>
+            -3.819843531e-01 6.270681620e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 2 1.073547639e-02</internalNodes>
+            0 -1 2 2.262253501e-02</internalNodes>
           <leafValues>
-            -2.273483276e-01 6.390385628e-01</leafValues></_>
+            -2.931528986e-01 5.225034952e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 3 1.135057583e-02</internalNodes>
+            0 -1 3 8.807590231e-03</internalNodes>
           <leafValues>
-            -2.354894429e-01 6.282898784e-01</leafValues></_>
+            -2.648938298e-01 6.382040977e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 4 -4.020538181e-03</internalNodes>
+            0 -1 4 1.022441778e-02</internalNodes>
           <leafValues>
-            3.755135238e-01 -3.428451419e-01</leafValues></_>
+            -1.855913252e-01 6.487057805e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 5 -8.835140616e-04</internalNodes>
+            0 -1 5 -6.256617606e-03</internalNodes>
           <leafValues>
-            5.418078303e-01 -2.396052480e-01</leafValues></_>
+            4.102436304e-01 -2.956996262e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 5 1.128149452e-03</internalNodes>
+            0 -1 6 -3.919046000e-02</internalNodes>
           <leafValues>
-            -1.433638483e-01 6.252691150e-01</leafValues></_>
+            4.405594766e-01 -2.315405756e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 6 -6.773686502e-03</internalNodes>
+            0 -1 7 2.590429969e-03</internalNodes>
           <leafValues>
-            5.685432553e-01 -2.100798637e-01</leafValues></_>
+            -1.570421010e-01 5.825587511e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 7 -2.953035291e-03</internalNodes>
+            0 -1 8 -7.366835140e-03</internalNodes>
           <leafValues>
-            6.105972528e-01 -1.421507150e-01</leafValues></_>
+            4.413872659e-01 -2.446147650e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 8 -1.710411976e-03</internalNodes>
+            0 -1 9 -2.510890365e-03</internalNodes>
           <leafValues>
-            7.169061303e-01 -1.217724532e-01</leafValues></_>
+            5.075786710e-01 -2.132689804e-01</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 1 -->
     <_>
-      <maxWeakCount>13</maxWeakCount>
-      <stageThreshold>-1.288670063e+00</stageThreshold>
+      <maxWeakCount>14</maxWeakCount>
+      <stageThreshold>-1.451431990e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 9 -2.521098591e-02</internalNodes>
+            0 -1 10 1.193295140e-02</internalNodes>
           <leafValues>
-            4.637096822e-01 -4.563491940e-01</leafValues></_>
+            -4.005328715e-01 5.160183311e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 10 3.396797460e-03</internalNodes>
+            0 -1 11 1.103970036e-02</internalNodes>
           <leafValues>
-            -4.076615274e-01 4.305199981e-01</leafValues></_>
+            -5.161510110e-01 4.018529058e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 11 1.026742999e-02</internalNodes>
+            0 -1 12 7.598784752e-03</internalNodes>
           <leafValues>
-            -2.029062957e-01 6.448631883e-01</leafValues></_>
+            -2.320035547e-01 6.257032156e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 12 -3.366967663e-03</internalNodes>
+            0 -1 13 -1.252602600e-02</internalNodes>
           <leafValues>
-            6.038290858e-01 -2.788923383e-01</leafValues></_>
+            5.292111635e-01 -2.582473457e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 13 3.078834154e-03</internalNodes>
+            0 -1 14 -4.818122834e-03</internalNodes>
           <leafValues>
-            -1.624986678e-01 6.031901836e-01</leafValues></_>
+            5.671173930e-01 -1.634102762e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 14 -3.925299272e-03</internalNodes>
+            0 -1 15 8.269842714e-03</internalNodes>
           <leafValues>
-            4.872030914e-01 -2.423526645e-01</leafValues></_>
+            -2.413472533e-01 4.425568283e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 15 3.389794379e-03</internalNodes>
+            0 -1 16 -1.780537963e-01</internalNodes>
           <leafValues>
-            -2.735984623e-01 3.635694981e-01</leafValues></_>
+            -6.752488017e-01 1.902932823e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 16 1.312205009e-02</internalNodes>
+            0 -1 17 -4.234051798e-03</internalNodes>
           <leafValues>
-            -1.936591417e-01 5.816197991e-01</leafValues></_>
+            3.534390628e-01 -2.937690318e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 17 1.033579931e-03</internalNodes>
+            0 -1 18 -2.691691276e-03</internalNodes>
           <leafValues>
-            -1.826445758e-01 6.015222669e-01</leafValues></_>
+            4.670651555e-01 -2.081513852e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 18 -1.113699004e-02</internalNodes>
+            0 -1 19 1.768859103e-03</internalNodes>
           <leafValues>
-            4.602991641e-01 -2.070408463e-01</leafValues></_>
+            -1.656472981e-01 4.861942232e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 19 6.240663584e-03</internalNodes>
+            0 -1 20 -7.940476760e-03</internalNodes>
           <leafValues>
-            -4.115596712e-01 2.395277470e-01</leafValues></_>
+            5.642951727e-01 -1.507845223e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 20 -4.877721425e-03</internalNodes>
+            0 -1 21 -1.016657334e-03</internalNodes>
           <leafValues>
-            6.412116885e-01 -1.368857771e-01</leafValues></_>
+            4.798882902e-01 -1.774134040e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 21 -4.861999303e-03</internalNodes>
+            0 -1 22 1.605340745e-03</internalNodes>
           <leafValues>
-            4.867359400e-01 -1.824818850e-01</leafValues></_>
+            -1.928495020e-01 4.237673283e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 23 2.618006431e-03</internalNodes>
+          <leafValues>
+            -2.112632990e-01 4.051828980e-01</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 2 -->
     <_>
       <maxWeakCount>18</maxWeakCount>
-      <stageThreshold>-1.299103022e+00</stageThreshold>
+      <stageThreshold>-1.332191110e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 22 3.192614298e-03</internalNodes>
+            0 -1 24 1.651604474e-02</internalNodes>
           <leafValues>
-            -5.121630430e-01 3.142396212e-01</leafValues></_>
+            -3.286071718e-01 4.918851554e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 23 7.090496831e-03</internalNodes>
+            0 -1 25 -2.148272470e-02</internalNodes>
           <leafValues>
-            -4.402230978e-01 3.175794482e-01</leafValues></_>
+            3.429732323e-01 -4.390760362e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 24 2.216552384e-02</internalNodes>
+            0 -1 26 -5.803653970e-03</internalNodes>
           <leafValues>
-            -2.396813184e-01 5.301824212e-01</leafValues></_>
+            4.985122383e-01 -2.131655663e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 25 -8.884608746e-03</internalNodes>
+            0 -1 27 2.053305879e-02</internalNodes>
           <leafValues>
-            4.677070081e-01 -1.658476293e-01</leafValues></_>
+            -2.492423654e-01 4.357708991e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 26 -1.275421493e-02</internalNodes>
+            0 -1 28 1.829642616e-02</internalNodes>
           <leafValues>
-            3.791872561e-01 -2.594785690e-01</leafValues></_>
+            -1.976417750e-01 5.006448627e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 27 -1.930444269e-03</internalNodes>
+            0 -1 29 -3.674227744e-03</internalNodes>
           <leafValues>
-            4.476371408e-01 -1.962527633e-01</leafValues></_>
+            2.113613933e-01 -4.036881030e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 28 3.687424585e-03</internalNodes>
+            0 -1 30 5.176694319e-02</internalNodes>
           <leafValues>
-            -2.059937418e-01 4.940375984e-01</leafValues></_>
+            1.321000308e-01 -7.529971600e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 29 2.129199449e-03</internalNodes>
+            0 -1 31 3.285783110e-03</internalNodes>
           <leafValues>
-            -1.779662967e-01 4.761652052e-01</leafValues></_>
+            -1.588647962e-01 5.439898372e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 30 2.787414240e-03</internalNodes>
+            0 -1 32 -4.134284332e-03</internalNodes>
           <leafValues>
-            -1.038497239e-01 5.548716187e-01</leafValues></_>
+            3.272945285e-01 -2.500616908e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 31 -4.714840557e-03</internalNodes>
+            0 -1 33 -3.267804394e-03</internalNodes>
           <leafValues>
-            3.392127752e-01 -2.338659167e-01</leafValues></_>
+            3.709481955e-01 -1.760696173e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 32 1.964204386e-02</internalNodes>
+            0 -1 34 1.371041778e-02</internalNodes>
           <leafValues>
-            -1.370849609e-01 4.918638468e-01</leafValues></_>
+            -1.454007775e-01 4.880254865e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 33 1.041405369e-03</internalNodes>
+            0 -1 35 4.762915429e-03</internalNodes>
           <leafValues>
-            -2.348540127e-01 2.794824839e-01</leafValues></_>
+            -2.923509479e-01 2.684162557e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 34 3.351652995e-03</internalNodes>
+            0 -1 36 3.750247881e-03</internalNodes>
           <leafValues>
-            -1.836929768e-01 4.545556605e-01</leafValues></_>
+            -1.465345919e-01 5.714716315e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 35 2.511963248e-03</internalNodes>
+            0 -1 37 -1.165149733e-03</internalNodes>
           <leafValues>
-            -1.472608596e-01 4.912075698e-01</leafValues></_>
+            2.715451121e-01 -2.833647728e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 36 2.237691544e-03</internalNodes>
+            0 -1 38 -3.150812350e-03</internalNodes>
           <leafValues>
-            -1.423330605e-01 4.966186881e-01</leafValues></_>
+            5.647747517e-01 -1.305267662e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 37 1.548956381e-03</internalNodes>
+            0 -1 9 -4.062130582e-03</internalNodes>
           <leafValues>
-            -3.525506556e-01 2.071413845e-01</leafValues></_>
+            4.691930413e-01 -1.566097140e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 38 6.879995763e-02</internalNodes>
+            0 -1 39 6.446337327e-03</internalNodes>
           <leafValues>
-            7.621318847e-02 -7.354158759e-01</leafValues></_>
+            -1.388689131e-01 6.398160458e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 39 2.134673996e-03</internalNodes>
+            0 -1 38 2.370932838e-03</internalNodes>
           <leafValues>
-            -1.508041173e-01 4.970176220e-01</leafValues></_>
+            -1.583097279e-01 4.984668493e-01</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 3 -->
     <_>
-      <maxWeakCount>20</maxWeakCount>
-      <stageThreshold>-1.302249789e+00</stageThreshold>
+      <maxWeakCount>23</maxWeakCount>
+      <stageThreshold>-1.272543311e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 40 -2.749789134e-02</internalNodes>
+            0 -1 24 2.421557531e-02</internalNodes>
           <leafValues>
-            2.921535969e-01 -4.364089668e-01</leafValues></_>
+            -2.539208233e-01 5.143721700e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 41 1.878171973e-02</internalNodes>
+            0 -1 0 -3.088949248e-02</internalNodes>
           <leafValues>
-            -2.883818746e-01 4.326810539e-01</leafValues></_>
+            3.617858589e-01 -3.247005343e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 42 1.732674986e-02</internalNodes>
+            0 -1 40 1.388500445e-02</internalNodes>
           <leafValues>
-            -2.290112227e-01 3.813684583e-01</leafValues></_>
+            -3.144858181e-01 2.973179221e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 43 2.870253846e-02</internalNodes>
+            0 -1 41 -6.330201402e-03</internalNodes>
           <leafValues>
-            -2.830459476e-01 3.319291472e-01</leafValues></_>
+            2.974925339e-01 -3.181036711e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 6 -7.087195292e-03</internalNodes>
+            0 -1 42 8.447793312e-03</internalNodes>
           <leafValues>
-            4.919455349e-01 -1.367808878e-01</leafValues></_>
+            -1.753743142e-01 3.813147843e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 44 -3.459862433e-03</internalNodes>
+            0 -1 43 -1.000084542e-02</internalNodes>
           <leafValues>
-            5.040976405e-01 -1.397511810e-01</leafValues></_>
+            2.811128795e-01 -2.690836787e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 45 2.719227225e-03</internalNodes>
+            0 -1 44 -4.635829944e-03</internalNodes>
           <leafValues>
-            -2.196062505e-01 4.900041223e-01</leafValues></_>
+            3.609934449e-01 -2.016243041e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 46 -8.399678394e-03</internalNodes>
+            0 -1 45 -1.935774810e-03</internalNodes>
           <leafValues>
-            4.059962332e-01 -1.765364558e-01</leafValues></_>
+            3.511640429e-01 -2.175178379e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 47 1.102852984e-03</internalNodes>
+            0 -1 46 1.401760057e-02</internalNodes>
           <leafValues>
-            -1.735998988e-01 5.287725925e-01</leafValues></_>
+            -3.146183789e-01 2.523000538e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 48 -2.443313366e-03</internalNodes>
+            0 -1 47 8.408471476e-04</internalNodes>
           <leafValues>
-            6.006214023e-01 -6.310006231e-02</leafValues></_>
+            -1.556018889e-01 5.339342356e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 49 2.163066901e-02</internalNodes>
+            0 -1 48 -1.089900173e-02</internalNodes>
           <leafValues>
-            -3.795526028e-01 1.867863089e-01</leafValues></_>
+            4.304145873e-01 -1.377945840e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 50 3.105212934e-03</internalNodes>
+            0 -1 49 -1.004559826e-02</internalNodes>
           <leafValues>
-            -1.736050099e-01 3.926912844e-01</leafValues></_>
+            4.470788836e-01 -1.648799330e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 47 -1.099310583e-03</internalNodes>
+            0 -1 50 7.068272680e-03</internalNodes>
           <leafValues>
-            4.331433177e-01 -1.424535513e-01</leafValues></_>
+            -2.131866068e-01 3.050682545e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 51 -5.117150489e-03</internalNodes>
+            0 -1 51 -1.634084061e-02</internalNodes>
           <leafValues>
-            4.133397937e-01 -1.528382748e-01</leafValues></_>
+            3.487522900e-01 -2.025088817e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 52 -9.632628411e-03</internalNodes>
+            0 -1 52 3.480634186e-03</internalNodes>
           <leafValues>
-            4.491118193e-01 -1.245905980e-01</leafValues></_>
+            -1.722493470e-01 3.596726060e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 53 -1.684326120e-02</internalNodes>
+            0 -1 53 7.147393189e-04</internalNodes>
           <leafValues>
-            3.706328571e-01 -1.728423983e-01</leafValues></_>
+            -1.349705905e-01 4.969830811e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 54 -2.084446372e-03</internalNodes>
+            0 -1 54 9.636083618e-03</internalNodes>
           <leafValues>
-            3.999621570e-01 -1.512291580e-01</leafValues></_>
+            -1.124884710e-01 5.200155377e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 55 2.642032690e-03</internalNodes>
+            0 -1 55 -1.307739876e-02</internalNodes>
           <leafValues>
-            -1.494725943e-01 4.142798781e-01</leafValues></_>
+            4.005299509e-01 -1.474509388e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 56 -4.498701543e-03</internalNodes>
+            0 -1 56 -4.771159962e-03</internalNodes>
           <leafValues>
-            5.635243058e-01 -1.027008668e-01</leafValues></_>
+            3.669487238e-01 -1.864308566e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 57 -2.687833272e-03</internalNodes>
+            0 -1 57 -3.948125988e-03</internalNodes>
           <leafValues>
-            3.116824031e-01 -1.877035499e-01</leafValues></_>
+            3.767973483e-01 -1.659772396e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 58 3.060401184e-03</internalNodes>
+          <leafValues>
+            -1.197595671e-01 4.460729957e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 59 4.357154481e-03</internalNodes>
+          <leafValues>
+            -1.074567214e-01 5.417628884e-01</leafValues></_>
+        <_>
+          <internalNodes>
+            0 -1 60 -2.105930354e-03</internalNodes>
+          <leafValues>
+            2.241111100e-01 -2.535377741e-01</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 4 -->
     <_>
-      <maxWeakCount>31</maxWeakCount>
-      <stageThreshold>-1.354690194e+00</stageThreshold>
+      <maxWeakCount>23</maxWeakCount>
+      <stageThreshold>-1.204713464e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 1 -3.318753093e-02</internalNodes>
+            0 -1 10 9.814037010e-03</internalNodes>
           <leafValues>
-            3.251352608e-01 -3.360447288e-01</leafValues></_>
+            -3.996683359e-01 3.299863040e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 41 1.228205115e-02</internalNodes>
+            0 -1 61 -3.120998293e-02</internalNodes>
           <leafValues>
-            -3.071988523e-01 3.220461905e-01</leafValues></_>
+            3.215797246e-01 -3.240371346e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 58 1.843005884e-03</internalNodes>
+            0 -1 62 1.568913343e-03</internalNodes>
           <leafValues>
-            -3.020193279e-01 2.471886724e-01</leafValues></_>
+            -3.131485879e-01 2.204681933e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 59 -1.134614274e-02</internalNodes>
+            0 -1 63 -3.731928021e-02</internalNodes>
           <leafValues>
-            4.221656621e-01 -1.597929597e-01</leafValues></_>
+            3.088159263e-01 -2.206879705e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 60 -2.773590013e-02</internalNodes>
+            0 -1 64 2.145162597e-02</internalNodes>
           <leafValues>
-            2.342749089e-01 -3.084756434e-01</leafValues></_>
+            -1.750942767e-01 3.890586197e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 61 -7.202443201e-03</internalNodes>
+            0 -1 65 3.210910130e-03</internalNodes>
           <leafValues>
-            5.788524151e-01 -1.214186326e-01</leafValues></_>
+            -1.962444037e-01 4.151985049e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 62 -5.901062861e-03</internalNodes>
+            0 -1 66 -2.720533404e-03</internalNodes>
           <leafValues>
-            5.084220171e-01 -1.145344004e-01</leafValues></_>
+            4.610855579e-01 -1.293400675e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 63 -4.107597284e-03</internalNodes>
+            0 -1 67 1.741387649e-03</internalNodes>
           <leafValues>
-            4.007624388e-01 -1.904377788e-01</leafValues></_>
+            -1.431624442e-01 4.359880090e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 64 7.155623753e-03</internalNodes>
+            0 -1 68 1.075708214e-02</internalNodes>
           <leafValues>
-            -1.246516556e-01 4.523761868e-01</leafValues></_>
+            -3.456892967e-01 2.183562368e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 65 -4.477986135e-03</internalNodes>
+            0 -1 39 -2.173973247e-03</internalNodes>
           <leafValues>
-            3.092321754e-01 -1.978524774e-01</leafValues></_>
+            3.030847013e-01 -2.184635550e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 66 5.399014335e-03</internalNodes>
+            0 -1 69 5.767276511e-03</internalNodes>
           <leafValues>
-            -1.305683404e-01 6.363306046e-01</leafValues></_>
+            -1.521692872e-01 4.422663748e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 67 2.319249790e-03</internalNodes>
+            0 -1 70 -9.148999117e-03</internalNodes>
           <leafValues>
-            -1.607675105e-01 3.410223126e-01</leafValues></_>
+            2.995024025e-01 -2.079217434e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 68 2.943935338e-03</internalNodes>
+            0 -1 71 2.546368539e-02</internalNodes>
           <leafValues>
-            -1.374897212e-01 4.191907346e-01</leafValues></_>
+            -8.121550083e-02 6.049755812e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 68 -4.236524925e-03</internalNodes>
+            0 -1 72 -2.871552017e-03</internalNodes>
           <leafValues>
-            5.433235168e-01 -1.302142888e-01</leafValues></_>
+            3.875124454e-01 -1.546712369e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 44 -2.102877945e-03</internalNodes>
+            0 -1 73 9.112660773e-03</internalNodes>
           <leafValues>
-            3.330752552e-01 -1.711351871e-01</leafValues></_>
+            -1.767462641e-01 4.595240653e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 69 -5.122025497e-03</internalNodes>
+            0 -1 74 -1.078929454e-01</internalNodes>
           <leafValues>
-            3.902536333e-01 -1.629818082e-01</leafValues></_>
+            -8.303643465e-01 1.069766358e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 70 2.502306737e-02</internalNodes>
+            0 -1 75 3.379085101e-03</internalNodes>
           <leafValues>
-            -3.064668775e-01 2.105930895e-01</leafValues></_>
+            -1.840363890e-01 3.578594923e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 71 -1.195023954e-01</internalNodes>
+            0 -1 76 -3.684028517e-03</internalNodes>
           <leafValues>
-            -9.006121755e-01 5.924453214e-02</leafValues></_>
+            2.826000154e-01 -1.833004504e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 72 1.533856383e-03</internalNodes>
+            0 -1 77 -5.388722289e-03</internalNodes>
           <leafValues>
-            -3.058445156e-01 1.898399591e-01</leafValues></_>
+            3.631720245e-01 -1.894990355e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 73 -2.203448443e-03</internalNodes>
+            0 -1 78 -4.184060730e-03</internalNodes>
           <leafValues>
-            3.228211999e-01 -1.604458243e-01</leafValues></_>
+            2.977716327e-01 -1.829002649e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 74 -9.374028444e-02</internalNodes>
+            0 -1 79 2.311142161e-03</internalNodes>
           <leafValues>
-            -5.753902793e-01 1.077831835e-01</leafValues></_>
+            -1.873430908e-01 3.880791366e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 75 -6.786979502e-04</internalNodes>
+            0 -1 80 1.795835420e-02</internalNodes>
           <leafValues>
-            1.889195740e-01 -2.941590250e-01</leafValues></_>
+            -1.413815469e-01 3.764268160e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 76 1.854432980e-03</internalNodes>
+            0 -1 81 -2.595650265e-03</internalNodes>
           <leafValues>
-            -1.013151333e-01 4.929138422e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 77 -4.417615943e-03</internalNodes>
-          <leafValues>
-            3.898832798e-01 -1.312947869e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 78 5.830762163e-02</internalNodes>
-          <leafValues>
-            7.448621094e-02 -7.989017367e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 79 1.540608471e-03</internalNodes>
-          <leafValues>
-            -1.272173375e-01 4.618702233e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 80 -2.080633491e-02</internalNodes>
-          <leafValues>
-            3.654454052e-01 -1.483971626e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 81 6.137425825e-02</internalNodes>
-          <leafValues>
-            -1.159758642e-01 4.576997161e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 82 -3.037817078e-03</internalNodes>
-          <leafValues>
-            2.918142378e-01 -1.455770880e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 83 -3.673874307e-03</internalNodes>
-          <leafValues>
-            3.655981421e-01 -1.329277903e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 84 -2.597262850e-03</internalNodes>
-          <leafValues>
-            2.721475363e-01 -1.823688596e-01</leafValues></_>
+            5.212910175e-01 -9.852395952e-02</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 5 -->
     <_>
-      <maxWeakCount>33</maxWeakCount>
-      <stageThreshold>-1.299070716e+00</stageThreshold>
+      <maxWeakCount>28</maxWeakCount>
+      <stageThreshold>-1.140121818e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 1 -2.040616423e-02</internalNodes>
+            0 -1 82 -2.811072581e-02</internalNodes>
           <leafValues>
-            2.612759173e-01 -4.178037643e-01</leafValues></_>
+            5.354330540e-01 -1.823056340e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 41 3.275714442e-02</internalNodes>
+            0 -1 83 2.674919926e-02</internalNodes>
           <leafValues>
-            -1.735777706e-01 5.117129087e-01</leafValues></_>
+            -3.970919251e-01 2.288930714e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 85 7.910393178e-03</internalNodes>
+            0 -1 84 3.862426383e-03</internalNodes>
           <leafValues>
-            -2.021997720e-01 2.649762332e-01</leafValues></_>
+            -3.196445107e-01 2.429313064e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 86 2.740667015e-02</internalNodes>
+            0 -1 85 -1.693509705e-02</internalNodes>
           <leafValues>
-            -1.853202432e-01 3.774207532e-01</leafValues></_>
+            4.436374903e-01 -1.408807039e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 87 -1.910373196e-02</internalNodes>
+            0 -1 12 1.532337442e-02</internalNodes>
           <leafValues>
-            2.893511057e-01 -2.193356156e-01</leafValues></_>
+            -1.209190637e-01 5.052471161e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 88 9.330640314e-04</internalNodes>
+            0 -1 86 -2.653506026e-02</internalNodes>
           <leafValues>
-            -1.376449019e-01 4.617992342e-01</leafValues></_>
+            2.512424290e-01 -2.866870165e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 89 8.476478979e-04</internalNodes>
+            0 -1 87 -5.886214320e-03</internalNodes>
           <leafValues>
-            -1.231731623e-01 5.043154359e-01</leafValues></_>
+            2.585526705e-01 -1.977149099e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 90 1.057125069e-02</internalNodes>
+            0 -1 31 3.369777463e-03</internalNodes>
           <leafValues>
-            -1.833505630e-01 2.681923211e-01</leafValues></_>
+            -1.219286099e-01 4.390433133e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 91 -7.207751274e-03</internalNodes>
+            0 -1 88 -9.787131567e-04</internalNodes>
           <leafValues>
-            3.366277218e-01 -1.456313431e-01</leafValues></_>
+            3.766481578e-01 -1.236738935e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 92 -4.157618620e-03</internalNodes>
+            0 -1 89 -1.836031377e-01</internalNodes>
           <leafValues>
-            4.855938852e-01 -1.058041006e-01</leafValues></_>
+            -8.084266782e-01 5.516347289e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 93 3.957739100e-03</internalNodes>
+            0 -1 90 7.144425064e-03</internalNodes>
           <leafValues>
-            -1.327500939e-01 4.220244288e-01</leafValues></_>
+            -2.746558785e-01 2.093285322e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 94 1.037674397e-01</internalNodes>
+            0 -1 91 -3.894519433e-02</internalNodes>
           <leafValues>
-            5.779590085e-02 -8.944749832e-01</leafValues></_>
+            4.169107974e-01 -1.394991726e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 95 8.262142539e-02</internalNodes>
+            0 -1 92 1.699724421e-02</internalNodes>
           <leafValues>
-            4.514222220e-02 -7.505652905e-01</leafValues></_>
+            -1.578485519e-01 3.791920245e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 7 -3.292552661e-03</internalNodes>
+            0 -1 93 4.955553450e-03</internalNodes>
           <leafValues>
-            4.199262261e-01 -1.429253817e-01</leafValues></_>
+            -2.310010791e-01 2.324530929e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 96 -4.501590505e-03</internalNodes>
+            0 -1 94 -2.561288886e-03</internalNodes>
           <leafValues>
-            4.299555719e-01 -8.885262161e-02</leafValues></_>
+            5.340023041e-01 -7.901905477e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 97 -3.805099521e-03</internalNodes>
+            0 -1 95 -5.222405773e-03</internalNodes>
           <leafValues>
-            1.753121912e-01 -2.836223245e-01</leafValues></_>
+            3.366112411e-01 -1.530708969e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 98 -2.898647077e-02</internalNodes>
+            0 -1 96 -4.661496263e-03</internalNodes>
           <leafValues>
-            5.358111262e-01 -8.761149645e-02</leafValues></_>
+            2.889832258e-01 -2.023487687e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 99 -6.177555770e-03</internalNodes>
+            0 -1 97 3.394576255e-03</internalNodes>
           <leafValues>
-            3.495378494e-01 -1.235955432e-01</leafValues></_>
+            -1.214212179e-01 4.390434027e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 100 -1.915255911e-03</internalNodes>
+            0 -1 98 2.350096358e-03</internalNodes>
           <leafValues>
-            2.084739208e-01 -2.034662962e-01</leafValues></_>
+            -1.320327669e-01 3.593480885e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 101 1.873045345e-03</internalNodes>
+            0 -1 99 -2.635882050e-02</internalNodes>
           <leafValues>
-            -2.523509860e-01 2.006510645e-01</leafValues></_>
+            3.898736537e-01 -1.448392421e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 102 1.508252770e-01</internalNodes>
+            0 -1 100 -5.197027326e-02</internalNodes>
           <leafValues>
-            -1.438800246e-01 3.688655794e-01</leafValues></_>
+            3.327609301e-01 -1.582135111e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 103 -2.740552835e-02</internalNodes>
+            0 -1 101 -1.661239308e-03</internalNodes>
           <leafValues>
-            2.604778111e-01 -1.880782247e-01</leafValues></_>
+            3.004496396e-01 -1.860964149e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 104 9.727540426e-03</internalNodes>
+            0 -1 102 -3.199473023e-03</internalNodes>
           <leafValues>
-            -1.033358499e-01 4.989932477e-01</leafValues></_>
+            3.804442585e-01 -1.328811496e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 105 -3.022900084e-03</internalNodes>
+            0 -1 103 -2.134120837e-02</internalNodes>
           <leafValues>
-            4.234661758e-01 -1.181737408e-01</leafValues></_>
+            2.737488449e-01 -2.062111050e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 106 1.278680377e-02</internalNodes>
+            0 -1 104 -1.318405475e-02</internalNodes>
           <leafValues>
-            -1.725063771e-01 2.584196329e-01</leafValues></_>
+            4.087161422e-01 -1.428753436e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 107 5.217289552e-03</internalNodes>
+            0 -1 105 3.416368738e-03</internalNodes>
           <leafValues>
-            -1.293298453e-01 3.368587196e-01</leafValues></_>
+            -7.898441702e-02 6.376565099e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 108 -1.307119895e-02</internalNodes>
+            0 -1 106 6.497379392e-03</internalNodes>
           <leafValues>
-            3.250955641e-01 -1.357514709e-01</leafValues></_>
+            -1.041654125e-01 4.133005142e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 109 1.548929606e-02</internalNodes>
+            0 -1 107 1.021994976e-03</internalNodes>
           <leafValues>
-            -2.908260226e-01 1.603736132e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 110 4.441620840e-04</internalNodes>
-          <leafValues>
-            -1.332132667e-01 3.478465676e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 111 1.009808108e-02</internalNodes>
-          <leafValues>
-            -9.719347954e-02 4.201343954e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 112 1.101365499e-02</internalNodes>
-          <leafValues>
-            -1.837236881e-01 2.409457117e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 113 -4.905800335e-03</internalNodes>
-          <leafValues>
-            5.475046635e-01 -8.775805682e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 113 2.904231194e-03</internalNodes>
-          <leafValues>
-            -9.282139689e-02 5.242001414e-01</leafValues></_>
+            -2.109184712e-01 2.147565484e-01</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 6 -->
     <_>
-      <maxWeakCount>35</maxWeakCount>
-      <stageThreshold>-1.272433281e+00</stageThreshold>
+      <maxWeakCount>28</maxWeakCount>
+      <stageThreshold>-1.160525799e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 16 5.950539839e-03</internalNodes>
+            0 -1 108 -2.780476352e-03</internalNodes>
           <leafValues>
-            -2.920962274e-01 3.031075001e-01</leafValues></_>
+            3.567447066e-01 -2.901178598e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 114 -1.545155048e-02</internalNodes>
+            0 -1 109 -2.169334702e-02</internalNodes>
           <leafValues>
-            3.215417862e-01 -2.683668137e-01</leafValues></_>
+            2.366404980e-01 -3.957801461e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 11 1.311062090e-02</internalNodes>
+            0 -1 110 5.378738046e-03</internalNodes>
           <leafValues>
-            -1.479872763e-01 4.239780903e-01</leafValues></_>
+            -3.348089457e-01 1.956979483e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 115 -1.017066743e-02</internalNodes>
+            0 -1 111 -5.711335223e-03</internalNodes>
           <leafValues>
-            2.900718153e-01 -1.983009130e-01</leafValues></_>
+            2.345233113e-01 -2.219533175e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 116 -7.495557889e-03</internalNodes>
+            0 -1 112 2.607440576e-02</internalNodes>
           <leafValues>
-            3.823502064e-01 -1.262682527e-01</leafValues></_>
+            -2.768941820e-01 1.843698174e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 12 6.623654161e-03</internalNodes>
+            0 -1 113 -1.144715352e-03</internalNodes>
           <leafValues>
-            -1.607404649e-01 4.570934176e-01</leafValues></_>
+            2.016991079e-01 -2.535804212e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 117 1.129815541e-02</internalNodes>
+            0 -1 114 3.405902768e-03</internalNodes>
           <leafValues>
-            -3.331569135e-01 1.779088080e-01</leafValues></_>
+            -1.113864407e-01 3.977464736e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 118 6.438766140e-03</internalNodes>
+            0 -1 114 -1.336227404e-03</internalNodes>
           <leafValues>
-            -1.094625816e-01 6.307027936e-01</leafValues></_>
+            2.712654173e-01 -2.070991397e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 119 4.302470945e-03</internalNodes>
+            0 -1 115 -1.752310432e-03</internalNodes>
           <leafValues>
-            -1.084578559e-01 4.639745951e-01</leafValues></_>
+            6.345278621e-01 -7.720325142e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 120 1.046196790e-03</internalNodes>
+            0 -1 116 4.011195619e-03</internalNodes>
           <leafValues>
-            -2.222670913e-01 2.155465484e-01</leafValues></_>
+            -1.037976518e-01 4.296660423e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 121 -2.575642243e-02</internalNodes>
+            0 -1 117 1.518584639e-01</internalNodes>
           <leafValues>
-            3.959006965e-01 -1.354047358e-01</leafValues></_>
+            5.693713948e-02 -7.184941769e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 122 -2.294988371e-03</internalNodes>
+            0 -1 118 1.324245334e-01</internalNodes>
           <leafValues>
-            2.970918119e-01 -1.426619440e-01</leafValues></_>
+            -1.053452417e-01 5.428280234e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 123 6.036676466e-03</internalNodes>
+            0 -1 119 -1.913310215e-02</internalNodes>
           <leafValues>
-            -2.277409434e-01 2.015106976e-01</leafValues></_>
+            3.206633925e-01 -1.867808402e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 124 -4.409025423e-03</internalNodes>
+            0 -1 120 -1.813757792e-02</internalNodes>
           <leafValues>
-            5.143250823e-01 -6.964565068e-02</leafValues></_>
+            4.142495096e-01 -1.079490930e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 125 4.908169433e-02</internalNodes>
+            0 -1 121 7.275582291e-03</internalNodes>
           <leafValues>
-            5.511801690e-02 -7.561168671e-01</leafValues></_>
+            -1.106603369e-01 4.735111296e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 126 -2.904651687e-02</internalNodes>
+            0 -1 122 1.172095444e-02</internalNodes>
           <leafValues>
-            2.978975773e-01 -1.508134007e-01</leafValues></_>
+            -2.237811387e-01 2.555598617e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 21 -2.686494030e-03</internalNodes>
+            0 -1 123 -1.337129772e-01</internalNodes>
           <leafValues>
-            2.700882554e-01 -1.491951346e-01</leafValues></_>
+            -9.122013450e-01 5.408733338e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 127 -4.719783552e-03</internalNodes>
+            0 -1 124 -2.613530960e-03</internalNodes>
           <leafValues>
-            3.059599400e-01 -1.455534995e-01</leafValues></_>
+            2.923685610e-01 -1.850623488e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 128 3.196022008e-03</internalNodes>
+            0 -1 97 1.448873663e-03</internalNodes>
           <leafValues>
-            -8.544127643e-02 4.747450948e-01</leafValues></_>
+            -1.588625908e-01 3.367156982e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 129 4.335923865e-02</internalNodes>
+            0 -1 101 -4.473628011e-03</internalNodes>
           <leafValues>
-            -2.409587801e-01 1.892948449e-01</leafValues></_>
+            3.642929196e-01 -1.206136644e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 130 8.699120954e-04</internalNodes>
+            0 -1 125 -4.028160125e-03</internalNodes>
           <leafValues>
-            -1.497917026e-01 3.207909167e-01</leafValues></_>
+            3.123878539e-01 -1.501967758e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 131 3.102152143e-03</internalNodes>
+            0 -1 126 5.725132069e-04</internalNodes>
           <leafValues>
-            -1.275276095e-01 3.715167344e-01</leafValues></_>
+            -1.319612563e-01 3.789893091e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 132 -9.857009863e-04</internalNodes>
+            0 -1 127 -4.444768652e-03</internalNodes>
           <leafValues>
-            2.446039021e-01 -1.951919049e-01</leafValues></_>
+            5.281574726e-01 -7.161600888e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 133 3.960412927e-03</internalNodes>
+            0 -1 128 1.363178901e-02</internalNodes>
           <leafValues>
-            -1.576700658e-01 2.973549068e-01</leafValues></_>
+            -3.092212677e-01 1.504009664e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 134 -6.439864635e-02</internalNodes>
+            0 -1 129 6.693939678e-03</internalNodes>
           <leafValues>
-            -7.729304433e-01 6.240659952e-02</leafValues></_>
+            -1.154750958e-01 4.138836265e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 135 -4.065439105e-03</internalNodes>
+            0 -1 130 1.783717074e-03</internalNodes>
           <leafValues>
-            5.541282296e-01 -8.256318420e-02</leafValues></_>
+            -1.855925322e-01 2.567432523e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 136 1.162482798e-02</internalNodes>
+            0 -1 131 -8.864180744e-02</internalNodes>
           <leafValues>
-            -9.759630263e-02 3.918772340e-01</leafValues></_>
+            -7.519140840e-01 6.896402687e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 137 1.216290402e-03</internalNodes>
+            0 -1 132 2.702506259e-02</internalNodes>
           <leafValues>
-            7.684802264e-02 -5.325513482e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 52 -1.813993044e-02</internalNodes>
-          <leafValues>
-            4.751680195e-01 -8.797666430e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 138 5.148364976e-02</internalNodes>
-          <leafValues>
-            6.818567216e-02 -6.244270802e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 139 2.315957397e-01</internalNodes>
-          <leafValues>
-            -1.120962203e-01 3.709812760e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 140 3.920303658e-03</internalNodes>
-          <leafValues>
-            -1.234442964e-01 3.018574417e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 141 2.656526864e-02</internalNodes>
-          <leafValues>
-            5.520129576e-02 -8.075971007e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 142 7.906295359e-03</internalNodes>
-          <leafValues>
-            4.516700283e-02 -6.657915711e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 143 -4.877919331e-03</internalNodes>
-          <leafValues>
-            2.809601128e-01 -1.429384053e-01</leafValues></_>
+            3.821729869e-02 -8.136999011e-01</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 7 -->
     <_>
-      <maxWeakCount>35</maxWeakCount>
-      <stageThreshold>-1.131681085e+00</stageThreshold>
+      <maxWeakCount>32</maxWeakCount>
+      <stageThreshold>-1.115888834e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 144 2.059467137e-02</internalNodes>
+            0 -1 24 1.103934553e-02</internalNodes>
           <leafValues>
-            -4.147081077e-01 2.040283531e-01</leafValues></_>
+            -3.528138399e-01 3.029739857e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 145 -4.710175842e-02</internalNodes>
+            0 -1 133 -2.172530070e-02</internalNodes>
           <leafValues>
-            2.486973852e-01 -2.561831772e-01</leafValues></_>
+            2.578309774e-01 -2.824508846e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 4 -8.014887571e-03</internalNodes>
+            0 -1 134 -1.032860763e-02</internalNodes>
           <leafValues>
-            2.326742709e-01 -2.506346703e-01</leafValues></_>
+            3.020101190e-01 -1.904884577e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 146 1.764308196e-03</internalNodes>
+            0 -1 62 7.870962843e-03</internalNodes>
           <leafValues>
-            -2.007023990e-01 2.823073268e-01</leafValues></_>
+            -2.160023898e-01 2.585347891e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 147 5.383703113e-02</internalNodes>
+            0 -1 135 -1.231015753e-02</internalNodes>
           <leafValues>
-            5.884587392e-02 -7.381073236e-01</leafValues></_>
+            -7.978249788e-01 4.037433118e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 148 5.119725247e-04</internalNodes>
+            0 -1 136 2.552643884e-03</internalNodes>
           <leafValues>
-            -1.571343839e-01 3.140182197e-01</leafValues></_>
+            -2.855600715e-01 1.557700336e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 44 -4.160495475e-03</internalNodes>
+            0 -1 137 8.423709311e-03</internalNodes>
           <leafValues>
-            3.422336280e-01 -1.485719532e-01</leafValues></_>
+            -1.229733229e-01 3.752727509e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 45 3.986045253e-03</internalNodes>
+            0 -1 138 -8.288242668e-02</internalNodes>
           <leafValues>
-            -1.404715478e-01 4.190335870e-01</leafValues></_>
+            2.305855155e-01 -2.351447195e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 149 -4.821869079e-03</internalNodes>
+            0 -1 139 1.986479461e-01</internalNodes>
           <leafValues>
-            3.702518344e-01 -1.076183841e-01</leafValues></_>
+            1.022336632e-01 -7.167056203e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 150 -2.411097055e-03</internalNodes>
+            0 -1 140 6.287151482e-03</internalNodes>
           <leafValues>
-            3.284299970e-01 -1.176446527e-01</leafValues></_>
+            -1.593755782e-01 2.996367812e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 151 4.998325370e-03</internalNodes>
+            0 -1 141 -5.079229362e-03</internalNodes>
           <leafValues>
-            -1.821822524e-01 2.427978963e-01</leafValues></_>
+            3.245947063e-01 -1.554922462e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 152 3.038004506e-03</internalNodes>
+            0 -1 142 -2.390390728e-03</internalNodes>
           <leafValues>
-            -9.147186577e-02 4.314992130e-01</leafValues></_>
+            3.166651726e-01 -1.817836463e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 30 4.082196858e-03</internalNodes>
+            0 -1 143 -1.042489242e-02</internalNodes>
           <leafValues>
-            -9.241492301e-02 4.799526036e-01</leafValues></_>
+            3.097043931e-01 -1.908458620e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 153 3.302467987e-03</internalNodes>
+            0 -1 144 2.366150543e-02</internalNodes>
           <leafValues>
-            7.241097838e-02 -5.779417753e-01</leafValues></_>
+            -1.308597326e-01 5.159522295e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 154 -1.621472836e-01</internalNodes>
+            0 -1 145 -3.050394729e-02</internalNodes>
           <leafValues>
-            -6.565344930e-01 6.014178321e-02</leafValues></_>
+            4.211676717e-01 -8.542105556e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 155 2.964952588e-02</internalNodes>
+            0 -1 146 -7.033461705e-03</internalNodes>
           <leafValues>
-            -8.207916468e-02 6.005351543e-01</leafValues></_>
+            4.016991556e-01 -1.189415380e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 96 -3.262559418e-03</internalNodes>
+            0 -1 52 2.683404135e-03</internalNodes>
           <leafValues>
-            3.385226130e-01 -1.271115988e-01</leafValues></_>
+            -1.974008381e-01 2.545701265e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 156 5.297655612e-02</internalNodes>
+            0 -1 147 1.775318291e-03</internalNodes>
           <leafValues>
-            -1.867553145e-01 2.186723948e-01</leafValues></_>
+            -1.003659517e-01 4.204026759e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 157 3.535058815e-03</internalNodes>
+            0 -1 148 -3.759845626e-03</internalNodes>
           <leafValues>
-            -1.033115238e-01 4.047206342e-01</leafValues></_>
+            -6.369264126e-01 7.799436152e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 16 -1.095815189e-02</internalNodes>
+            0 -1 149 -1.990512758e-02</internalNodes>
           <leafValues>
-            4.664489329e-01 -9.591048956e-02</leafValues></_>
+            -7.330953479e-01 4.393706843e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 158 1.976291835e-02</internalNodes>
+            0 -1 150 -1.952531165e-03</internalNodes>
           <leafValues>
-            -8.934495598e-02 4.612575769e-01</leafValues></_>
+            3.224583566e-01 -1.235837415e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 159 -1.515364624e-03</internalNodes>
+            0 -1 151 -1.005315967e-02</internalNodes>
           <leafValues>
-            2.179432511e-01 -1.846525818e-01</leafValues></_>
+            2.981261611e-01 -1.289441437e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 160 -2.076624148e-02</internalNodes>
+            0 -1 152 1.540689729e-02</internalNodes>
           <leafValues>
-            -5.672653913e-01 8.194538206e-02</leafValues></_>
+            -1.404199004e-01 3.172929585e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 161 -6.960618310e-03</internalNodes>
+            0 -1 153 1.227967441e-03</internalNodes>
           <leafValues>
-            3.618616462e-01 -1.248720214e-01</leafValues></_>
+            -1.384374648e-01 2.771652937e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 162 -1.214007288e-02</internalNodes>
+            0 -1 154 2.929268777e-02</internalNodes>
           <leafValues>
-            -6.847661734e-01 5.974934250e-02</leafValues></_>
+            -7.752712071e-02 4.783181846e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 163 2.441784833e-03</internalNodes>
+            0 -1 155 3.586568683e-02</internalNodes>
           <leafValues>
-            -1.406464726e-01 2.781183124e-01</leafValues></_>
+            -2.645978630e-01 1.773025841e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 164 3.718065098e-03</internalNodes>
+            0 -1 156 3.907117061e-03</internalNodes>
           <leafValues>
-            -1.444115490e-01 2.679242492e-01</leafValues></_>
+            -1.890523881e-01 2.118321061e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 165 4.705163650e-03</internalNodes>
+            0 -1 157 -2.594524529e-03</internalNodes>
           <leafValues>
-            -1.055495143e-01 3.499159813e-01</leafValues></_>
+            -5.388786197e-01 8.001279831e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 166 -2.173543209e-03</internalNodes>
+            0 -1 158 1.263150480e-03</internalNodes>
           <leafValues>
-            4.990379214e-01 -6.872546673e-02</leafValues></_>
+            5.867305771e-02 -6.240126491e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 167 -3.911340144e-03</internalNodes>
+            0 -1 159 7.508210838e-03</internalNodes>
           <leafValues>
-            -7.035169601e-01 5.582412705e-02</leafValues></_>
+            -1.311967969e-01 3.316450417e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 168 -4.687017575e-02</internalNodes>
+            0 -1 160 1.184663624e-01</internalNodes>
           <leafValues>
-            3.717982769e-01 -1.050300002e-01</leafValues></_>
+            8.023923635e-02 -5.271783471e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 169 -5.838923156e-03</internalNodes>
+            0 -1 161 -1.730975509e-01</internalNodes>
           <leafValues>
-            3.655730188e-01 -1.159104481e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 170 9.984923527e-03</internalNodes>
-          <leafValues>
-            -3.241314888e-01 1.143164933e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 171 -1.526761204e-01</internalNodes>
-          <leafValues>
-            -9.405337572e-01 3.711792082e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 172 -1.040408947e-02</internalNodes>
-          <leafValues>
-            2.513252497e-01 -1.642177701e-01</leafValues></_>
+            -8.733265996e-01 4.373154044e-02</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 8 -->
     <_>
-      <maxWeakCount>41</maxWeakCount>
-      <stageThreshold>-1.205877542e+00</stageThreshold>
+      <maxWeakCount>33</maxWeakCount>
+      <stageThreshold>-1.148788691e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 173 2.081914106e-03</internalNodes>
+            0 -1 162 1.204878744e-02</internalNodes>
           <leafValues>
-            -3.975103796e-01 1.713774651e-01</leafValues></_>
+            -2.619961500e-01 2.849686742e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 174 -2.271926962e-02</internalNodes>
+            0 -1 29 -1.241194922e-02</internalNodes>
           <leafValues>
-            3.891703188e-01 -1.822158247e-01</leafValues></_>
+            2.184891850e-01 -3.058248162e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 175 -3.495359793e-03</internalNodes>
+            0 -1 163 8.984049782e-03</internalNodes>
           <leafValues>
-            3.136267364e-01 -1.595241874e-01</leafValues></_>
+            -3.031513393e-01 2.118185163e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 176 -1.840080693e-02</internalNodes>
+            0 -1 164 -4.415260628e-03</internalNodes>
           <leafValues>
-            2.052191049e-01 -2.108826786e-01</leafValues></_>
+            5.499498844e-01 -7.374253869e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 45 -3.216907382e-03</internalNodes>
+            0 -1 165 -1.576396986e-03</internalNodes>
           <leafValues>
-            3.245219588e-01 -1.472989023e-01</leafValues></_>
+            2.369782329e-01 -2.421056628e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 177 -2.982519194e-02</internalNodes>
+            0 -1 166 -1.942878589e-02</internalNodes>
           <leafValues>
-            1.650094986e-01 -2.755788565e-01</leafValues></_>
+            3.672786057e-01 -1.844339669e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 178 -3.373471554e-03</internalNodes>
+            0 -1 167 -9.805455804e-03</internalNodes>
           <leafValues>
-            3.634533584e-01 -1.285983771e-01</leafValues></_>
+            4.419837296e-01 -1.306117326e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 179 -2.437034622e-03</internalNodes>
+            0 -1 168 1.547518279e-02</internalNodes>
           <leafValues>
-            -3.969537616e-01 1.198026314e-01</leafValues></_>
+            -1.066422686e-01 5.971570611e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 180 5.020267330e-03</internalNodes>
+            0 -1 169 -4.754008725e-03</internalNodes>
           <leafValues>
-            -1.212933958e-01 4.109194279e-01</leafValues></_>
+            3.727378547e-01 -1.062158197e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 181 -1.732255518e-02</internalNodes>
+            0 -1 170 -1.384806912e-02</internalNodes>
           <leafValues>
-            3.405824900e-01 -1.139484644e-01</leafValues></_>
+            4.703267515e-01 -9.652885050e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 182 2.139224410e-01</internalNodes>
+            0 -1 171 3.131551202e-03</internalNodes>
           <leafValues>
-            -9.818037599e-02 4.675375521e-01</leafValues></_>
+            -1.408105344e-01 3.870121837e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 183 1.373987272e-02</internalNodes>
+            0 -1 172 -3.511362709e-03</internalNodes>
           <leafValues>
-            -1.625481248e-01 2.627229393e-01</leafValues></_>
+            3.766872287e-01 -1.205705553e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 184 -1.306993794e-02</internalNodes>
+            0 -1 173 8.622168563e-03</internalNodes>
           <leafValues>
-            2.564240992e-01 -1.478224248e-01</leafValues></_>
+            -3.384146094e-01 1.261877716e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 185 -4.633555189e-03</internalNodes>
+            0 -1 174 -2.661489323e-02</internalNodes>
           <leafValues>
-            2.270433307e-01 -1.866373569e-01</leafValues></_>
+            -6.500408649e-01 8.566700667e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 186 4.300159402e-03</internalNodes>
+            0 -1 175 -4.316980019e-03</internalNodes>
           <leafValues>
-            -9.466037154e-02 4.035188556e-01</leafValues></_>
+            4.243845642e-01 -1.306144893e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 187 8.542228024e-04</internalNodes>
+            0 -1 38 -4.699722864e-03</internalNodes>
           <leafValues>
-            -1.249787509e-01 3.350465298e-01</leafValues></_>
+            5.056924224e-01 -7.157399505e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 188 -3.314677626e-03</internalNodes>
+            0 -1 176 -3.757050727e-03</internalNodes>
           <leafValues>
-            2.946373224e-01 -1.611653268e-01</leafValues></_>
+            3.461369872e-01 -1.394676119e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 189 1.874215901e-01</internalNodes>
+            0 -1 177 -6.633886136e-03</internalNodes>
           <leafValues>
-            5.918943509e-02 -7.170189619e-01</leafValues></_>
+            3.767037094e-01 -1.344641894e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 190 -2.465008991e-03</internalNodes>
+            0 -1 178 -2.591362968e-02</internalNodes>
           <leafValues>
-            2.088105828e-01 -1.906963736e-01</leafValues></_>
+            -5.604399443e-01 7.844121009e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 191 -5.196015351e-03</internalNodes>
+            0 -1 179 3.703502566e-02</internalNodes>
           <leafValues>
-            4.033222198e-01 -1.036009043e-01</leafValues></_>
+            4.216496646e-02 -7.415344119e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 192 -2.434385568e-02</internalNodes>
+            0 -1 180 -7.967477664e-03</internalNodes>
           <leafValues>
-            5.111115575e-01 -6.434664875e-02</leafValues></_>
+            -5.775558352e-01 5.967969820e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 193 2.238386311e-03</internalNodes>
+            0 -1 181 -3.980718553e-03</internalNodes>
           <leafValues>
-            -1.906350255e-01 2.012123466e-01</leafValues></_>
+            3.090186119e-01 -1.387170404e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 194 -1.998093678e-03</internalNodes>
+            0 -1 182 7.114197128e-03</internalNodes>
           <leafValues>
-            2.382237315e-01 -1.588107198e-01</leafValues></_>
+            -7.675989717e-02 4.943792522e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 195 -5.920812488e-03</internalNodes>
+            0 -1 183 -4.856209853e-04</internalNodes>
           <leafValues>
-            3.314991295e-01 -1.226380989e-01</leafValues></_>
+            1.764305085e-01 -2.864005268e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 196 2.714113798e-03</internalNodes>
+            0 -1 184 7.027818821e-03</internalNodes>
           <leafValues>
-            7.378802449e-02 -4.989894032e-01</leafValues></_>
+            -9.126216173e-02 4.046275914e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 197 -3.840337321e-02</internalNodes>
+            0 -1 185 -4.696015734e-03</internalNodes>
           <leafValues>
-            2.643225193e-01 -1.416561902e-01</leafValues></_>
+            2.540249228e-01 -1.608231515e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 198 3.061028663e-03</internalNodes>
+            0 -1 186 8.498052135e-03</internalNodes>
           <leafValues>
-            -1.099181697e-01 3.132134676e-01</leafValues></_>
+            -1.092136204e-01 3.810502887e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 199 -1.459400402e-03</internalNodes>
+            0 -1 187 -8.283582330e-02</internalNodes>
           <leafValues>
-            3.156397939e-01 -1.449954957e-01</leafValues></_>
+            -7.737476826e-01 5.199463665e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 200 -1.196789928e-02</internalNodes>
+            0 -1 188 -2.014541533e-03</internalNodes>
           <leafValues>
-            2.301842719e-01 -1.512005031e-01</leafValues></_>
+            2.226866782e-01 -1.885206401e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 201 1.660099020e-03</internalNodes>
+            0 -1 189 -6.684357300e-03</internalNodes>
           <leafValues>
-            -2.664727569e-01 1.342565417e-01</leafValues></_>
+            6.993036270e-01 -6.430843472e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 202 -2.283537015e-02</internalNodes>
+            0 -1 190 -7.737333886e-03</internalNodes>
           <leafValues>
-            4.762372077e-01 -7.832010835e-02</leafValues></_>
+            2.603906691e-01 -1.540770531e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 203 3.051394038e-02</internalNodes>
+            0 -1 191 -1.530202292e-02</internalNodes>
           <leafValues>
-            5.651434511e-02 -6.642278433e-01</leafValues></_>
+            4.340761900e-01 -8.750273287e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 204 1.130233705e-02</internalNodes>
+            0 -1 192 -2.467866871e-04</internalNodes>
           <leafValues>
-            -1.819519550e-01 1.812739372e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 205 -3.663362935e-02</internalNodes>
-          <leafValues>
-            3.602837324e-01 -1.178321019e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 206 -4.450714216e-03</internalNodes>
-          <leafValues>
-            3.079098463e-01 -1.209571734e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 207 -8.661180735e-03</internalNodes>
-          <leafValues>
-            3.543097973e-01 -1.021084040e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 208 2.100486308e-03</internalNodes>
-          <leafValues>
-            -8.903399110e-02 3.983648419e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 209 3.200477734e-02</internalNodes>
-          <leafValues>
-            -1.545005888e-01 2.026615590e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 210 -6.812539068e-04</internalNodes>
-          <leafValues>
-            -5.041732788e-01 6.608658284e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 211 -1.501753628e-01</internalNodes>
-          <leafValues>
-            -7.128710747e-01 3.964667767e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 212 2.844950650e-03</internalNodes>
-          <leafValues>
-            5.010737479e-02 -5.422217250e-01</leafValues></_>
+            2.155133933e-01 -1.858598739e-01</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 9 -->
     <_>
-      <maxWeakCount>41</maxWeakCount>
-      <stageThreshold>-1.112889409e+00</stageThreshold>
+      <maxWeakCount>39</maxWeakCount>
+      <stageThreshold>-1.201021791e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 213 -6.443678588e-02</internalNodes>
+            0 -1 193 -6.748959422e-02</internalNodes>
           <leafValues>
-            2.919495702e-01 -3.106295168e-01</leafValues></_>
+            2.861476243e-01 -2.799208760e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 214 1.504372358e-01</internalNodes>
+            0 -1 194 9.244769812e-02</internalNodes>
           <leafValues>
-            -1.338261217e-01 4.994108379e-01</leafValues></_>
+            -1.235495582e-01 4.925845563e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 215 -4.424408544e-03</internalNodes>
+            0 -1 195 -3.779825289e-03</internalNodes>
           <leafValues>
-            3.598742783e-01 -1.216652915e-01</leafValues></_>
+            2.423292249e-01 -2.176471949e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 216 -2.645683475e-03</internalNodes>
+            0 -1 196 -5.601173267e-03</internalNodes>
           <leafValues>
-            2.920752168e-01 -1.503452808e-01</leafValues></_>
+            3.563850522e-01 -1.627211273e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 217 -1.378705166e-02</internalNodes>
+            0 -1 62 3.737562336e-03</internalNodes>
           <leafValues>
-            2.488297075e-01 -1.772459894e-01</leafValues></_>
+            -2.762187421e-01 1.712749898e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 218 -8.606071351e-04</internalNodes>
+            0 -1 197 1.478696824e-03</internalNodes>
           <leafValues>
-            2.212906778e-01 -1.888014674e-01</leafValues></_>
+            -1.013863161e-01 3.547113836e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 219 -3.942051902e-03</internalNodes>
+            0 -1 198 -2.525128890e-03</internalNodes>
           <leafValues>
-            2.665952444e-01 -1.567930281e-01</leafValues></_>
+            3.299879730e-01 -1.433941126e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 220 6.769404747e-03</internalNodes>
+            0 -1 199 6.903941976e-04</internalNodes>
           <leafValues>
-            -8.825562894e-02 5.054227114e-01</leafValues></_>
+            -2.727653086e-01 1.771495342e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 221 -4.397412296e-03</internalNodes>
+            0 -1 200 6.231860071e-02</internalNodes>
           <leafValues>
-            -4.387679398e-01 9.774110466e-02</leafValues></_>
+            7.389343530e-02 -7.802853584e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 222 -1.507106470e-03</internalNodes>
+            0 -1 201 1.352722291e-03</internalNodes>
           <leafValues>
-            2.619946599e-01 -1.499993950e-01</leafValues></_>
+            -1.774479002e-01 2.433745116e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 223 -8.522395976e-03</internalNodes>
+            0 -1 202 -1.436429471e-02</internalNodes>
           <leafValues>
-            3.764648438e-01 -1.056370214e-01</leafValues></_>
+            -6.321882606e-01 7.204558700e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 76 2.199094743e-03</internalNodes>
+            0 -1 203 8.871977031e-02</internalNodes>
           <leafValues>
-            -7.406834513e-02 4.475600719e-01</leafValues></_>
+            3.496632352e-02 -7.001704574e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 224 -5.181666464e-02</internalNodes>
+            0 -1 82 -1.958973333e-02</internalNodes>
           <leafValues>
-            -5.164364576e-01 7.248326391e-02</leafValues></_>
+            2.942218781e-01 -1.396439672e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 225 6.889353506e-03</internalNodes>
+            0 -1 204 -7.120009046e-03</internalNodes>
           <leafValues>
-            6.721170247e-02 -4.882239997e-01</leafValues></_>
+            2.621947229e-01 -1.570939869e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 226 -1.948464289e-02</internalNodes>
+            0 -1 205 -6.511232350e-04</internalNodes>
           <leafValues>
-            -7.749009728e-01 4.417423904e-02</leafValues></_>
+            2.472412735e-01 -1.693086028e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 227 -6.798893213e-02</internalNodes>
+            0 -1 206 8.243599907e-03</internalNodes>
           <leafValues>
-            -7.363509536e-01 4.431015253e-02</leafValues></_>
+            6.268198043e-02 -6.597502828e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 228 2.756272908e-03</internalNodes>
+            0 -1 207 5.682282522e-02</internalNodes>
           <leafValues>
-            -2.243953794e-01 1.652167737e-01</leafValues></_>
+            -1.594516933e-01 2.730554640e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 113 4.177669995e-03</internalNodes>
+            0 -1 208 -1.584008150e-02</internalNodes>
           <leafValues>
-            -8.219356835e-02 4.913136065e-01</leafValues></_>
+            3.554256558e-01 -1.342260242e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 229 3.535395022e-03</internalNodes>
+            0 -1 137 1.312374230e-02</internalNodes>
           <leafValues>
-            -1.070895419e-01 3.184702992e-01</leafValues></_>
+            -1.019439399e-01 4.052624404e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 230 -6.600298453e-03</internalNodes>
+            0 -1 209 2.571194470e-01</internalNodes>
           <leafValues>
-            2.781527340e-01 -1.263334900e-01</leafValues></_>
+            -6.446137279e-02 5.824632645e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 231 -8.553743362e-02</internalNodes>
+            0 -1 210 -1.116054133e-03</internalNodes>
           <leafValues>
-            -8.515716195e-01 4.877552763e-02</leafValues></_>
+            -4.455288351e-01 8.008037508e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 232 8.692115545e-03</internalNodes>
+            0 -1 211 -8.601924405e-03</internalNodes>
           <leafValues>
-            -1.254045367e-01 3.356570005e-01</leafValues></_>
+            3.716545105e-01 -1.212180853e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 233 -2.555736573e-03</internalNodes>
+            0 -1 212 1.105955336e-02</internalNodes>
           <leafValues>
-            1.966641843e-01 -1.899201870e-01</leafValues></_>
+            -2.042329460e-01 1.941233277e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 234 1.264213817e-03</internalNodes>
+            0 -1 213 2.778603230e-03</internalNodes>
           <leafValues>
-            8.139739931e-02 -3.857227266e-01</leafValues></_>
+            -1.262292415e-01 3.038510084e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 235 -3.247656394e-03</internalNodes>
+            0 -1 214 -3.704397380e-02</internalNodes>
           <leafValues>
-            3.041922152e-01 -1.095185876e-01</leafValues></_>
+            3.382824659e-01 -1.248778924e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 236 3.533493727e-03</internalNodes>
+            0 -1 215 3.319845349e-02</internalNodes>
           <leafValues>
-            -1.036374867e-01 3.315394223e-01</leafValues></_>
+            -1.226461232e-01 3.338001966e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 73 -1.977198292e-03</internalNodes>
+            0 -1 216 2.959458157e-03</internalNodes>
           <leafValues>
-            2.726053298e-01 -1.622207910e-01</leafValues></_>
+            -1.113151088e-01 3.567746878e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 237 2.618933097e-03</internalNodes>
+            0 -1 217 -2.029780764e-03</internalNodes>
           <leafValues>
-            6.686133891e-02 -5.273201466e-01</leafValues></_>
+            -3.676608205e-01 1.115105599e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 238 -2.322659642e-02</internalNodes>
+            0 -1 53 7.500966894e-04</internalNodes>
           <leafValues>
-            4.621041119e-01 -7.403965294e-02</leafValues></_>
+            -1.077924073e-01 3.937987387e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 239 1.040647924e-02</internalNodes>
+            0 -1 218 4.991536960e-03</internalNodes>
           <leafValues>
-            -1.253322959e-01 2.481826991e-01</leafValues></_>
+            -8.037714660e-02 4.222157300e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 240 -8.883734699e-04</internalNodes>
+            0 -1 219 -3.216182347e-03</internalNodes>
           <leafValues>
-            -4.797313511e-01 6.988501549e-02</leafValues></_>
+            1.815981269e-01 -2.053041458e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 241 -3.040296491e-03</internalNodes>
+            0 -1 220 -4.747753032e-03</internalNodes>
           <leafValues>
-            2.197661847e-01 -1.574135572e-01</leafValues></_>
+            3.014965355e-01 -1.218886077e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 79 7.716982509e-04</internalNodes>
+            0 -1 221 3.575283336e-03</internalNodes>
           <leafValues>
-            -1.232456565e-01 2.829254866e-01</leafValues></_>
+            -1.067403257e-01 3.802804649e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 242 -3.886354621e-03</internalNodes>
+            0 -1 222 -8.367967093e-04</internalNodes>
           <leafValues>
-            3.009887338e-01 -1.362273395e-01</leafValues></_>
+            -5.705533028e-01 7.770198584e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 243 -4.065595567e-03</internalNodes>
+            0 -1 35 4.568129778e-03</internalNodes>
           <leafValues>
-            2.100178003e-01 -1.700176746e-01</leafValues></_>
+            -2.676681280e-01 1.227122322e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 244 5.658621900e-03</internalNodes>
+            0 -1 223 -2.940210514e-03</internalNodes>
           <leafValues>
-            -9.587004036e-02 3.421390951e-01</leafValues></_>
+            3.562466800e-01 -1.081452966e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 245 1.960911751e-01</internalNodes>
+            0 -1 224 -3.792510182e-02</internalNodes>
           <leafValues>
-            -8.386090398e-02 4.214605391e-01</leafValues></_>
+            1.908431947e-01 -1.887891144e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 246 1.730542444e-02</internalNodes>
+            0 -1 89 -1.664671600e-01</internalNodes>
           <leafValues>
-            -1.288835108e-01 3.197233081e-01</leafValues></_>
+            -6.698763967e-01 5.404640734e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 247 3.648587037e-03</internalNodes>
+            0 -1 225 -2.800705843e-02</internalNodes>
           <leafValues>
-            -8.135897666e-02 4.034661055e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 248 -6.804949045e-02</internalNodes>
-          <leafValues>
-            8.118693829e-01 -4.118320346e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 249 2.107004374e-01</internalNodes>
-          <leafValues>
-            -1.214143112e-01 2.864524722e-01</leafValues></_>
+            2.608509660e-01 -1.419874728e-01</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 10 -->
     <_>
       <maxWeakCount>42</maxWeakCount>
-      <stageThreshold>-1.153926492e+00</stageThreshold>
+      <stageThreshold>-1.076602221e+00</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 250 1.785625517e-02</internalNodes>
+            0 -1 226 2.422499657e-02</internalNodes>
           <leafValues>
-            -2.597831190e-01 2.932410836e-01</leafValues></_>
+            -1.657587588e-01 4.398758709e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 251 -1.141732186e-02</internalNodes>
+            0 -1 0 -4.270168394e-02</internalNodes>
           <leafValues>
-            2.190678418e-01 -2.865194380e-01</leafValues></_>
+            2.609638572e-01 -2.543011308e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 252 4.084600136e-03</internalNodes>
+            0 -1 227 -1.191686653e-02</internalNodes>
           <leafValues>
-            -2.846618593e-01 1.794831753e-01</leafValues></_>
+            2.572320104e-01 -1.656847894e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 253 1.170294359e-01</internalNodes>
+            0 -1 228 -1.000561751e-02</internalNodes>
           <leafValues>
-            1.238150895e-01 -4.641520083e-01</leafValues></_>
+            2.148905694e-01 -2.249485254e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 254 4.090394825e-03</internalNodes>
+            0 -1 229 5.675298627e-03</internalNodes>
           <leafValues>
-            -1.379979253e-01 3.520896435e-01</leafValues></_>
+            -4.693897441e-02 5.673962831e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 255 -2.408982022e-03</internalNodes>
+            0 -1 230 2.093058825e-02</internalNodes>
           <leafValues>
-            3.301892877e-01 -2.175547034e-01</leafValues></_>
+            -1.903245151e-01 2.140262276e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 256 -2.177159674e-02</internalNodes>
+            0 -1 231 6.394673605e-03</internalNodes>
           <leafValues>
-            3.600911200e-01 -8.441154659e-02</leafValues></_>
+            -2.106728107e-01 2.269835770e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 257 -1.211988181e-01</internalNodes>
+            0 -1 232 -3.063217970e-03</internalNodes>
           <leafValues>
-            -7.380670309e-01 2.563444525e-02</leafValues></_>
+            1.934017092e-01 -2.274719179e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 72 1.662288094e-03</internalNodes>
+            0 -1 101 -3.814309835e-03</internalNodes>
           <leafValues>
-            -2.561074495e-01 1.436157227e-01</leafValues></_>
+            3.482914865e-01 -1.073473543e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 258 -2.043648856e-03</internalNodes>
+            0 -1 233 2.977936715e-02</internalNodes>
           <leafValues>
-            2.208548635e-01 -1.833165288e-01</leafValues></_>
+            -2.070394903e-01 2.497638017e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 259 -2.891140990e-02</internalNodes>
+            0 -1 234 -8.068221505e-04</internalNodes>
           <leafValues>
-            3.490108252e-01 -1.263092309e-01</leafValues></_>
+            1.860579550e-01 -2.234120071e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 260 1.468979754e-02</internalNodes>
+            0 -1 98 -1.997431275e-03</internalNodes>
           <leafValues>
-            -7.555343956e-02 4.759094119e-01</leafValues></_>
+            3.357469738e-01 -1.453121305e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 261 2.827644348e-02</internalNodes>
+            0 -1 235 7.008837909e-02</internalNodes>
           <leafValues>
-            -1.377781630e-01 2.646819055e-01</leafValues></_>
+            7.268583775e-02 -6.971217394e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 262 2.357961144e-03</internalNodes>
+            0 -1 236 -2.291595563e-02</internalNodes>
           <leafValues>
-            -1.334971339e-01 3.167930841e-01</leafValues></_>
+            4.450762868e-01 -9.691459686e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 263 -1.443432877e-03</internalNodes>
+            0 -1 237 -7.274006493e-04</internalNodes>
           <leafValues>
-            2.272258848e-01 -1.677080244e-01</leafValues></_>
+            2.247287184e-01 -1.826256067e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 264 5.128649995e-03</internalNodes>
+            0 -1 238 2.731865272e-03</internalNodes>
           <leafValues>
-            1.019140780e-01 -4.222798645e-01</leafValues></_>
+            6.179498881e-02 -5.778115392e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 265 4.068391398e-03</internalNodes>
+            0 -1 239 3.306803294e-03</internalNodes>
           <leafValues>
-            5.007474497e-02 -5.515885949e-01</leafValues></_>
+            -1.194085255e-01 3.412117362e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 266 -8.094138466e-04</internalNodes>
+            0 -1 240 -7.655178197e-03</internalNodes>
           <leafValues>
-            4.106202722e-01 -9.256439656e-02</leafValues></_>
+            1.960410625e-01 -1.905887425e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 267 3.003032207e-01</internalNodes>
+            0 -1 241 1.372381859e-02</internalNodes>
           <leafValues>
-            -6.009934098e-02 4.604111612e-01</leafValues></_>
+            -1.007049307e-01 3.634617925e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 268 -3.473616205e-03</internalNodes>
+            0 -1 242 -6.019343156e-03</internalNodes>
           <leafValues>
-            2.621320784e-01 -1.461624950e-01</leafValues></_>
+            -6.103368402e-01 6.324518472e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 269 -2.626966219e-03</internalNodes>
+            0 -1 243 -2.242391929e-02</internalNodes>
           <leafValues>
-            2.013848871e-01 -1.645424366e-01</leafValues></_>
+            -5.818691254e-01 4.430921376e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 270 2.250209218e-03</internalNodes>
+            0 -1 244 5.053084344e-03</internalNodes>
           <leafValues>
-            -1.006946266e-01 3.465317488e-01</leafValues></_>
+            -6.187363714e-02 5.533416271e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 271 -1.020151749e-02</internalNodes>
+            0 -1 244 -4.430109635e-03</internalNodes>
           <leafValues>
-            3.535400927e-01 -1.022944972e-01</leafValues></_>
+            4.209162295e-01 -7.272807509e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 272 -2.296588942e-02</internalNodes>
+            0 -1 32 -7.469041273e-03</internalNodes>
           <leafValues>
-            -7.160717845e-01 4.990190268e-02</leafValues></_>
+            2.589221001e-01 -1.375444382e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 273 -4.147231579e-03</internalNodes>
+            0 -1 245 8.440153301e-02</internalNodes>
           <leafValues>
-            1.759798825e-01 -1.956064403e-01</leafValues></_>
+            5.891660228e-02 -5.844783187e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 274 -4.566309974e-03</internalNodes>
+            0 -1 246 6.796390284e-03</internalNodes>
           <leafValues>
-            3.041470945e-01 -1.076404229e-01</leafValues></_>
+            -1.198796406e-01 3.089302778e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 274 7.057746872e-03</internalNodes>
+            0 -1 247 3.880216274e-03</internalNodes>
           <leafValues>
-            -1.115153059e-01 3.971239924e-01</leafValues></_>
+            6.969200820e-02 -5.029744506e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 275 3.376528155e-03</internalNodes>
+            0 -1 248 6.531841354e-04</internalNodes>
           <leafValues>
-            -1.232200488e-01 2.751258910e-01</leafValues></_>
+            -2.085189819e-01 1.603376418e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 276 -3.342172597e-03</internalNodes>
+            0 -1 249 1.109542046e-02</internalNodes>
           <leafValues>
-            -6.218031049e-01 5.947025120e-02</leafValues></_>
+            4.221905395e-02 -8.333191276e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 277 1.862970740e-02</internalNodes>
+            0 -1 250 -2.884844318e-02</internalNodes>
           <leafValues>
-            -1.583348513e-01 2.253259271e-01</leafValues></_>
+            4.858650863e-01 -8.087015897e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 278 -2.297770698e-03</internalNodes>
+            0 -1 251 -6.578107364e-03</internalNodes>
           <leafValues>
-            -5.291750431e-01 6.453364342e-02</leafValues></_>
+            -4.629272521e-01 7.803225517e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 279 5.751086399e-03</internalNodes>
+            0 -1 252 -3.443311900e-02</internalNodes>
           <leafValues>
-            -1.212282479e-01 2.760257423e-01</leafValues></_>
+            -7.681425214e-01 3.828641027e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 280 2.279074863e-03</internalNodes>
+            0 -1 253 1.477189548e-02</internalNodes>
           <leafValues>
-            -1.643868089e-01 2.304027081e-01</leafValues></_>
+            -1.207301542e-01 2.801538706e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 281 -2.630532533e-02</internalNodes>
+            0 -1 254 -2.256359160e-02</internalNodes>
           <leafValues>
-            3.507364094e-01 -9.354478121e-02</leafValues></_>
+            -7.009418011e-01 4.854393005e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 282 -3.215304110e-03</internalNodes>
+            0 -1 255 -2.570274286e-03</internalNodes>
           <leafValues>
-            1.916273832e-01 -1.822247505e-01</leafValues></_>
+            3.622829020e-01 -9.957831353e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 190 -2.366523631e-02</internalNodes>
+            0 -1 256 -5.067537073e-03</internalNodes>
           <leafValues>
-            -7.737495899e-01 4.236140475e-02</leafValues></_>
+            2.705368698e-01 -1.518741101e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 283 7.968635298e-03</internalNodes>
+            0 -1 229 -1.363828313e-03</internalNodes>
           <leafValues>
-            2.904937044e-02 -8.288583159e-01</leafValues></_>
+            2.648942769e-01 -1.348523200e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 29 -6.328223273e-03</internalNodes>
+            0 -1 257 -6.530134007e-03</internalNodes>
           <leafValues>
-            5.517967343e-01 -6.918960065e-02</leafValues></_>
+            2.795671821e-01 -1.260356605e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 284 5.087413592e-04</internalNodes>
+            0 -1 258 8.455215953e-03</internalNodes>
           <leafValues>
-            -1.152151600e-01 2.931030989e-01</leafValues></_>
+            -1.438309848e-01 2.314885408e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 96 6.229709834e-03</internalNodes>
+            0 -1 259 1.530311722e-02</internalNodes>
           <leafValues>
-            -8.713115007e-02 3.825443387e-01</leafValues></_>
+            -7.444204390e-02 4.046919048e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 15 2.757473849e-03</internalNodes>
+            0 -1 260 1.437921375e-01</internalNodes>
           <leafValues>
-            -2.108778507e-01 1.557448655e-01</leafValues></_>
+            -1.103414595e-01 3.130517602e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 285 -2.315426100e-04</internalNodes>
+            0 -1 261 -9.540212899e-02</internalNodes>
           <leafValues>
-            -2.354315966e-01 1.490590274e-01</leafValues></_>
+            3.701908290e-01 -1.030136049e-01</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 11 -->
     <_>
-      <maxWeakCount>45</maxWeakCount>
-      <stageThreshold>-9.141734242e-01</stageThreshold>
+      <maxWeakCount>41</maxWeakCount>
+      <stageThreshold>-8.101934791e-01</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 286 -4.576995969e-02</internalNodes>
+            0 -1 10 1.171467919e-02</internalNodes>
           <leafValues>
-            4.280373752e-01 -6.564551592e-02</leafValues></_>
+            5.917159840e-02 5.555555820e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 287 -3.478913102e-03</internalNodes>
+            0 -1 262 1.891818047e-01</internalNodes>
           <leafValues>
-            2.083635181e-01 -2.479516566e-01</leafValues></_>
+            -9.810213745e-02 4.745550454e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 45 6.001213565e-03</internalNodes>
+            0 -1 263 -1.600918709e-03</internalNodes>
           <leafValues>
-            -8.694405854e-02 4.869750440e-01</leafValues></_>
+            -5.054590702e-01 1.131487042e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 288 -7.645621896e-03</internalNodes>
+            0 -1 264 3.303271718e-03</internalNodes>
           <leafValues>
-            2.717967927e-01 -2.188387960e-01</leafValues></_>
+            -1.441498697e-01 3.013469577e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 289 2.304870170e-03</internalNodes>
+            0 -1 265 7.717232220e-03</internalNodes>
           <leafValues>
-            -2.846366763e-01 1.511166841e-01</leafValues></_>
+            -2.255711704e-01 2.012502849e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 290 1.632310078e-02</internalNodes>
+            0 -1 266 -3.196613863e-03</internalNodes>
           <leafValues>
-            -1.784017980e-01 2.393784076e-01</leafValues></_>
+            1.920677274e-01 -2.040524930e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 291 -1.638507545e-01</internalNodes>
+            0 -1 267 2.902589738e-02</internalNodes>
           <leafValues>
-            -5.162599087e-01 7.362750918e-02</leafValues></_>
+            -8.013000339e-02 5.439815521e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 292 7.182009518e-03</internalNodes>
+            0 -1 25 -1.433166023e-02</internalNodes>
           <leafValues>
-            -2.213853598e-01 1.679688841e-01</leafValues></_>
+            1.387492269e-01 -3.371279538e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 293 3.811181989e-03</internalNodes>
+            0 -1 52 2.363712061e-03</internalNodes>
           <leafValues>
-            -1.102342904e-01 3.701817393e-01</leafValues></_>
+            -2.124662399e-01 2.031765282e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 294 -1.198125817e-02</internalNodes>
+            0 -1 268 6.104907952e-03</internalNodes>
           <leafValues>
-            3.765853643e-01 -9.375326335e-02</leafValues></_>
+            -9.613505006e-02 4.986139536e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 295 4.412587732e-03</internalNodes>
+            0 -1 16 -2.126777768e-01</internalNodes>
           <leafValues>
-            -1.197369024e-01 2.838818431e-01</leafValues></_>
+            -6.579960585e-01 6.457591057e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 296 4.651088268e-03</internalNodes>
+            0 -1 269 -4.973761272e-03</internalNodes>
           <leafValues>
-            7.799621671e-02 -4.518067539e-01</leafValues></_>
+            -6.518474817e-01 5.403495580e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 297 -2.444691025e-02</internalNodes>
+            0 -1 270 -5.609099288e-03</internalNodes>
           <leafValues>
-            2.644410133e-01 -1.345554590e-01</leafValues></_>
+            4.644180238e-01 -8.889036626e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 298 3.788653994e-03</internalNodes>
+            0 -1 271 -2.826175187e-03</internalNodes>
           <leafValues>
-            -3.088203073e-01 1.302239895e-01</leafValues></_>
+            3.064667284e-01 -1.861242950e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 299 2.396482974e-03</internalNodes>
+            0 -1 272 1.814033836e-03</internalNodes>
           <leafValues>
-            -1.392193586e-01 2.799248993e-01</leafValues></_>
+            -2.087040842e-01 2.027556896e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 255 -1.307931263e-03</internalNodes>
+            0 -1 273 -6.683117151e-02</internalNodes>
           <leafValues>
-            2.382616401e-01 -1.616211385e-01</leafValues></_>
+            -7.652258873e-01 5.382754654e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 300 -2.256702259e-02</internalNodes>
+            0 -1 274 -4.525618628e-03</internalNodes>
           <leafValues>
-            3.860965967e-01 -1.145637035e-01</leafValues></_>
+            4.763711989e-01 -9.981600195e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 76 2.525437158e-03</internalNodes>
+            0 -1 275 -6.075468846e-03</internalNodes>
           <leafValues>
-            -7.347103953e-02 4.656544328e-01</leafValues></_>
+            -8.031444550e-01 5.644422770e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 76 -3.573632799e-03</internalNodes>
+            0 -1 276 -4.792149365e-02</internalNodes>
           <leafValues>
-            5.233476758e-01 -5.443945155e-02</leafValues></_>
+            4.983632863e-01 -7.984001189e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 301 2.348965406e-02</internalNodes>
+            0 -1 277 -4.638841376e-03</internalNodes>
           <leafValues>
-            5.819579959e-02 -6.342653632e-01</leafValues></_>
+            -7.731272578e-01 5.083733425e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 302 -3.035750240e-03</internalNodes>
+            0 -1 278 -4.858397879e-03</internalNodes>
           <leafValues>
-            2.687497735e-01 -1.431865096e-01</leafValues></_>
+            3.706403673e-01 -1.027442589e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 48 -1.468970673e-03</internalNodes>
+            0 -1 279 4.898332059e-03</internalNodes>
           <leafValues>
-            2.882848680e-01 -1.197232381e-01</leafValues></_>
+            -1.205216199e-01 2.910278440e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 303 -2.036944777e-02</internalNodes>
+            0 -1 280 4.792661872e-03</internalNodes>
           <leafValues>
-            -8.188012242e-01 5.048315600e-02</leafValues></_>
+            -7.872882485e-02 4.133036137e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 304 3.301488003e-03</internalNodes>
+            0 -1 281 2.034251019e-02</internalNodes>
           <leafValues>
-            3.513805568e-02 -6.912103295e-01</leafValues></_>
+            -8.292686939e-02 4.822041988e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 305 -1.330817956e-02</internalNodes>
+            0 -1 282 -4.547880031e-03</internalNodes>
           <leafValues>
-            -7.688863873e-01 3.319452330e-02</leafValues></_>
+            2.827804387e-01 -1.409184784e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 306 1.636639535e-01</internalNodes>
+            0 -1 283 3.474361729e-03</internalNodes>
           <leafValues>
-            3.353144974e-02 -7.746667862e-01</leafValues></_>
+            -9.700707346e-02 3.780365586e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 307 2.909146994e-02</internalNodes>
+            0 -1 284 -1.210671738e-01</internalNodes>
           <leafValues>
-            3.616889566e-02 -7.504358888e-01</leafValues></_>
+            3.081214726e-01 -1.125132963e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 308 6.564074755e-02</internalNodes>
+            0 -1 285 -3.418495134e-02</internalNodes>
           <leafValues>
-            2.940494940e-02 -8.203632832e-01</leafValues></_>
+            2.891461551e-01 -1.412508339e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 309 -5.469794851e-04</internalNodes>
+            0 -1 286 -7.755283266e-02</internalNodes>
           <leafValues>
-            2.415236086e-01 -1.255787611e-01</leafValues></_>
+            -6.640451550e-01 6.058676541e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 310 5.119068176e-02</internalNodes>
+            0 -1 287 3.914394416e-03</internalNodes>
           <leafValues>
-            -8.472403139e-02 3.568499982e-01</leafValues></_>
+            -1.371054947e-01 3.007848859e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 159 -3.604697995e-03</internalNodes>
+            0 -1 288 1.170576885e-01</internalNodes>
           <leafValues>
-            2.345329523e-01 -1.561826617e-01</leafValues></_>
+            7.240492851e-02 -5.222023129e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 311 1.244040392e-02</internalNodes>
+            0 -1 289 -4.859868437e-03</internalNodes>
           <leafValues>
-            -1.597523838e-01 2.339150012e-01</leafValues></_>
+            2.934372425e-01 -1.374717057e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 312 7.089161314e-03</internalNodes>
+            0 -1 290 3.841535654e-03</internalNodes>
           <leafValues>
-            -6.367385387e-02 4.933629632e-01</leafValues></_>
+            -2.189404368e-01 1.895468533e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 30 -5.425650161e-03</internalNodes>
+            0 -1 291 -3.440478817e-03</internalNodes>
           <leafValues>
-            4.308875799e-01 -7.210258394e-02</leafValues></_>
+            2.751036286e-01 -1.484249681e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 313 -1.380510977e-03</internalNodes>
+            0 -1 292 1.580967009e-02</internalNodes>
           <leafValues>
-            2.599773407e-01 -1.183358282e-01</leafValues></_>
+            8.084537089e-02 -4.875290096e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 314 -2.505025361e-03</internalNodes>
+            0 -1 164 2.273714170e-03</internalNodes>
           <leafValues>
-            -2.872880399e-01 1.151681915e-01</leafValues></_>
+            -1.363580078e-01 2.781805992e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 315 -3.039302677e-02</internalNodes>
+            0 -1 293 -5.026089493e-03</internalNodes>
           <leafValues>
-            -7.351518273e-01 3.811879829e-02</leafValues></_>
+            2.235696912e-01 -1.635688692e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 316 -1.777717844e-02</internalNodes>
+            0 -1 294 5.091235507e-04</internalNodes>
           <leafValues>
-            -7.216061354e-01 3.504247963e-02</leafValues></_>
+            -1.906777024e-01 2.058621198e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 317 -1.486361434e-04</internalNodes>
+            0 -1 295 -3.173027039e-01</internalNodes>
           <leafValues>
-            1.764363945e-01 -1.708991230e-01</leafValues></_>
+            -8.661496639e-01 4.581353068e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 318 -4.792148713e-03</internalNodes>
+            0 -1 296 9.117566049e-03</internalNodes>
           <leafValues>
-            -4.136900902e-01 7.751215249e-02</leafValues></_>
+            -1.422525644e-01 2.844986618e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 319 1.383721130e-03</internalNodes>
+            0 -1 297 -1.926993951e-02</internalNodes>
           <leafValues>
-            -9.239708632e-02 3.471729755e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 320 -1.807856560e-02</internalNodes>
-          <leafValues>
-            2.506818473e-01 -1.202699095e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 189 1.646563560e-01</internalNodes>
-          <leafValues>
-            5.205532536e-02 -6.194734573e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 321 -8.789932355e-03</internalNodes>
-          <leafValues>
-            3.322173655e-01 -9.678092599e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 100 -1.996929757e-03</internalNodes>
-          <leafValues>
-            1.870799065e-01 -1.845560074e-01</leafValues></_>
+            -6.607270837e-01 5.847091228e-02</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 12 -->
     <_>
-      <maxWeakCount>41</maxWeakCount>
-      <stageThreshold>-6.199722290e-01</stageThreshold>
+      <maxWeakCount>38</maxWeakCount>
+      <stageThreshold>-3.888229430e-01</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 1 -2.790869027e-02</internalNodes>
+            0 -1 1 2.680265158e-02</internalNodes>
           <leafValues>
-            6.278575063e-01 1.769134253e-01</leafValues></_>
+            3.750000000e-01 7.530576587e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 322 3.860638291e-02</internalNodes>
+            0 -1 298 -2.865641937e-02</internalNodes>
           <leafValues>
-            -5.632262677e-02 6.184862256e-01</leafValues></_>
+            4.938616753e-01 -4.280165955e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 323 -1.741148904e-02</internalNodes>
+            0 -1 299 3.552704118e-03</internalNodes>
           <leafValues>
-            2.175002545e-01 -2.088288516e-01</leafValues></_>
+            -2.417371124e-01 2.362490445e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 324 -2.469990030e-02</internalNodes>
+            0 -1 300 -1.176690217e-02</internalNodes>
           <leafValues>
-            2.512238026e-01 -2.086029798e-01</leafValues></_>
+            2.080749869e-01 -2.666814923e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 325 -2.268053591e-02</internalNodes>
+            0 -1 301 -6.715095369e-04</internalNodes>
           <leafValues>
-            2.922129631e-01 -1.686125249e-01</leafValues></_>
+            3.936095536e-01 -1.256295294e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 326 5.717989802e-02</internalNodes>
+            0 -1 302 7.858546451e-03</internalNodes>
           <leafValues>
-            3.284445405e-02 -7.874599695e-01</leafValues></_>
+            -9.494139254e-02 5.939299464e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 327 4.629360512e-03</internalNodes>
+            0 -1 303 -1.624877006e-02</internalNodes>
           <leafValues>
-            -1.016319692e-01 3.779708147e-01</leafValues></_>
+            -5.476997495e-01 7.800569385e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 328 2.507832367e-03</internalNodes>
+            0 -1 304 -6.860772613e-03</internalNodes>
           <leafValues>
-            -1.626132578e-01 3.538604081e-01</leafValues></_>
+            -4.218361974e-01 1.042497456e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 329 3.674393520e-04</internalNodes>
+            0 -1 305 4.319335800e-03</internalNodes>
           <leafValues>
-            -2.337298542e-01 1.955700517e-01</leafValues></_>
+            -1.238243878e-01 3.764703274e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 330 -5.103568081e-03</internalNodes>
+            0 -1 306 3.870259388e-04</internalNodes>
           <leafValues>
-            2.671687007e-01 -1.565357149e-01</leafValues></_>
+            -1.546822041e-01 3.134354353e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 331 -3.062785137e-03</internalNodes>
+            0 -1 307 -7.118957117e-03</internalNodes>
           <leafValues>
-            2.115684599e-01 -2.429061830e-01</leafValues></_>
+            2.385819256e-01 -2.098736316e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 332 2.368121147e-01</internalNodes>
+            0 -1 308 -1.679380983e-01</internalNodes>
           <leafValues>
-            -8.383132517e-02 5.346513987e-01</leafValues></_>
+            -8.989948034e-01 6.075217575e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 333 4.720804840e-02</internalNodes>
+            0 -1 309 -5.643556360e-03</internalNodes>
           <leafValues>
-            -8.695177734e-02 4.174444675e-01</leafValues></_>
+            3.706497848e-01 -1.433124691e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 334 1.952065974e-01</internalNodes>
+            0 -1 310 1.369850244e-02</internalNodes>
           <leafValues>
-            -1.123378351e-01 3.547676504e-01</leafValues></_>
+            -1.562153697e-01 3.013311028e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 335 3.746867925e-02</internalNodes>
+            0 -1 311 -1.430998789e-03</internalNodes>
           <leafValues>
-            1.085675731e-01 -3.662216663e-01</leafValues></_>
+            -3.723523021e-01 1.352498680e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 336 -2.434142679e-02</internalNodes>
+            0 -1 312 -7.389880717e-03</internalNodes>
           <leafValues>
-            -6.145856977e-01 5.829834938e-02</leafValues></_>
+            3.418666124e-01 -1.488471776e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 337 3.750801552e-04</internalNodes>
+            0 -1 313 -1.816886365e-01</internalNodes>
           <leafValues>
-            -1.463932544e-01 2.566289008e-01</leafValues></_>
+            3.145755827e-01 -1.487336904e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 338 -1.861531287e-02</internalNodes>
+            0 -1 314 2.418425400e-03</internalNodes>
           <leafValues>
-            4.128555655e-01 -9.821316600e-02</leafValues></_>
+            -2.140020877e-01 2.461487651e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 339 3.334195120e-03</internalNodes>
+            0 -1 315 -1.382233808e-03</internalNodes>
           <leafValues>
-            5.222638696e-02 -6.736162305e-01</leafValues></_>
+            3.764155805e-01 -1.403749436e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 340 2.192399651e-02</internalNodes>
+            0 -1 165 -9.970264509e-04</internalNodes>
           <leafValues>
-            -1.083176807e-01 3.348466754e-01</leafValues></_>
+            2.208403051e-01 -1.941405237e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 341 -4.099484999e-03</internalNodes>
+            0 -1 316 -2.958873659e-02</internalNodes>
           <leafValues>
-            -3.398164809e-01 1.139120758e-01</leafValues></_>
+            -7.945882082e-01 5.654847622e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 342 -5.355710629e-03</internalNodes>
+            0 -1 317 -1.678158878e-03</internalNodes>
           <leafValues>
-            -6.355599761e-01 6.308542192e-02</leafValues></_>
+            -4.657570124e-01 8.497785032e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 343 -1.124429852e-01</internalNodes>
+            0 -1 318 2.728218678e-03</internalNodes>
           <leafValues>
-            -5.858976841e-01 6.123934314e-02</leafValues></_>
+            1.076526940e-01 -3.887753189e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 344 -3.717903048e-03</internalNodes>
+            0 -1 319 2.021057531e-02</internalNodes>
           <leafValues>
-            2.391069233e-01 -1.581991762e-01</leafValues></_>
+            -1.093865857e-01 4.273348749e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 345 -5.233833194e-02</internalNodes>
+            0 -1 320 1.160380710e-02</internalNodes>
           <leafValues>
-            8.503074050e-01 -4.105394706e-02</leafValues></_>
+            -1.114435866e-01 4.827516377e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 346 -6.347496808e-02</internalNodes>
+            0 -1 321 4.176709801e-03</internalNodes>
           <leafValues>
-            -8.357469440e-01 5.137075111e-02</leafValues></_>
+            -2.599157989e-01 1.779783070e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 347 3.800619859e-03</internalNodes>
+            0 -1 322 -6.798955146e-04</internalNodes>
           <leafValues>
-            -7.706496119e-02 5.043300390e-01</leafValues></_>
+            2.593241334e-01 -1.807692647e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 348 8.846830577e-03</internalNodes>
+            0 -1 323 3.682617797e-03</internalNodes>
           <leafValues>
-            -1.438260525e-01 2.415069193e-01</leafValues></_>
+            1.087412983e-01 -3.997574747e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 349 1.338144392e-02</internalNodes>
+            0 -1 324 1.512872055e-03</internalNodes>
           <leafValues>
-            -1.258425713e-01 2.722125351e-01</leafValues></_>
+            -1.786742508e-01 2.236729711e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 350 1.613418162e-01</internalNodes>
+            0 -1 325 -1.007554214e-02</internalNodes>
           <leafValues>
-            8.204401284e-02 -5.186042190e-01</leafValues></_>
+            3.164138198e-01 -1.456234306e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 351 -2.091562450e-01</internalNodes>
+            0 -1 326 1.120267063e-01</internalNodes>
           <leafValues>
-            -6.766911149e-01 4.083373398e-02</leafValues></_>
+            7.765912265e-02 -5.592075586e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 352 -8.936293423e-03</internalNodes>
+            0 -1 327 1.999335736e-02</internalNodes>
           <leafValues>
-            2.940678298e-01 -1.205728874e-01</leafValues></_>
+            -1.085961312e-01 4.233487248e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 353 -1.018343214e-02</internalNodes>
+            0 -1 328 -1.308893412e-02</internalNodes>
           <leafValues>
-            3.251677752e-01 -9.661518037e-02</leafValues></_>
+            4.533784389e-01 -9.215950221e-02</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 354 3.725261986e-02</internalNodes>
+            0 -1 329 3.812413663e-03</internalNodes>
           <leafValues>
-            -1.515181214e-01 2.221771628e-01</leafValues></_>
+            -2.130974680e-01 2.133954018e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 355 7.784747519e-03</internalNodes>
+            0 -1 330 -9.916054551e-04</internalNodes>
           <leafValues>
-            -1.527411491e-01 2.331783324e-01</leafValues></_>
+            -3.300796151e-01 1.385784149e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 356 -9.512253106e-03</internalNodes>
+            0 -1 331 2.667462081e-02</internalNodes>
           <leafValues>
-            -4.859210849e-01 8.049732447e-02</leafValues></_>
+            -7.748659700e-02 6.039793491e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 357 7.820545696e-03</internalNodes>
+            0 -1 332 3.375967732e-03</internalNodes>
           <leafValues>
-            -1.103097945e-01 3.763017952e-01</leafValues></_>
+            1.232443005e-01 -3.806578219e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 358 8.788768202e-03</internalNodes>
+            0 -1 179 3.086709417e-02</internalNodes>
           <leafValues>
-            -2.159125507e-01 2.025153786e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 359 5.738067627e-02</internalNodes>
-          <leafValues>
-            6.665050983e-02 -6.568790078e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 360 -3.450868535e-04</internalNodes>
-          <leafValues>
-            -4.567652941e-01 6.901021302e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 361 -3.656042099e-04</internalNodes>
-          <leafValues>
-            2.469263822e-01 -1.537608355e-01</leafValues></_>
+            5.864043161e-02 -7.032474875e-01</leafValues></_>
       </weakClassifiers></_>
     <!-- stage 13 -->
     <_>
-      <maxWeakCount>38</maxWeakCount>
-      <stageThreshold>-2.809779048e-01</stageThreshold>
+      <maxWeakCount>30</maxWeakCount>
+      <stageThreshold>3.261670843e-02</stageThreshold>
       <weakClassifiers>
         <_>
           <internalNodes>
-            0 -1 362 -4.199622944e-02</internalNodes>
+            0 -1 333 4.605478048e-02</internalNodes>
           <leafValues>
-            -8.571428657e-01 7.298701406e-01</leafValues></_>
+            8.248175383e-01 -1.000000000e+00</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 363 2.059264481e-02</internalNodes>
+            0 -1 334 -3.868428618e-02</internalNodes>
           <leafValues>
-            1.581137441e-02 5.794955492e-01</leafValues></_>
+            7.350834012e-01 1.710350066e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 364 -2.075537667e-02</internalNodes>
+            0 -1 335 2.665428519e-01</internalNodes>
           <leafValues>
-            2.367297113e-01 -2.732294798e-01</leafValues></_>
+            -5.787623301e-02 7.699147463e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 365 2.476812713e-02</internalNodes>
+            0 -1 336 -1.787019544e-03</internalNodes>
           <leafValues>
-            -8.211001754e-02 6.593512297e-01</leafValues></_>
+            5.412271619e-01 -1.291474551e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 366 2.857999876e-03</internalNodes>
+            0 -1 337 2.692881972e-03</internalNodes>
           <leafValues>
-            -2.046536207e-01 2.772327065e-01</leafValues></_>
+            1.452426761e-01 -4.104121327e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 367 4.133224022e-03</internalNodes>
+            0 -1 338 -7.633945905e-03</internalNodes>
           <leafValues>
-            -1.235990301e-01 4.605746865e-01</leafValues></_>
+            6.177077889e-01 -1.130214557e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 368 -1.404068619e-02</internalNodes>
+            0 -1 339 -1.193967368e-02</internalNodes>
           <leafValues>
-            2.812019885e-01 -1.898977757e-01</leafValues></_>
+            3.831862807e-01 -1.713140309e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 369 -1.220792904e-02</internalNodes>
+            0 -1 340 3.242485458e-03</internalNodes>
           <leafValues>
-            4.806017876e-01 -1.291434765e-01</leafValues></_>
+            -1.418470442e-01 4.492857754e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 370 -5.610826425e-03</internalNodes>
+            0 -1 341 1.124188537e-03</internalNodes>
           <leafValues>
-            -5.785115957e-01 1.018011048e-01</leafValues></_>
+            -1.845717579e-01 3.497261405e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 371 -1.513459574e-04</internalNodes>
+            0 -1 306 2.612129902e-04</internalNodes>
           <leafValues>
-            2.039748579e-01 -2.284248769e-01</leafValues></_>
+            -1.709393263e-01 3.789964318e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 372 2.112041414e-02</internalNodes>
+            0 -1 218 -4.021969624e-03</internalNodes>
           <leafValues>
-            -1.277457625e-01 3.851886988e-01</leafValues></_>
+            4.313557446e-01 -1.582023203e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 373 -3.620028496e-03</internalNodes>
+            0 -1 47 1.688910648e-03</internalNodes>
           <leafValues>
-            3.175471127e-01 -1.515828669e-01</leafValues></_>
+            -7.236171514e-02 7.821802497e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 374 4.283323511e-02</internalNodes>
+            0 -1 342 2.487596124e-03</internalNodes>
           <leafValues>
-            -1.231876314e-01 4.082637727e-01</leafValues></_>
+            -2.668403983e-01 2.358959168e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 375 9.943020996e-04</internalNodes>
+            0 -1 244 1.273564645e-03</internalNodes>
           <leafValues>
-            -1.278454065e-01 3.945348561e-01</leafValues></_>
+            -1.472487152e-01 4.430723488e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 376 2.306607319e-03</internalNodes>
+            0 -1 343 -1.954650972e-03</internalNodes>
           <leafValues>
-            -1.506274641e-01 3.267888725e-01</leafValues></_>
+            3.476700485e-01 -2.104632407e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 377 -4.511180799e-03</internalNodes>
+            0 -1 344 -3.035788424e-03</internalNodes>
           <leafValues>
-            2.841882706e-01 -1.577183902e-01</leafValues></_>
+            3.801885247e-01 -1.641171128e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 378 -4.262561351e-02</internalNodes>
+            0 -1 102 -7.181582972e-03</internalNodes>
           <leafValues>
-            -8.541982174e-01 6.192479655e-02</leafValues></_>
+            5.621041059e-01 -1.232499108e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 379 -1.460955944e-03</internalNodes>
+            0 -1 211 -3.061933443e-03</internalNodes>
           <leafValues>
-            -4.269115031e-01 1.018299535e-01</leafValues></_>
+            2.970968783e-01 -2.036242634e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 380 2.781385090e-03</internalNodes>
+            0 -1 345 1.241369173e-03</internalNodes>
           <leafValues>
-            -7.268769294e-02 6.950858831e-01</leafValues></_>
+            -1.530982703e-01 4.127164483e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 381 6.492158864e-03</internalNodes>
+            0 -1 346 -9.294771007e-04</internalNodes>
           <leafValues>
-            -3.376130462e-01 1.341015100e-01</leafValues></_>
+            3.127792776e-01 -2.408613712e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 382 -5.164316855e-03</internalNodes>
+            0 -1 347 9.156959131e-03</internalNodes>
           <leafValues>
-            -6.787776351e-01 6.236842647e-02</leafValues></_>
+            -2.819809616e-01 2.183010578e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 383 -3.971109632e-03</internalNodes>
+            0 -1 348 7.202038541e-03</internalNodes>
           <leafValues>
-            3.190041184e-01 -1.361049712e-01</leafValues></_>
+            -9.647990018e-02 5.958932042e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 384 -1.491842233e-02</internalNodes>
+            0 -1 349 -2.942338353e-03</internalNodes>
           <leafValues>
-            4.886116683e-01 -8.822742105e-02</leafValues></_>
+            3.083417714e-01 -1.881397516e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 385 -1.135717379e-03</internalNodes>
+            0 -1 350 2.464013873e-03</internalNodes>
           <leafValues>
-            2.904285789e-01 -1.436557621e-01</leafValues></_>
+            -1.120266169e-01 5.529960394e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 386 1.814067923e-02</internalNodes>
+            0 -1 351 -3.661592025e-03</internalNodes>
           <leafValues>
-            -1.544483900e-01 2.916589379e-01</leafValues></_>
+            2.638883889e-01 -2.537941635e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 387 -1.879425021e-03</internalNodes>
+            0 -1 352 2.185503487e-03</internalNodes>
           <leafValues>
-            4.623701274e-01 -8.891418576e-02</leafValues></_>
+            1.339220703e-01 -4.704588950e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 388 -2.154243365e-02</internalNodes>
+            0 -1 353 2.500889823e-03</internalNodes>
           <leafValues>
-            3.622880876e-01 -1.070064306e-01</leafValues></_>
+            -9.431544691e-02 6.665676236e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 389 3.256078344e-03</internalNodes>
+            0 -1 354 1.613253495e-03</internalNodes>
           <leafValues>
-            -1.289104372e-01 3.086462915e-01</leafValues></_>
+            -1.502023339e-01 3.623223603e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 390 9.926443547e-02</internalNodes>
+            0 -1 355 4.787121434e-04</internalNodes>
           <leafValues>
-            -4.778489470e-02 7.817450166e-01</leafValues></_>
+            -1.804285198e-01 3.654825091e-01</leafValues></_>
         <_>
           <internalNodes>
-            0 -1 391 2.126315609e-02</internalNodes>
+            0 -1 356 2.018765360e-02</internalNodes>
           <leafValues>
-            -1.273701787e-01 3.146957457e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 392 5.296086892e-04</internalNodes>
-          <leafValues>
-            6.078461930e-02 -7.782238126e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 393 -1.840451499e-03</internalNodes>
-          <leafValues>
-            5.632024407e-01 -8.138751984e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 394 -3.845356172e-03</internalNodes>
-          <leafValues>
-            -7.527827621e-01 5.871850625e-02</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 395 1.149902027e-02</internalNodes>
-          <leafValues>
-            -9.738958627e-02 4.767115116e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 396 1.141501516e-01</internalNodes>
-          <leafValues>
-            6.497421116e-02 -7.456885576e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 397 -5.737621337e-03</internalNodes>
-          <leafValues>
-            -2.344647497e-01 1.698069423e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 138 5.054395646e-02</internalNodes>
-          <leafValues>
-            6.409193575e-02 -7.698643804e-01</leafValues></_>
-        <_>
-          <internalNodes>
-            0 -1 398 1.421973924e-03</internalNodes>
-          <leafValues>
-            -1.466317326e-01 2.947152853e-01</leafValues></_>
+            -3.332372308e-01 1.964457482e-01</leafValues></_>
       </weakClassifiers></_>
   </stages>
   <features>
+    <_>
+      <rects>
+        <_>
+          12 5 12 8 -1.0</_>
+        <_>
+          16 5 4 8 3.0</_></rects>
+      <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
@@ -2331,78 +2118,84 @@
     <_>
       <rects>
         <_>
-          12 5 12 8 -1.0</_>
+          12 1 12 5 -1.0</_>
         <_>
-          16 5 4 8 3.0</_></rects>
+          18 1 6 5 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 2 10 2 -1.0</_>
+          12 9 10 4 -1.0</_>
         <_>
-          16 2 5 2 2.0</_></rects>
+          12 9 5 2 2.0</_>
+        <_>
+          17 11 5 2 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 9 12 4 -1.0</_>
+          8 7 8 6 -1.0</_>
         <_>
-          11 9 6 2 2.0</_>
+          8 7 4 3 2.0</_>
         <_>
-          17 11 6 2 2.0</_></rects>
+          12 10 4 3 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          27 3 8 8 -1.0</_>
+          28 5 8 7 -1.0</_>
         <_>
-          31 3 4 8 2.0</_></rects>
+          32 5 4 7 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 6 2 3 -1.0</_>
+          10 2 26 8 -1.0</_>
         <_>
-          17 7 2 1 3.0</_></rects>
+          10 2 13 4 2.0</_>
+        <_>
+          23 6 13 4 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 4 6 4 -1.0</_>
+          15 0 2 16 -1.0</_>
         <_>
-          3 4 2 4 3.0</_></rects>
+          15 0 1 8 2.0</_>
+        <_>
+          16 8 1 8 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 10 10 2 -1.0</_>
+          4 11 10 4 -1.0</_>
         <_>
-          11 10 5 1 2.0</_>
+          4 11 5 2 2.0</_>
         <_>
-          16 11 5 1 2.0</_></rects>
+          9 13 5 2 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 7 4 2 -1.0</_>
+          18 7 6 3 -1.0</_>
         <_>
-          17 7 2 1 2.0</_>
-        <_>
-          19 8 2 1 2.0</_></rects>
+          18 8 6 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 3 12 8 -1.0</_>
+          8 2 6 10 -1.0</_>
         <_>
-          15 3 4 8 3.0</_></rects>
+          8 2 3 5 2.0</_>
+        <_>
+          11 7 3 5 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 9 6 3 -1.0</_>
+          17 0 8 13 -1.0</_>
         <_>
-          11 9 3 3 2.0</_></rects>
+          21 0 4 13 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -2416,131 +2209,50 @@
     <_>
       <rects>
         <_>
-          19 7 9 3 -1.0</_>
+          8 2 12 4 -1.0</_>
         <_>
-          19 8 9 1 3.0</_></rects>
+          8 2 6 2 2.0</_>
+        <_>
+          14 4 6 2 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          21 7 5 3 -1.0</_>
+          8 6 18 2 -1.0</_>
         <_>
-          21 8 5 1 3.0</_></rects>
+          8 6 9 1 2.0</_>
+        <_>
+          17 7 9 1 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 0 15 2 -1.0</_>
+          23 7 12 6 -1.0</_>
         <_>
-          3 1 15 1 2.0</_></rects>
+          23 7 6 3 2.0</_>
+        <_>
+          29 10 6 3 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          34 5 6 7 -1.0</_>
+          1 6 39 7 -1.0</_>
         <_>
-          37 5 3 7 2.0</_></rects>
+          14 6 13 7 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 5 10 4 -1.0</_>
+          3 1 18 2 -1.0</_>
         <_>
-          8 5 5 2 2.0</_>
-        <_>
-          13 7 5 2 2.0</_></rects>
+          3 2 18 1 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 3 4 2 -1.0</_>
+          5 0 15 3 -1.0</_>
         <_>
-          11 3 2 1 2.0</_>
-        <_>
-          13 4 2 1 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 8 8 8 -1.0</_>
-        <_>
-          3 8 4 4 2.0</_>
-        <_>
-          7 12 4 4 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 3 10 11 -1.0</_>
-        <_>
-          22 3 5 11 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 4 6 2 -1.0</_>
-        <_>
-          12 4 2 2 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 7 11 3 -1.0</_>
-        <_>
-          12 8 11 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 4 5 6 -1.0</_>
-        <_>
-          11 7 5 3 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 4 6 9 -1.0</_>
-        <_>
-          20 4 3 9 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 9 12 6 -1.0</_>
-        <_>
-          12 9 6 3 2.0</_>
-        <_>
-          18 12 6 3 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 4 10 8 -1.0</_>
-        <_>
-          0 4 5 4 2.0</_>
-        <_>
-          5 8 5 4 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 2 21 1 -1.0</_>
-        <_>
-          8 2 7 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 7 3 3 -1.0</_>
-        <_>
-          19 8 3 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 7 9 3 -1.0</_>
-        <_>
-          14 8 9 1 3.0</_></rects>
+          5 1 15 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -2552,83 +2264,32 @@
     <_>
       <rects>
         <_>
-          13 2 3 5 -1.0</_>
+          13 8 24 2 -1.0</_>
         <_>
-          14 2 1 5 3.0</_></rects>
+          13 8 12 1 2.0</_>
+        <_>
+          25 9 12 1 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          32 2 4 6 -1.0</_>
+          20 8 2 3 -1.0</_>
         <_>
-          32 5 4 3 2.0</_></rects>
+          20 9 2 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 6 8 8 -1.0</_>
+          11 4 6 1 -1.0</_>
         <_>
-          9 6 4 4 2.0</_>
-        <_>
-          13 10 4 4 2.0</_></rects>
+          13 4 2 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 0 26 2 -1.0</_>
+          7 7 19 2 -1.0</_>
         <_>
-          10 0 13 1 2.0</_>
-        <_>
-          23 1 13 1 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 1 8 3 -1.0</_>
-        <_>
-          8 2 8 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 3 8 3 -1.0</_>
-        <_>
-          3 4 8 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 0 5 3 -1.0</_>
-        <_>
-          8 1 5 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          20 5 12 6 -1.0</_>
-        <_>
-          24 5 4 6 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 5 12 9 -1.0</_>
-        <_>
-          23 5 4 9 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 5 3 5 -1.0</_>
-        <_>
-          16 5 1 5 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 4 15 7 -1.0</_>
-        <_>
-          15 4 5 7 3.0</_></rects>
+          7 8 19 1 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -2642,6 +2303,20 @@
     <_>
       <rects>
         <_>
+          10 5 15 7 -1.0</_>
+        <_>
+          15 5 5 7 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 4 6 4 -1.0</_>
+        <_>
+          3 4 2 4 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
           10 1 14 3 -1.0</_>
         <_>
           17 1 7 3 2.0</_></rects>
@@ -2649,339 +2324,149 @@
     <_>
       <rects>
         <_>
-          6 8 34 6 -1.0</_>
+          12 9 12 6 -1.0</_>
         <_>
-          6 8 17 3 2.0</_>
+          12 9 6 3 2.0</_>
         <_>
-          23 11 17 3 2.0</_></rects>
+          18 12 6 3 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 7 6 3 -1.0</_>
+          24 5 12 6 -1.0</_>
         <_>
-          15 8 6 1 3.0</_></rects>
+          30 5 6 6 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 7 3 3 -1.0</_>
+          19 6 12 6 -1.0</_>
         <_>
-          17 8 3 1 3.0</_></rects>
+          23 6 4 6 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 11 12 4 -1.0</_>
+          11 2 4 4 -1.0</_>
         <_>
-          5 11 6 2 2.0</_>
+          11 2 2 2 2.0</_>
         <_>
-          11 13 6 2 2.0</_></rects>
+          13 4 2 2 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 2 2 4 -1.0</_>
+          4 8 6 6 -1.0</_>
         <_>
-          13 2 1 2 2.0</_>
-        <_>
-          14 4 1 2 2.0</_></rects>
+          6 8 2 6 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 0 3 3 -1.0</_>
+          34 6 4 8 -1.0</_>
         <_>
-          10 1 3 1 3.0</_></rects>
+          34 6 2 4 2.0</_>
+        <_>
+          36 10 2 4 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 2 18 11 -1.0</_>
+          11 12 12 4 -1.0</_>
         <_>
-          22 2 6 11 3.0</_></rects>
+          11 12 6 2 2.0</_>
+        <_>
+          17 14 6 2 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 2 18 2 -1.0</_>
+          8 4 9 6 -1.0</_>
         <_>
-          6 2 9 1 2.0</_>
-        <_>
-          15 3 9 1 2.0</_></rects>
+          8 7 9 3 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          18 7 7 3 -1.0</_>
+          15 4 2 10 -1.0</_>
         <_>
-          18 8 7 1 3.0</_></rects>
+          15 4 1 5 2.0</_>
+        <_>
+          16 9 1 5 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 7 10 4 -1.0</_>
+          3 0 20 2 -1.0</_>
         <_>
-          11 7 5 2 2.0</_>
-        <_>
-          16 9 5 2 2.0</_></rects>
+          3 1 20 1 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 2 6 14 -1.0</_>
+          13 2 3 5 -1.0</_>
         <_>
-          5 2 2 14 3.0</_></rects>
+          14 2 1 5 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          20 5 6 3 -1.0</_>
+          21 7 7 3 -1.0</_>
         <_>
-          20 6 6 1 3.0</_></rects>
+          21 8 7 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 13 5 2 -1.0</_>
+          10 0 16 4 -1.0</_>
         <_>
-          10 14 5 1 2.0</_></rects>
+          18 0 8 4 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 9 4 4 -1.0</_>
+          1 6 8 10 -1.0</_>
         <_>
-          14 9 2 2 2.0</_>
+          1 6 4 5 2.0</_>
         <_>
-          16 11 2 2 2.0</_></rects>
+          5 11 4 5 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 6 16 2 -1.0</_>
+          32 7 4 6 -1.0</_>
         <_>
-          9 6 8 1 2.0</_>
-        <_>
-          17 7 8 1 2.0</_></rects>
+          32 10 4 3 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          34 5 6 6 -1.0</_>
+          5 8 8 8 -1.0</_>
         <_>
-          37 5 3 6 2.0</_></rects>
+          5 8 4 4 2.0</_>
+        <_>
+          9 12 4 4 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 10 5 6 -1.0</_>
+          16 7 11 3 -1.0</_>
         <_>
-          9 12 5 2 3.0</_></rects>
+          16 8 11 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 2 24 2 -1.0</_>
+          16 5 10 3 -1.0</_>
         <_>
-          8 2 8 2 3.0</_></rects>
+          16 6 10 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 12 2 4 -1.0</_>
+          19 3 15 11 -1.0</_>
         <_>
-          11 14 2 2 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 8 11 3 -1.0</_>
-        <_>
-          17 9 11 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 6 11 3 -1.0</_>
-        <_>
-          14 7 11 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 6 14 3 -1.0</_>
-        <_>
-          15 7 14 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 1 21 2 -1.0</_>
-        <_>
-          3 2 21 1 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 0 2 4 -1.0</_>
-        <_>
-          10 2 2 2 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          28 8 6 4 -1.0</_>
-        <_>
-          28 8 3 2 2.0</_>
-        <_>
-          31 10 3 2 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 2 3 7 -1.0</_>
-        <_>
-          13 2 1 7 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 6 18 2 -1.0</_>
-        <_>
-          14 6 9 1 2.0</_>
-        <_>
-          23 7 9 1 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 1 14 9 -1.0</_>
-        <_>
-          22 1 7 9 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 2 11 12 -1.0</_>
-        <_>
-          4 6 11 4 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 9 8 1 -1.0</_>
-        <_>
-          9 9 4 1 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 6 6 3 -1.0</_>
-        <_>
-          17 7 6 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 6 26 5 -1.0</_>
-        <_>
-          14 6 13 5 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 0 29 2 -1.0</_>
-        <_>
-          6 1 29 1 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 3 3 2 -1.0</_>
-        <_>
-          15 3 1 2 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 1 3 10 -1.0</_>
-        <_>
-          15 1 1 10 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 6 12 6 -1.0</_>
-        <_>
-          19 6 4 6 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 12 2 3 -1.0</_>
-        <_>
-          12 13 2 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 13 18 2 -1.0</_>
-        <_>
-          10 13 6 2 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 2 7 12 -1.0</_>
-        <_>
-          5 6 7 4 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 6 7 6 -1.0</_>
-        <_>
-          6 8 7 2 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 3 3 12 -1.0</_>
-        <_>
-          4 3 1 12 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 3 3 6 -1.0</_>
-        <_>
-          7 5 3 2 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          27 6 8 10 -1.0</_>
-        <_>
-          27 6 4 5 2.0</_>
-        <_>
-          31 11 4 5 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 2 10 4 -1.0</_>
-        <_>
-          16 2 5 4 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 2 28 8 -1.0</_>
-        <_>
-          10 2 14 4 2.0</_>
-        <_>
-          24 6 14 4 2.0</_></rects>
+          24 3 5 11 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -2993,564 +2478,131 @@
     <_>
       <rects>
         <_>
-          12 2 3 1 -1.0</_>
+          16 7 8 4 -1.0</_>
         <_>
-          13 2 1 1 3.0</_></rects>
+          16 9 8 2 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 13 24 1 -1.0</_>
+          9 5 10 4 -1.0</_>
         <_>
-          19 13 12 1 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 0 3 6 -1.0</_>
-        <_>
-          7 2 3 2 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 0 12 2 -1.0</_>
-        <_>
-          6 0 6 1 2.0</_>
-        <_>
-          12 1 6 1 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 2 8 3 -1.0</_>
-        <_>
-          5 3 8 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 6 12 6 -1.0</_>
-        <_>
-          22 6 6 6 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 6 21 6 -1.0</_>
-        <_>
-          15 6 7 6 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 8 5 3 -1.0</_>
-        <_>
-          16 9 5 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 0 22 4 -1.0</_>
-        <_>
-          0 2 22 2 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 0 10 6 -1.0</_>
-        <_>
-          12 0 5 3 2.0</_>
-        <_>
-          17 3 5 3 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 6 15 3 -1.0</_>
-        <_>
-          12 7 15 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 5 6 6 -1.0</_>
-        <_>
-          5 7 6 2 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          34 4 6 9 -1.0</_>
-        <_>
-          37 4 3 9 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 1 13 15 -1.0</_>
-        <_>
-          7 6 13 5 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 4 12 7 -1.0</_>
-        <_>
-          14 4 4 7 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 9 6 4 -1.0</_>
-        <_>
-          15 9 3 2 2.0</_>
-        <_>
-          18 11 3 2 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 12 10 2 -1.0</_>
-        <_>
-          9 12 5 1 2.0</_>
-        <_>
-          14 13 5 1 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 0 30 4 -1.0</_>
-        <_>
-          3 0 15 2 2.0</_>
-        <_>
-          18 2 15 2 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 10 6 5 -1.0</_>
-        <_>
-          15 10 2 5 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 0 6 12 -1.0</_>
-        <_>
-          3 0 2 12 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 0 10 15 -1.0</_>
-        <_>
-          22 0 5 15 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 6 3 1 -1.0</_>
-        <_>
-          4 6 1 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          22 6 11 3 -1.0</_>
-        <_>
-          22 7 11 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 3 6 10 -1.0</_>
-        <_>
-          8 3 3 5 2.0</_>
-        <_>
-          11 8 3 5 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 1 3 5 -1.0</_>
-        <_>
-          16 1 1 5 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 6 9 7 -1.0</_>
-        <_>
-          15 6 3 7 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 2 6 8 -1.0</_>
-        <_>
-          4 2 2 8 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          17 7 15 3 -1.0</_>
-        <_>
-          17 8 15 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          18 4 15 9 -1.0</_>
-        <_>
-          23 4 5 9 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 2 2 11 -1.0</_>
-        <_>
-          4 2 1 11 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 2 6 1 -1.0</_>
-        <_>
-          16 2 3 1 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 10 6 1 -1.0</_>
-        <_>
-          10 10 3 1 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 3 22 4 -1.0</_>
-        <_>
-          12 3 11 2 2.0</_>
-        <_>
-          23 5 11 2 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 0 11 3 -1.0</_>
-        <_>
-          7 1 11 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          32 4 8 7 -1.0</_>
-        <_>
-          36 4 4 7 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 13 3 3 -1.0</_>
-        <_>
-          11 14 3 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 6 6 8 -1.0</_>
-        <_>
-          10 6 3 8 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 4 9 10 -1.0</_>
-        <_>
-          18 4 3 10 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 5 12 3 -1.0</_>
-        <_>
-          14 6 12 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 3 3 4 -1.0</_>
-        <_>
-          10 3 1 4 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 0 24 6 -1.0</_>
-        <_>
-          20 0 12 6 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 4 3 2 -1.0</_>
-        <_>
-          12 4 1 2 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 0 6 3 -1.0</_>
-        <_>
-          8 1 6 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 4 2 4 -1.0</_>
-        <_>
-          7 6 2 2 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          28 7 8 4 -1.0</_>
-        <_>
-          28 7 4 2 2.0</_>
-        <_>
-          32 9 4 2 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 4 8 9 -1.0</_>
-        <_>
-          3 7 8 3 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 13 6 2 -1.0</_>
-        <_>
-          10 13 3 1 2.0</_>
-        <_>
-          13 14 3 1 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 8 20 3 -1.0</_>
-        <_>
-          13 9 20 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          34 14 3 2 -1.0</_>
-        <_>
-          34 15 3 1 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 6 13 6 -1.0</_>
-        <_>
-          3 9 13 3 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 0 29 14 -1.0</_>
-        <_>
-          3 7 29 7 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 9 10 2 -1.0</_>
-        <_>
-          10 9 5 1 2.0</_>
-        <_>
-          15 10 5 1 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          24 0 6 14 -1.0</_>
-        <_>
-          26 0 2 14 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 3 2 9 -1.0</_>
-        <_>
-          0 6 2 3 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 6 4 4 -1.0</_>
-        <_>
-          3 6 2 4 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 2 14 10 -1.0</_>
-        <_>
-          4 2 7 5 2.0</_>
-        <_>
-          11 7 7 5 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 4 12 9 -1.0</_>
+          9 5 5 2 2.0</_>
         <_>
-          16 4 4 9 3.0</_></rects>
+          14 7 5 2 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 14 10 2 -1.0</_>
+          14 4 5 6 -1.0</_>
         <_>
-          7 15 10 1 2.0</_></rects>
+          14 7 5 3 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          18 4 9 9 -1.0</_>
+          11 4 9 7 -1.0</_>
         <_>
-          21 4 3 9 3.0</_></rects>
+          14 4 3 7 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 4 1 3 -1.0</_>
+          5 14 13 2 -1.0</_>
         <_>
-          7 5 1 1 3.0</_></rects>
+          5 15 13 1 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 2 4 4 -1.0</_>
+          15 5 3 1 -1.0</_>
         <_>
-          13 2 2 2 2.0</_>
-        <_>
-          15 4 2 2 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 4 6 1 -1.0</_>
-        <_>
-          13 4 2 1 3.0</_></rects>
+          16 5 1 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 0 38 2 -1.0</_>
+          13 3 4 10 -1.0</_>
         <_>
-          1 0 19 1 2.0</_>
+          13 3 2 5 2.0</_>
         <_>
-          20 1 19 1 2.0</_></rects>
+          15 8 2 5 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 1 6 3 -1.0</_>
+          1 3 6 12 -1.0</_>
         <_>
-          5 2 6 1 3.0</_></rects>
+          3 3 2 12 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          23 0 16 2 -1.0</_>
+          14 6 11 3 -1.0</_>
         <_>
-          23 1 16 1 2.0</_></rects>
+          14 7 11 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 6 24 6 -1.0</_>
+          6 8 17 3 -1.0</_>
         <_>
-          16 6 8 6 3.0</_></rects>
+          6 9 17 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>
-          10 12 14 4 -1.0</_>
         <_>
-          10 12 7 2 2.0</_>
+          2 1 3 12 -1.0</_>
         <_>
-          17 14 7 2 2.0</_></rects>
+          3 1 1 12 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 1 10 13 -1.0</_>
-        <_>
-          20 1 5 13 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          11 1 4 4 -1.0</_>
         <_>
-          4 3 6 3 -1.0</_>
+          11 1 2 2 2.0</_>
         <_>
-          4 4 6 1 3.0</_></rects>
+          13 3 2 2 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>
-          15 7 6 8 -1.0</_>
         <_>
-          15 7 3 4 2.0</_>
+          13 0 14 4 -1.0</_>
         <_>
-          18 11 3 4 2.0</_></rects>
+          13 2 14 2 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 6 4 6 -1.0</_>
+          11 3 12 8 -1.0</_>
         <_>
-          7 8 4 2 3.0</_></rects>
+          15 3 4 8 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 6 13 4 -1.0</_>
+          34 5 6 6 -1.0</_>
         <_>
-          3 8 13 2 2.0</_></rects>
+          37 5 3 6 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 10 16 3 -1.0</_>
-        <_>
-          8 11 16 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          8 2 32 8 -1.0</_>
         <_>
-          4 8 9 1 -1.0</_>
+          8 2 16 4 2.0</_>
         <_>
-          7 8 3 1 3.0</_></rects>
+          24 6 16 4 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
-        <_>
-          12 0 3 8 -1.0</_>
         <_>
-          13 0 1 8 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          9 10 22 4 -1.0</_>
         <_>
-          12 12 9 3 -1.0</_>
+          9 10 11 2 2.0</_>
         <_>
-          15 12 3 3 3.0</_></rects>
+          20 12 11 2 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -3564,64 +2616,126 @@
     <_>
       <rects>
         <_>
-          11 1 4 2 -1.0</_>
+          10 1 10 2 -1.0</_>
         <_>
-          11 1 2 1 2.0</_>
+          10 1 5 1 2.0</_>
         <_>
-          13 2 2 1 2.0</_></rects>
+          15 2 5 1 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          25 2 3 10 -1.0</_>
+          14 1 2 4 -1.0</_>
         <_>
-          26 2 1 10 3.0</_></rects>
+          15 1 1 4 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 10 14 6 -1.0</_>
+          16 1 12 15 -1.0</_>
         <_>
-          6 13 14 3 2.0</_></rects>
+          22 1 6 15 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 5 16 2 -1.0</_>
+          19 7 9 3 -1.0</_>
         <_>
-          15 5 8 1 2.0</_>
-        <_>
-          23 6 8 1 2.0</_></rects>
+          19 8 9 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 2 8 14 -1.0</_>
+          0 6 9 3 -1.0</_>
         <_>
-          21 2 4 14 2.0</_></rects>
+          3 6 3 3 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 5 15 6 -1.0</_>
+          11 12 14 4 -1.0</_>
         <_>
-          14 5 5 6 3.0</_></rects>
+          11 12 7 2 2.0</_>
+        <_>
+          18 14 7 2 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          25 3 12 6 -1.0</_>
+          14 7 6 3 -1.0</_>
         <_>
-          25 3 6 3 2.0</_>
-        <_>
-          31 6 6 3 2.0</_></rects>
+          14 8 6 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 8 6 4 -1.0</_>
+          10 5 10 4 -1.0</_>
         <_>
-          11 8 3 4 2.0</_></rects>
+          10 5 5 2 2.0</_>
+        <_>
+          15 7 5 2 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 2 13 12 -1.0</_>
+        <_>
+          2 6 13 4 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 7 4 6 -1.0</_>
+        <_>
+          16 7 2 3 2.0</_>
+        <_>
+          18 10 2 3 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 7 4 6 -1.0</_>
+        <_>
+          4 9 4 2 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 4 6 6 -1.0</_>
+        <_>
+          5 6 6 2 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 0 21 2 -1.0</_>
+        <_>
+          1 1 21 1 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 1 11 3 -1.0</_>
+        <_>
+          3 2 11 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 3 6 12 -1.0</_>
+        <_>
+          9 3 3 6 2.0</_>
+        <_>
+          12 9 3 6 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 3 2 8 -1.0</_>
+        <_>
+          11 3 1 4 2.0</_>
+        <_>
+          12 7 1 4 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -3635,107 +2749,189 @@
     <_>
       <rects>
         <_>
-          16 8 3 4 -1.0</_>
+          17 2 18 9 -1.0</_>
         <_>
-          16 10 3 2 2.0</_></rects>
+          23 2 6 9 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          25 5 15 6 -1.0</_>
+          8 9 6 3 -1.0</_>
         <_>
-          30 5 5 6 3.0</_></rects>
+          11 9 3 3 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 1 18 10 -1.0</_>
+          0 2 6 10 -1.0</_>
         <_>
-          14 1 6 10 3.0</_></rects>
+          2 2 2 10 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 12 3 3 -1.0</_>
+          3 1 21 3 -1.0</_>
         <_>
-          10 13 3 1 3.0</_></rects>
+          10 1 7 3 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          20 12 2 4 -1.0</_>
+          25 3 12 6 -1.0</_>
         <_>
-          20 14 2 2 2.0</_></rects>
+          25 3 6 3 2.0</_>
+        <_>
+          31 6 6 3 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 12 7 3 -1.0</_>
+          11 3 4 2 -1.0</_>
         <_>
-          6 13 7 1 3.0</_></rects>
+          11 3 2 1 2.0</_>
+        <_>
+          13 4 2 1 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 12 24 1 -1.0</_>
+          8 6 21 6 -1.0</_>
         <_>
-          9 12 8 1 3.0</_></rects>
+          15 6 7 6 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 4 24 10 -1.0</_>
+          17 5 6 8 -1.0</_>
         <_>
-          8 4 8 10 3.0</_></rects>
+          20 5 3 8 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 0 8 7 -1.0</_>
+          5 10 13 6 -1.0</_>
         <_>
-          16 0 4 7 2.0</_></rects>
+          5 13 13 3 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          29 4 8 8 -1.0</_>
+          9 8 18 4 -1.0</_>
         <_>
-          33 4 4 8 2.0</_></rects>
+          9 8 9 2 2.0</_>
+        <_>
+          18 10 9 2 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 0 24 2 -1.0</_>
+          33 5 6 7 -1.0</_>
         <_>
-          3 1 24 1 2.0</_></rects>
+          36 5 3 7 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 1 11 3 -1.0</_>
+          10 13 6 2 -1.0</_>
         <_>
-          3 2 11 1 3.0</_></rects>
+          10 13 3 1 2.0</_>
+        <_>
+          13 14 3 1 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          18 7 1 2 -1.0</_>
+          16 8 5 4 -1.0</_>
         <_>
-          18 8 1 1 2.0</_></rects>
+          16 10 5 2 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 8 17 3 -1.0</_>
+          2 0 18 2 -1.0</_>
         <_>
-          5 9 17 1 3.0</_></rects>
+          2 1 18 1 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 5 36 6 -1.0</_>
+          5 1 6 3 -1.0</_>
         <_>
-          16 5 12 6 3.0</_></rects>
+          5 2 6 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 3 8 3 -1.0</_>
+        <_>
+          3 4 8 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 4 24 4 -1.0</_>
+        <_>
+          5 4 12 2 2.0</_>
+        <_>
+          17 6 12 2 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 1 15 7 -1.0</_>
+        <_>
+          16 1 5 7 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 7 6 3 -1.0</_>
+        <_>
+          15 8 6 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 8 8 3 -1.0</_>
+        <_>
+          14 9 8 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 2 9 11 -1.0</_>
+        <_>
+          4 2 3 11 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 9 16 4 -1.0</_>
+        <_>
+          6 9 8 2 2.0</_>
+        <_>
+          14 11 8 2 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 4 2 6 -1.0</_>
+        <_>
+          3 4 1 6 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 0 6 6 -1.0</_>
+        <_>
+          17 0 2 6 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 14 15 2 -1.0</_>
+        <_>
+          5 15 15 1 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -3747,448 +2943,60 @@
     <_>
       <rects>
         <_>
-          0 6 6 2 -1.0</_>
+          12 4 12 9 -1.0</_>
         <_>
-          2 6 2 2 3.0</_></rects>
+          16 4 4 9 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 10 3 6 -1.0</_>
+          11 4 5 6 -1.0</_>
         <_>
-          14 13 3 3 2.0</_></rects>
+          11 7 5 3 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 13 19 2 -1.0</_>
+          28 4 6 8 -1.0</_>
         <_>
-          1 14 19 1 2.0</_></rects>
+          31 4 3 8 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          18 7 6 3 -1.0</_>
+          5 1 32 3 -1.0</_>
         <_>
-          18 8 6 1 3.0</_></rects>
+          21 1 16 3 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 9 22 3 -1.0</_>
+          6 6 2 6 -1.0</_>
         <_>
-          5 10 22 1 3.0</_></rects>
+          6 9 2 3 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          32 13 6 3 -1.0</_>
+          5 2 8 3 -1.0</_>
         <_>
-          32 14 6 1 3.0</_></rects>
+          5 3 8 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          1 1 6 15 -1.0</_>
+          12 2 3 1 -1.0</_>
         <_>
-          4 1 3 15 2.0</_></rects>
+          13 2 1 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 3 8 3 -1.0</_>
+          13 1 2 14 -1.0</_>
         <_>
-          6 4 8 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
+          13 1 1 7 2.0</_>
         <_>
-          9 3 3 3 -1.0</_>
-        <_>
-          9 4 3 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 3 6 12 -1.0</_>
-        <_>
-          17 3 2 12 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 5 3 6 -1.0</_>
-        <_>
-          13 8 3 3 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 5 12 6 -1.0</_>
-        <_>
-          7 5 6 3 2.0</_>
-        <_>
-          13 8 6 3 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 6 13 4 -1.0</_>
-        <_>
-          2 8 13 2 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          15 0 6 10 -1.0</_>
-        <_>
-          18 0 3 10 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 2 15 4 -1.0</_>
-        <_>
-          17 2 5 4 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 6 9 3 -1.0</_>
-        <_>
-          13 7 9 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 4 18 3 -1.0</_>
-        <_>
-          5 5 18 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 3 2 4 -1.0</_>
-        <_>
-          14 3 1 4 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 8 28 8 -1.0</_>
-        <_>
-          10 8 14 4 2.0</_>
-        <_>
-          24 12 14 4 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          21 9 2 2 -1.0</_>
-        <_>
-          22 9 1 2 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 7 18 6 -1.0</_>
-        <_>
-          15 7 6 6 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 3 1 6 -1.0</_>
-        <_>
-          2 6 1 3 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 3 15 9 -1.0</_>
-        <_>
-          15 3 5 9 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 3 13 12 -1.0</_>
-        <_>
-          11 7 13 4 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 1 6 3 -1.0</_>
-        <_>
-          8 2 6 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 6 3 6 -1.0</_>
-        <_>
-          4 6 1 6 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          32 6 8 10 -1.0</_>
-        <_>
-          32 6 4 5 2.0</_>
-        <_>
-          36 11 4 5 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 4 1 6 -1.0</_>
-        <_>
-          7 7 1 3 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 3 17 2 -1.0</_>
-        <_>
-          2 4 17 1 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 11 6 3 -1.0</_>
-        <_>
-          8 12 6 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 1 1 10 -1.0</_>
-        <_>
-          0 6 1 5 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 11 4 3 -1.0</_>
-        <_>
-          7 12 4 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 1 6 3 -1.0</_>
-        <_>
-          14 1 2 3 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          0 9 12 3 -1.0</_>
-        <_>
-          4 9 4 3 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          36 6 4 6 -1.0</_>
-        <_>
-          36 8 4 2 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          25 3 6 11 -1.0</_>
-        <_>
-          27 3 2 11 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 7 9 8 -1.0</_>
-        <_>
-          8 7 3 8 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 9 6 4 -1.0</_>
-        <_>
-          12 9 2 4 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 1 3 8 -1.0</_>
-        <_>
-          14 1 1 8 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 7 18 3 -1.0</_>
-        <_>
-          14 8 18 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 4 14 9 -1.0</_>
-        <_>
-          4 7 14 3 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          20 7 16 3 -1.0</_>
-        <_>
-          20 8 16 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 0 20 2 -1.0</_>
-        <_>
-          5 1 20 1 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          22 14 3 2 -1.0</_>
-        <_>
-          22 15 3 1 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 13 6 3 -1.0</_>
-        <_>
-          8 14 6 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 6 3 3 -1.0</_>
-        <_>
-          19 7 3 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 0 6 1 -1.0</_>
-        <_>
-          5 0 3 1 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 12 12 2 -1.0</_>
-        <_>
-          12 12 4 2 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 2 4 14 -1.0</_>
-        <_>
-          10 2 2 7 2.0</_>
-        <_>
-          12 9 2 7 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          23 14 2 2 -1.0</_>
-        <_>
-          23 15 2 1 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 5 5 6 -1.0</_>
-        <_>
-          7 7 5 2 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 12 12 3 -1.0</_>
-        <_>
-          2 13 12 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 8 7 6 -1.0</_>
-        <_>
-          5 10 7 2 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 7 18 2 -1.0</_>
-        <_>
-          16 7 9 1 2.0</_>
-        <_>
-          25 8 9 1 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 0 14 16 -1.0</_>
-        <_>
-          7 8 14 8 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          30 1 8 14 -1.0</_>
-        <_>
-          30 1 4 7 2.0</_>
-        <_>
-          34 8 4 7 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 10 3 3 -1.0</_>
-        <_>
-          11 11 3 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 6 5 8 -1.0</_>
-        <_>
-          12 10 5 4 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 1 26 13 -1.0</_>
-        <_>
-          19 1 13 13 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 8 9 4 -1.0</_>
-        <_>
-          12 8 3 4 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          23 5 12 6 -1.0</_>
-        <_>
-          29 5 6 6 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          12 5 6 4 -1.0</_>
-        <_>
-          12 7 6 2 2.0</_></rects>
+          14 8 1 7 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -4200,37 +3008,190 @@
     <_>
       <rects>
         <_>
-          4 2 7 3 -1.0</_>
+          13 2 12 12 -1.0</_>
         <_>
-          4 3 7 1 3.0</_></rects>
+          13 6 12 4 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 2 11 3 -1.0</_>
+          29 3 8 6 -1.0</_>
         <_>
-          2 3 11 1 3.0</_></rects>
+          29 6 8 3 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          29 4 7 6 -1.0</_>
+          1 2 6 8 -1.0</_>
         <_>
-          29 7 7 3 2.0</_></rects>
+          3 2 2 8 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 7 12 8 -1.0</_>
+          14 10 6 4 -1.0</_>
         <_>
-          6 7 4 8 3.0</_></rects>
+          16 10 2 4 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 3 3 4 -1.0</_>
+          16 5 6 9 -1.0</_>
         <_>
-          8 5 3 2 2.0</_></rects>
+          19 5 3 9 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 0 35 4 -1.0</_>
+        <_>
+          5 2 35 2 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 1 9 3 -1.0</_>
+        <_>
+          6 2 9 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 5 12 3 -1.0</_>
+        <_>
+          14 6 12 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 7 3 1 -1.0</_>
+        <_>
+          3 7 1 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 12 1 4 -1.0</_>
+        <_>
+          14 14 1 2 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 4 15 9 -1.0</_>
+        <_>
+          23 4 5 9 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 7 4 6 -1.0</_>
+        <_>
+          15 7 2 3 2.0</_>
+        <_>
+          17 10 2 3 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 8 8 4 -1.0</_>
+        <_>
+          7 10 8 2 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 1 10 12 -1.0</_>
+        <_>
+          4 5 10 4 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          26 2 6 12 -1.0</_>
+        <_>
+          28 2 2 12 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 8 12 8 -1.0</_>
+        <_>
+          2 8 6 4 2.0</_>
+        <_>
+          8 12 6 4 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 6 6 7 -1.0</_>
+        <_>
+          17 6 2 7 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 8 9 1 -1.0</_>
+        <_>
+          7 8 3 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 6 6 8 -1.0</_>
+        <_>
+          10 6 3 8 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 3 4 11 -1.0</_>
+        <_>
+          17 3 2 11 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 3 21 11 -1.0</_>
+        <_>
+          16 3 7 11 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 3 15 12 -1.0</_>
+        <_>
+          8 3 5 12 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 0 38 2 -1.0</_>
+        <_>
+          2 0 19 1 2.0</_>
+        <_>
+          21 1 19 1 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 9 19 3 -1.0</_>
+        <_>
+          6 10 19 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 7 12 3 -1.0</_>
+        <_>
+          12 8 12 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 3 5 6 -1.0</_>
+        <_>
+          16 5 5 2 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -4244,71 +3205,484 @@
     <_>
       <rects>
         <_>
-          12 3 6 8 -1.0</_>
+          10 1 8 12 -1.0</_>
         <_>
-          12 3 3 4 2.0</_>
+          10 1 4 6 2.0</_>
         <_>
-          15 7 3 4 2.0</_></rects>
+          14 7 4 6 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 3 8 10 -1.0</_>
+          13 1 6 4 -1.0</_>
         <_>
-          18 3 4 10 2.0</_></rects>
+          13 1 3 2 2.0</_>
+        <_>
+          16 3 3 2 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 5 3 7 -1.0</_>
+          12 12 2 3 -1.0</_>
         <_>
-          5 5 1 7 3.0</_></rects>
+          12 13 2 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 4 3 7 -1.0</_>
+          32 13 8 3 -1.0</_>
         <_>
-          5 4 1 7 3.0</_></rects>
+          32 14 8 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 7 4 6 -1.0</_>
+          2 9 12 1 -1.0</_>
         <_>
-          0 9 4 2 3.0</_></rects>
+          6 9 4 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          28 2 11 2 -1.0</_>
+          8 12 6 2 -1.0</_>
         <_>
-          28 3 11 1 2.0</_></rects>
+          8 12 3 1 2.0</_>
+        <_>
+          11 13 3 1 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 4 2 2 -1.0</_>
+          17 5 3 6 -1.0</_>
         <_>
-          16 4 1 1 2.0</_>
-        <_>
-          17 5 1 1 2.0</_></rects>
+          17 7 3 2 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 1 33 15 -1.0</_>
+          16 7 18 6 -1.0</_>
         <_>
-          5 6 33 5 3.0</_></rects>
+          16 7 9 3 2.0</_>
+        <_>
+          25 10 9 3 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 4 20 2 -1.0</_>
+          8 0 5 3 -1.0</_>
         <_>
-          16 4 10 1 2.0</_>
+          8 1 5 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
         <_>
-          26 5 10 1 2.0</_></rects>
+          2 1 11 6 -1.0</_>
+        <_>
+          2 3 11 2 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 0 16 7 -1.0</_>
+        <_>
+          20 0 8 7 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          25 5 9 6 -1.0</_>
+        <_>
+          28 5 3 6 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          22 8 6 2 -1.0</_>
+        <_>
+          24 8 2 2 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          23 8 2 2 -1.0</_>
+        <_>
+          24 8 1 2 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 10 16 3 -1.0</_>
+        <_>
+          8 11 16 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 7 36 5 -1.0</_>
+        <_>
+          16 7 12 5 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 7 24 6 -1.0</_>
+        <_>
+          13 7 8 6 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 9 9 3 -1.0</_>
+        <_>
+          12 9 3 3 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 3 8 6 -1.0</_>
+        <_>
+          10 6 8 3 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 2 3 7 -1.0</_>
+        <_>
+          13 2 1 7 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 6 4 6 -1.0</_>
+        <_>
+          7 8 4 2 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 12 24 1 -1.0</_>
+        <_>
+          9 12 8 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 5 6 5 -1.0</_>
+        <_>
+          2 5 2 5 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 12 16 2 -1.0</_>
+        <_>
+          9 12 8 1 2.0</_>
+        <_>
+          17 13 8 1 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 0 11 3 -1.0</_>
+        <_>
+          5 1 11 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 4 3 6 -1.0</_>
+        <_>
+          18 6 3 2 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 0 7 3 -1.0</_>
+        <_>
+          7 1 7 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 8 5 3 -1.0</_>
+        <_>
+          16 9 5 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 5 8 9 -1.0</_>
+        <_>
+          21 5 4 9 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 6 7 6 -1.0</_>
+        <_>
+          6 8 7 2 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 0 3 12 -1.0</_>
+        <_>
+          12 0 1 12 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 7 10 2 -1.0</_>
+        <_>
+          16 7 5 1 2.0</_>
+        <_>
+          21 8 5 1 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 5 16 2 -1.0</_>
+        <_>
+          13 5 8 1 2.0</_>
+        <_>
+          21 6 8 1 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 2 6 11 -1.0</_>
+        <_>
+          9 2 3 11 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 6 13 4 -1.0</_>
+        <_>
+          3 8 13 2 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          36 10 4 6 -1.0</_>
+        <_>
+          36 12 4 2 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 6 12 3 -1.0</_>
+        <_>
+          10 7 12 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 1 7 3 -1.0</_>
+        <_>
+          6 2 7 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 0 36 2 -1.0</_>
+        <_>
+          0 1 36 1 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 5 20 2 -1.0</_>
+        <_>
+          7 5 10 1 2.0</_>
+        <_>
+          17 6 10 1 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 7 18 3 -1.0</_>
+        <_>
+          10 8 18 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          19 7 14 3 -1.0</_>
+        <_>
+          19 8 14 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 3 14 9 -1.0</_>
+        <_>
+          4 6 14 3 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 5 3 6 -1.0</_>
+        <_>
+          5 7 3 2 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 13 3 2 -1.0</_>
+        <_>
+          13 14 3 1 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          30 7 10 6 -1.0</_>
+        <_>
+          30 7 5 3 2.0</_>
+        <_>
+          35 10 5 3 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 10 25 2 -1.0</_>
+        <_>
+          8 11 25 1 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 9 3 3 -1.0</_>
+        <_>
+          7 10 3 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 4 15 9 -1.0</_>
+        <_>
+          15 4 5 9 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 4 6 12 -1.0</_>
+        <_>
+          12 8 6 4 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          2 4 9 4 -1.0</_>
+        <_>
+          2 6 9 2 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 0 3 13 -1.0</_>
+        <_>
+          4 0 1 13 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 5 3 6 -1.0</_>
+        <_>
+          4 5 1 6 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 0 8 2 -1.0</_>
+        <_>
+          8 0 4 1 2.0</_>
+        <_>
+          12 1 4 1 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 9 4 2 -1.0</_>
+        <_>
+          10 9 2 2 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 7 8 7 -1.0</_>
+        <_>
+          11 7 4 7 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 3 2 9 -1.0</_>
+        <_>
+          12 3 1 9 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          20 8 9 8 -1.0</_>
+        <_>
+          23 8 3 8 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 5 12 10 -1.0</_>
+        <_>
+          21 5 4 10 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 1 8 6 -1.0</_>
+        <_>
+          3 3 8 2 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 3 2 4 -1.0</_>
+        <_>
+          9 5 2 2 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 3 2 9 -1.0</_>
+        <_>
+          0 6 2 3 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 0 24 4 -1.0</_>
+        <_>
+          17 0 12 4 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          16 2 6 11 -1.0</_>
+        <_>
+          18 2 2 11 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 0 21 15 -1.0</_>
+        <_>
+          5 5 21 5 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          22 14 3 2 -1.0</_>
+        <_>
+          22 15 3 1 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -4322,164 +3696,6 @@
     <_>
       <rects>
         <_>
-          10 10 1 6 -1.0</_>
-        <_>
-          10 12 1 2 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 11 20 3 -1.0</_>
-        <_>
-          7 12 20 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          18 2 22 3 -1.0</_>
-        <_>
-          18 3 22 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 0 18 2 -1.0</_>
-        <_>
-          2 1 18 1 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          19 6 7 3 -1.0</_>
-        <_>
-          19 7 7 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 0 6 4 -1.0</_>
-        <_>
-          16 0 2 4 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          22 8 6 2 -1.0</_>
-        <_>
-          24 8 2 2 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 10 14 6 -1.0</_>
-        <_>
-          9 10 7 3 2.0</_>
-        <_>
-          16 13 7 3 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          31 13 6 2 -1.0</_>
-        <_>
-          31 14 6 1 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          14 8 6 4 -1.0</_>
-        <_>
-          14 8 3 2 2.0</_>
-        <_>
-          17 10 3 2 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 8 9 4 -1.0</_>
-        <_>
-          8 10 9 2 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 3 6 12 -1.0</_>
-        <_>
-          3 3 2 12 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 4 5 4 -1.0</_>
-        <_>
-          5 6 5 2 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          34 3 6 3 -1.0</_>
-        <_>
-          34 4 6 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          11 3 3 1 -1.0</_>
-        <_>
-          12 3 1 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 10 2 1 -1.0</_>
-        <_>
-          14 10 1 1 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          9 3 12 10 -1.0</_>
-        <_>
-          15 3 6 10 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 4 3 6 -1.0</_>
-        <_>
-          6 7 3 3 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          6 7 27 3 -1.0</_>
-        <_>
-          6 8 27 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 4 9 6 -1.0</_>
-        <_>
-          8 7 9 3 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          16 5 6 9 -1.0</_>
-        <_>
-          19 5 3 9 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          3 5 33 7 -1.0</_>
-        <_>
-          14 5 11 7 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
           22 4 12 9 -1.0</_>
         <_>
           26 4 4 9 3.0</_></rects>
@@ -4487,215 +3703,97 @@
     <_>
       <rects>
         <_>
-          12 11 9 1 -1.0</_>
+          13 1 3 8 -1.0</_>
         <_>
-          15 11 3 1 3.0</_></rects>
+          14 1 1 8 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 2 6 10 -1.0</_>
+          11 3 10 10 -1.0</_>
         <_>
-          2 2 2 10 3.0</_></rects>
+          11 3 5 5 2.0</_>
+        <_>
+          16 8 5 5 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 13 10 2 -1.0</_>
+          6 5 16 6 -1.0</_>
         <_>
-          7 14 10 1 2.0</_></rects>
+          6 5 8 3 2.0</_>
+        <_>
+          14 8 8 3 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 10 2 6 -1.0</_>
+          7 13 8 3 -1.0</_>
         <_>
-          0 13 2 3 2.0</_></rects>
+          7 14 8 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 3 36 4 -1.0</_>
+          11 15 10 1 -1.0</_>
         <_>
-          3 3 18 2 2.0</_>
-        <_>
-          21 5 18 2 2.0</_></rects>
+          16 15 5 1 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          18 5 12 8 -1.0</_>
+          4 2 7 3 -1.0</_>
         <_>
-          22 5 4 8 3.0</_></rects>
+          4 3 7 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 2 8 3 -1.0</_>
+          0 1 24 2 -1.0</_>
         <_>
-          3 3 8 1 3.0</_></rects>
+          0 2 24 1 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 6 10 6 -1.0</_>
+          17 8 10 3 -1.0</_>
         <_>
-          11 6 5 3 2.0</_>
-        <_>
-          16 9 5 3 2.0</_></rects>
+          17 9 10 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 7 8 4 -1.0</_>
+          17 8 3 3 -1.0</_>
         <_>
-          7 9 8 2 2.0</_></rects>
+          17 9 3 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 6 11 3 -1.0</_>
+          20 8 2 2 -1.0</_>
         <_>
-          9 7 11 1 3.0</_></rects>
+          21 8 1 2 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 0 27 3 -1.0</_>
+          15 1 2 6 -1.0</_>
         <_>
-          13 1 27 1 3.0</_></rects>
+          16 1 1 6 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 3 2 4 -1.0</_>
+          8 0 15 12 -1.0</_>
         <_>
-          0 5 2 2 2.0</_></rects>
+          13 0 5 12 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 8 9 1 -1.0</_>
+          0 5 9 8 -1.0</_>
         <_>
-          8 8 3 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          5 2 12 12 -1.0</_>
-        <_>
-          9 2 4 12 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          33 8 6 6 -1.0</_>
-        <_>
-          33 10 6 2 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          24 1 9 15 -1.0</_>
-        <_>
-          27 1 3 15 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          30 4 2 4 -1.0</_>
-        <_>
-          30 4 1 2 2.0</_>
-        <_>
-          31 6 1 2 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          1 7 12 5 -1.0</_>
-        <_>
-          7 7 6 5 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 1 32 4 -1.0</_>
-        <_>
-          8 1 16 2 2.0</_>
-        <_>
-          24 3 16 2 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 1 3 10 -1.0</_>
-        <_>
-          3 1 1 10 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 10 4 3 -1.0</_>
-        <_>
-          7 11 4 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          7 15 26 1 -1.0</_>
-        <_>
-          20 15 13 1 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          2 6 10 4 -1.0</_>
-        <_>
-          2 8 10 2 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          36 4 3 6 -1.0</_>
-        <_>
-          36 6 3 2 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 9 2 3 -1.0</_>
-        <_>
-          8 10 2 1 3.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          10 0 14 1 -1.0</_>
-        <_>
-          17 0 7 1 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          13 0 2 4 -1.0</_>
-        <_>
-          13 0 1 2 2.0</_>
-        <_>
-          14 2 1 2 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          4 10 29 4 -1.0</_>
-        <_>
-          4 12 29 2 2.0</_></rects>
-      <tilted>0</tilted></_>
-    <_>
-      <rects>
-        <_>
-          8 9 18 3 -1.0</_>
-        <_>
-          8 10 18 1 3.0</_></rects>
+          3 5 3 8 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -4709,97 +3807,120 @@
     <_>
       <rects>
         <_>
-          24 4 12 8 -1.0</_>
+          1 0 6 12 -1.0</_>
         <_>
-          30 4 6 8 2.0</_></rects>
+          3 0 2 12 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          18 5 19 6 -1.0</_>
+          29 4 7 6 -1.0</_>
         <_>
-          18 7 19 2 3.0</_></rects>
+          29 7 7 3 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 8 10 8 -1.0</_>
+          7 11 4 3 -1.0</_>
         <_>
-          3 8 5 4 2.0</_>
-        <_>
-          8 12 5 4 2.0</_></rects>
+          7 12 4 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          20 5 9 11 -1.0</_>
+          8 12 18 3 -1.0</_>
         <_>
-          23 5 3 11 3.0</_></rects>
+          17 12 9 3 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 11 6 3 -1.0</_>
+          27 6 8 10 -1.0</_>
         <_>
-          10 12 6 1 3.0</_></rects>
+          27 6 4 5 2.0</_>
+        <_>
+          31 11 4 5 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 12 7 2 -1.0</_>
+          6 0 12 2 -1.0</_>
         <_>
-          8 13 7 1 2.0</_></rects>
+          6 1 12 1 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 7 6 4 -1.0</_>
+          2 0 18 10 -1.0</_>
         <_>
-          9 9 6 2 2.0</_></rects>
+          2 5 18 5 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 3 9 6 -1.0</_>
+          7 4 2 4 -1.0</_>
         <_>
-          2 5 9 2 3.0</_></rects>
+          7 6 2 2 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 5 4 6 -1.0</_>
+          2 7 24 3 -1.0</_>
         <_>
-          6 8 4 3 2.0</_></rects>
+          14 7 12 3 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 1 39 10 -1.0</_>
+          8 7 14 4 -1.0</_>
         <_>
-          0 6 39 5 2.0</_></rects>
+          8 7 7 2 2.0</_>
+        <_>
+          15 9 7 2 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 10 30 4 -1.0</_>
+          17 6 6 3 -1.0</_>
         <_>
-          2 10 15 2 2.0</_>
-        <_>
-          17 12 15 2 2.0</_></rects>
+          17 7 6 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 1 20 14 -1.0</_>
+          0 0 1 6 -1.0</_>
         <_>
-          18 1 10 14 2.0</_></rects>
+          0 3 1 3 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 8 34 2 -1.0</_>
+          4 3 6 3 -1.0</_>
         <_>
-          17 8 17 2 2.0</_></rects>
+          4 4 6 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 10 8 6 -1.0</_>
+        <_>
+          7 10 4 3 2.0</_>
+        <_>
+          11 13 4 3 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          13 10 4 6 -1.0</_>
+        <_>
+          13 13 4 3 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          21 11 6 4 -1.0</_>
+        <_>
+          23 11 2 4 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
@@ -4811,464 +3932,835 @@
     <_>
       <rects>
         <_>
-          13 0 1 3 -1.0</_>
+          15 1 3 5 -1.0</_>
         <_>
-          13 1 1 1 3.0</_></rects>
+          16 1 1 5 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 1 10 4 -1.0</_>
+          18 3 12 11 -1.0</_>
         <_>
-          9 1 5 2 2.0</_>
-        <_>
-          14 3 5 2 2.0</_></rects>
+          22 3 4 11 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          26 1 2 8 -1.0</_>
+          13 10 6 5 -1.0</_>
         <_>
-          27 1 1 8 2.0</_></rects>
+          15 10 2 5 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          11 11 16 4 -1.0</_>
+          20 0 19 2 -1.0</_>
         <_>
-          11 11 8 2 2.0</_>
-        <_>
-          19 13 8 2 2.0</_></rects>
+          20 1 19 1 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 1 15 -1.0</_>
+          10 11 6 4 -1.0</_>
         <_>
-          0 5 1 5 3.0</_></rects>
+          12 11 2 4 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 8 2 6 -1.0</_>
+          5 8 10 2 -1.0</_>
         <_>
-          0 11 2 3 2.0</_></rects>
+          5 9 10 1 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 7 30 5 -1.0</_>
+          7 6 8 8 -1.0</_>
         <_>
-          15 7 15 5 2.0</_></rects>
+          7 6 4 4 2.0</_>
+        <_>
+          11 10 4 4 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 5 28 2 -1.0</_>
+          21 1 18 3 -1.0</_>
         <_>
-          3 5 14 1 2.0</_>
-        <_>
-          17 6 14 1 2.0</_></rects>
+          21 2 18 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 8 4 6 -1.0</_>
+          5 9 9 3 -1.0</_>
         <_>
-          10 11 4 3 2.0</_></rects>
+          8 9 3 3 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 4 9 9 -1.0</_>
+          13 1 16 4 -1.0</_>
         <_>
-          10 4 3 9 3.0</_></rects>
+          13 1 8 2 2.0</_>
+        <_>
+          21 3 8 2 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 14 6 2 -1.0</_>
+          0 10 12 1 -1.0</_>
         <_>
-          9 14 3 1 2.0</_>
-        <_>
-          12 15 3 1 2.0</_></rects>
+          4 10 4 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 10 9 3 -1.0</_>
+          11 12 1 4 -1.0</_>
         <_>
-          13 10 3 3 3.0</_></rects>
+          11 14 1 2 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 9 8 5 -1.0</_>
+          0 4 6 2 -1.0</_>
         <_>
-          18 9 4 5 2.0</_></rects>
+          3 4 3 2 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 10 30 6 -1.0</_>
+          21 4 12 4 -1.0</_>
         <_>
-          20 10 10 6 3.0</_></rects>
+          21 4 6 2 2.0</_>
+        <_>
+          27 6 6 2 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 2 18 8 -1.0</_>
+          31 4 6 8 -1.0</_>
         <_>
-          13 2 6 8 3.0</_></rects>
+          31 8 6 4 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 2 12 1 -1.0</_>
+          3 10 23 3 -1.0</_>
         <_>
-          14 2 4 1 3.0</_></rects>
+          3 11 23 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 1 6 8 -1.0</_>
+          7 0 20 13 -1.0</_>
         <_>
-          9 1 3 4 2.0</_>
-        <_>
-          12 5 3 4 2.0</_></rects>
+          17 0 10 13 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          5 1 14 10 -1.0</_>
+          10 1 18 7 -1.0</_>
         <_>
-          5 1 7 5 2.0</_>
-        <_>
-          12 6 7 5 2.0</_></rects>
+          16 1 6 7 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          24 5 9 7 -1.0</_>
+          4 1 19 15 -1.0</_>
         <_>
-          27 5 3 7 3.0</_></rects>
+          4 6 19 5 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          19 8 9 7 -1.0</_>
+          10 8 4 2 -1.0</_>
         <_>
-          22 8 3 7 3.0</_></rects>
+          10 9 4 1 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          28 4 9 9 -1.0</_>
+          6 3 11 3 -1.0</_>
         <_>
-          31 4 3 9 3.0</_></rects>
+          6 4 11 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          32 5 8 11 -1.0</_>
+          32 8 4 6 -1.0</_>
         <_>
-          36 5 4 11 2.0</_></rects>
+          32 11 4 3 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          34 0 6 13 -1.0</_>
+          5 7 5 6 -1.0</_>
         <_>
-          37 0 3 13 2.0</_></rects>
+          5 9 5 2 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 0 1 2 -1.0</_>
+          2 0 11 6 -1.0</_>
         <_>
-          0 1 1 1 2.0</_></rects>
+          2 2 11 2 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 5 3 3 -1.0</_>
+          6 12 8 3 -1.0</_>
         <_>
-          10 6 3 1 3.0</_></rects>
+          6 13 8 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 7 8 6 -1.0</_>
+          20 7 6 3 -1.0</_>
         <_>
-          0 9 8 2 3.0</_></rects>
+          23 7 3 3 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 0 12 6 -1.0</_>
+          18 8 5 2 -1.0</_>
         <_>
-          2 3 12 3 2.0</_></rects>
+          18 9 5 1 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 8 12 5 -1.0</_>
+          19 6 7 3 -1.0</_>
         <_>
-          16 8 4 5 3.0</_></rects>
+          19 7 7 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          18 5 3 6 -1.0</_>
+          36 4 4 6 -1.0</_>
         <_>
-          18 7 3 2 3.0</_></rects>
+          38 4 2 6 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 13 18 1 -1.0</_>
+          7 2 8 12 -1.0</_>
         <_>
-          16 13 6 1 3.0</_></rects>
+          7 6 8 4 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 8 3 3 -1.0</_>
+          12 2 6 1 -1.0</_>
         <_>
-          17 9 3 1 3.0</_></rects>
+          14 2 2 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          29 3 8 6 -1.0</_>
+          31 0 9 3 -1.0</_>
         <_>
-          29 6 8 3 2.0</_></rects>
+          31 1 9 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 1 6 9 -1.0</_>
+          5 0 12 8 -1.0</_>
         <_>
-          2 1 2 9 3.0</_></rects>
+          5 0 6 4 2.0</_>
+        <_>
+          11 4 6 4 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          23 11 6 5 -1.0</_>
+          24 0 3 13 -1.0</_>
         <_>
-          25 11 2 5 3.0</_></rects>
+          25 0 1 13 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 8 3 3 -1.0</_>
+          6 0 12 2 -1.0</_>
         <_>
-          7 9 3 1 3.0</_></rects>
+          6 0 6 1 2.0</_>
+        <_>
+          12 1 6 1 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          25 2 10 12 -1.0</_>
+          5 0 20 2 -1.0</_>
         <_>
-          25 2 5 6 2.0</_>
+          5 0 10 1 2.0</_>
         <_>
-          30 8 5 6 2.0</_></rects>
+          15 1 10 1 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          6 13 22 2 -1.0</_>
+          16 6 12 2 -1.0</_>
         <_>
-          6 13 11 1 2.0</_>
+          16 6 6 1 2.0</_>
         <_>
-          17 14 11 1 2.0</_></rects>
+          22 7 6 1 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 7 8 9 -1.0</_>
+          5 8 7 6 -1.0</_>
         <_>
-          10 10 8 3 3.0</_></rects>
+          5 10 7 2 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          17 6 1 3 -1.0</_>
+          18 7 7 3 -1.0</_>
         <_>
-          17 7 1 1 3.0</_></rects>
+          18 8 7 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          3 11 11 2 -1.0</_>
+          10 11 6 3 -1.0</_>
         <_>
-          3 12 11 1 2.0</_></rects>
+          10 12 6 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 11 21 3 -1.0</_>
+          0 0 21 13 -1.0</_>
         <_>
-          0 12 21 1 3.0</_></rects>
+          7 0 7 13 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          2 8 12 2 -1.0</_>
+          14 2 9 9 -1.0</_>
         <_>
-          6 8 4 2 3.0</_></rects>
+          17 2 3 9 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          13 15 6 1 -1.0</_>
+          4 4 9 11 -1.0</_>
         <_>
-          16 15 3 1 2.0</_></rects>
+          7 4 3 11 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 3 3 2 -1.0</_>
+          10 0 3 14 -1.0</_>
         <_>
-          16 3 1 2 3.0</_></rects>
+          11 0 1 14 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          16 2 8 7 -1.0</_>
+          7 1 32 9 -1.0</_>
         <_>
-          20 2 4 7 2.0</_></rects>
+          7 4 32 3 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 8 6 1 -1.0</_>
+          16 8 14 3 -1.0</_>
         <_>
-          10 8 3 1 2.0</_></rects>
+          16 9 14 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          4 5 3 11 -1.0</_>
+          23 2 9 9 -1.0</_>
         <_>
-          5 5 1 11 3.0</_></rects>
+          26 2 3 9 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          26 5 8 6 -1.0</_>
+          26 6 10 3 -1.0</_>
         <_>
-          26 5 4 3 2.0</_>
-        <_>
-          30 8 4 3 2.0</_></rects>
+          26 7 10 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          30 3 4 4 -1.0</_>
+          36 4 4 9 -1.0</_>
         <_>
-          30 3 2 2 2.0</_>
-        <_>
-          32 5 2 2 2.0</_></rects>
+          36 7 4 3 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          10 0 6 14 -1.0</_>
+          31 5 6 7 -1.0</_>
         <_>
-          10 0 3 7 2.0</_>
-        <_>
-          13 7 3 7 2.0</_></rects>
+          33 5 2 7 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          14 11 6 2 -1.0</_>
+          11 7 3 3 -1.0</_>
         <_>
-          14 11 3 1 2.0</_>
-        <_>
-          17 12 3 1 2.0</_></rects>
+          12 7 1 3 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          27 5 9 11 -1.0</_>
+          8 0 21 11 -1.0</_>
         <_>
-          30 5 3 11 3.0</_></rects>
+          15 0 7 11 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          29 0 6 11 -1.0</_>
+          11 3 6 8 -1.0</_>
         <_>
-          31 0 2 11 3.0</_></rects>
+          11 3 3 4 2.0</_>
+        <_>
+          14 7 3 4 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 2 6 10 -1.0</_>
+          35 5 3 6 -1.0</_>
         <_>
-          9 7 6 5 2.0</_></rects>
+          35 7 3 2 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 8 10 6 -1.0</_>
+          8 0 14 6 -1.0</_>
         <_>
-          12 8 5 3 2.0</_>
+          8 0 7 3 2.0</_>
         <_>
-          17 11 5 3 2.0</_></rects>
+          15 3 7 3 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          0 9 2 1 -1.0</_>
+          9 8 6 3 -1.0</_>
         <_>
-          1 9 1 1 2.0</_></rects>
+          11 8 2 3 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          15 5 3 1 -1.0</_>
+          26 5 10 9 -1.0</_>
         <_>
-          16 5 1 1 3.0</_></rects>
+          31 5 5 9 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          9 8 2 3 -1.0</_>
+          18 7 1 2 -1.0</_>
         <_>
-          9 9 2 1 3.0</_></rects>
+          18 8 1 1 2.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          12 8 9 3 -1.0</_>
+          8 11 6 3 -1.0</_>
         <_>
-          12 9 9 1 3.0</_></rects>
+          8 12 6 1 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 1 10 14 -1.0</_>
+          17 7 12 9 -1.0</_>
         <_>
-          7 1 5 7 2.0</_>
-        <_>
-          12 8 5 7 2.0</_></rects>
+          21 7 4 9 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          8 7 8 6 -1.0</_>
+          30 0 9 3 -1.0</_>
         <_>
-          8 10 8 3 2.0</_></rects>
+          33 0 3 3 3.0</_></rects>
       <tilted>0</tilted></_>
     <_>
       <rects>
         <_>
-          7 2 4 3 -1.0</_>
+          17 9 14 2 -1.0</_>
         <_>
-          7 3 4 1 3.0</_></rects>
+          17 9 7 1 2.0</_>
+        <_>
+          24 10 7 1 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 2 1 3 -1.0</_>
+        <_>
+          7 3 1 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 3 30 4 -1.0</_>
+        <_>
+          1 3 15 2 2.0</_>
+        <_>
+          16 5 15 2 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 8 15 8 -1.0</_>
+        <_>
+          15 8 5 8 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 2 3 10 -1.0</_>
+        <_>
+          4 2 1 10 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 9 12 4 -1.0</_>
+        <_>
+          11 9 6 2 2.0</_>
+        <_>
+          17 11 6 2 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          22 12 5 2 -1.0</_>
+        <_>
+          22 13 5 1 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 11 25 2 -1.0</_>
+        <_>
+          4 12 25 1 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 0 24 14 -1.0</_>
+        <_>
+          11 0 8 14 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          12 9 6 6 -1.0</_>
+        <_>
+          14 9 2 6 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          1 3 3 9 -1.0</_>
+        <_>
+          2 3 1 9 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 4 4 6 -1.0</_>
+        <_>
+          7 7 4 3 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          31 13 9 2 -1.0</_>
+        <_>
+          31 14 9 1 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 3 1 10 -1.0</_>
+        <_>
+          0 8 1 5 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 11 10 3 -1.0</_>
+        <_>
+          16 11 5 3 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 10 5 6 -1.0</_>
+        <_>
+          9 12 5 2 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          34 3 6 9 -1.0</_>
+        <_>
+          37 3 3 9 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 4 3 8 -1.0</_>
+        <_>
+          9 4 1 8 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          37 5 3 6 -1.0</_>
+        <_>
+          37 7 3 2 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 1 22 2 -1.0</_>
+        <_>
+          14 1 11 1 2.0</_>
+        <_>
+          25 2 11 1 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          29 2 8 8 -1.0</_>
+        <_>
+          29 2 4 4 2.0</_>
+        <_>
+          33 6 4 4 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 6 33 4 -1.0</_>
+        <_>
+          17 6 11 4 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          30 3 8 8 -1.0</_>
+        <_>
+          30 3 4 4 2.0</_>
+        <_>
+          34 7 4 4 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          8 10 22 2 -1.0</_>
+        <_>
+          8 11 22 1 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          9 6 6 6 -1.0</_>
+        <_>
+          9 9 6 3 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          21 4 9 6 -1.0</_>
+        <_>
+          24 4 3 6 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          30 2 6 8 -1.0</_>
+        <_>
+          30 6 6 4 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          35 2 4 3 -1.0</_>
+        <_>
+          37 2 2 3 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 3 4 12 -1.0</_>
+        <_>
+          12 3 2 12 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 4 16 2 -1.0</_>
+        <_>
+          13 4 8 2 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 0 22 15 -1.0</_>
+        <_>
+          4 5 22 5 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          32 5 2 3 -1.0</_>
+        <_>
+          32 6 2 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 14 16 1 -1.0</_>
+        <_>
+          8 14 8 1 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          3 7 22 2 -1.0</_>
+        <_>
+          3 7 11 1 2.0</_>
+        <_>
+          14 8 11 1 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          18 4 6 6 -1.0</_>
+        <_>
+          18 6 6 2 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 11 12 3 -1.0</_>
+        <_>
+          10 12 12 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          36 7 2 5 -1.0</_>
+        <_>
+          37 7 1 5 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          17 6 4 7 -1.0</_>
+        <_>
+          19 6 2 7 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          14 2 2 6 -1.0</_>
+        <_>
+          15 2 1 6 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          4 10 18 2 -1.0</_>
+        <_>
+          4 10 9 1 2.0</_>
+        <_>
+          13 11 9 1 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 12 4 3 -1.0</_>
+        <_>
+          11 13 4 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          5 4 2 4 -1.0</_>
+        <_>
+          5 6 2 2 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          21 3 12 9 -1.0</_>
+        <_>
+          25 3 4 9 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          11 2 2 12 -1.0</_>
+        <_>
+          11 2 1 6 2.0</_>
+        <_>
+          12 8 1 6 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          7 0 8 2 -1.0</_>
+        <_>
+          7 1 8 1 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 0 3 3 -1.0</_>
+        <_>
+          10 1 3 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          0 11 18 4 -1.0</_>
+        <_>
+          0 11 9 2 2.0</_>
+        <_>
+          9 13 9 2 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          21 13 12 2 -1.0</_>
+        <_>
+          21 13 6 1 2.0</_>
+        <_>
+          27 14 6 1 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          30 8 6 1 -1.0</_>
+        <_>
+          32 8 2 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          6 13 12 2 -1.0</_>
+        <_>
+          6 13 6 1 2.0</_>
+        <_>
+          12 14 6 1 2.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          10 13 2 3 -1.0</_>
+        <_>
+          10 14 2 1 3.0</_></rects>
+      <tilted>0</tilted></_>
+    <_>
+      <rects>
+        <_>
+          15 2 10 8 -1.0</_>
+        <_>
+          20 2 5 8 2.0</_></rects>
       <tilted>0</tilted></_>
   </features>
 </cascade>

@@ -1,4 +1,4 @@
-"""The shipped cascades at run time: loading, the blank-region probe, accuracy and speed."""
+"""The shipped cascades at run time: loading, the blank-region probe, accuracy, the eval CLI."""
 
 from __future__ import annotations
 
@@ -16,8 +16,7 @@ SHIPPED = [name for name in CLASS_NAMES if (Path(__file__).resolve().parents[2] 
 
 
 def test_shipped_models_load_with_their_windows():
-    # excavator, truck and car ship today; person is retrained by `make models` (see gcs/models/README.md)
-    assert {"excavator", "truck", "car"} <= set(SHIPPED)
+    assert set(SHIPPED) == set(CLASS_NAMES)  # all four ship (gcs/models/README.md)
     for name in SHIPPED:
         spec = CLASS_SPECS[name]
         m = ClassModel.load(spec)
@@ -85,3 +84,13 @@ def test_eval_cli_region_and_detection_modes(regions, tmp_path, capsys):
     assert "minNeighbors" in capsys.readouterr().out
     assert eval_main([str(tmp_path / "none.xml"), "--test", str(d)]) == 1
     assert "cascade not found" in capsys.readouterr().err
+
+
+def test_size_prior_gates_the_classes(regions):
+    """A class is consulted only for objects in its pixel size range (scaled with size_scale)."""
+    clf = default_classifier()
+    people = [r for r in regions if r.kind == "person"]
+    assert people
+    assert sum("person" in dict(clf.classify(r.bgr, r.mask)) for r in people) >= 0.9 * len(people)
+    far = RoiClassifier(clf.models, clf.min_hits, size_scale=10.0)  # as if flown 10x lower
+    assert not any("person" in dict(far.classify(r.bgr, r.mask)) for r in people)

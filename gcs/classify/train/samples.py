@@ -9,10 +9,13 @@ Inputs (the command line's ``--pos``/``--neg``):
 - negatives: a directory of images or a list file (one path per line) of images that contain
   no object of the class; background windows are cut from them at several scales.
 
-Negative mining for stage ``k > 0`` scans the negative images with the cascade trained so
-far through ``cv2.CascadeClassifier`` itself (fast C++ and, by construction, the detector's
-own decision), one pyramid level at a time at scale 1, and re-checks every window it returns
-with the Python evaluator (:meth:`Cascade.accepts`); a disagreement is logged as an error.
+Negative mining for stage ``k > 0`` (:class:`NegativeMiner`) keeps the background windows the
+first ``k`` stages accept. Small negative images (e.g. the run-time search images of
+non-class regions) are expanded once into every window ``detectMultiScale`` would scan on
+them (exact emulation, :mod:`gcs.classify.scan`) and pruned one new stage at a time with the
+Python evaluator. Large images (whole frames) are scanned through ``cv2.CascadeClassifier``
+itself, one pyramid level at a time at scale 1, and every window it returns is re-checked
+with the Python evaluator; a disagreement is logged as an error.
 """
 
 from __future__ import annotations
@@ -361,6 +364,8 @@ class NegativeMiner:
                 tried += len(ys) * len(xs)
                 rects = detector.detectMultiScale(img, scaleFactor=1.1, minNeighbors=0, minSize=(W, H), maxSize=(W, H))
                 pts = np.asarray(rects, np.int64).reshape(-1, 4)[:, :2]
+                # OpenCV's parallel stripes return windows in a thread-dependent order
+                pts = pts[np.lexsort((pts[:, 0], pts[:, 1]))] if len(pts) else pts
             if len(pts) == 0:
                 continue
             wins = np.stack([img[y : y + H, x : x + W] for x, y in pts])

@@ -281,6 +281,9 @@ def train_cascade(
         if bar:
             bar.close()
         del sf
+        if not res.stage.stumps:
+            report.stop_reason = f"stage {k}: no stump separates the samples"
+            break
         srep = StageReport(k, len(res.stage.stumps), res.hit_rate, res.false_alarm, stage_pos.n, neg_ws.n, acc,
                            time.perf_counter() - t0)
         cascade.stages.append(res.stage)
