@@ -114,9 +114,9 @@ def _nearest(stamps: list[float], t: float, max_dt: float) -> int | None:
     i = bisect.bisect_left(stamps, t)
     best = None
     for j in (i - 1, i):
-        if 0 <= j < len(stamps) and abs(stamps[j] - t) <= max_dt:
-            if best is None or abs(stamps[j] - t) < abs(stamps[best] - t):
-                best = j
+        if (0 <= j < len(stamps) and abs(stamps[j] - t) <= max_dt
+                and (best is None or abs(stamps[j] - t) < abs(stamps[best] - t))):
+            best = j
     return best
 
 

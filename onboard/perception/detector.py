@@ -318,6 +318,10 @@ class PipelineDetector:
             c = cell_g * st
             gshape = (ground_grid.shape[0] * c, ground_grid.shape[1] * c)
             ground = upsample_cells(ground_grid, c, z.shape, out=self._buf("ground", gshape, np.float32))
+            # contiguous once per frame: verification gathers from it by flat pixel index per candidate
+            contiguous = self._buf("ground_c", z.shape, np.float32)
+            np.copyto(contiguous, ground)
+            ground = contiguous
             gp = ground[::stride, ::stride] if stride > 1 else ground
             cv2.subtract(h, np.ascontiguousarray(gp) if stride > 1 else gp, dst=h, mask=valid8)
         lap("height")

@@ -49,6 +49,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+import cv2
 import numpy as np
 
 from onboard.camera import CameraModel
@@ -72,6 +73,11 @@ __all__ = [
 
 
 # ---------------------------------------------------------------------------- geometry helpers
+def _norm(v: np.ndarray) -> float:
+    """Euclidean norm of a small 1-D vector (``np.linalg.norm``'s overhead dominates at this size)."""
+    return math.sqrt(float(v @ v))
+
+
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """``np.cross`` over the last axis without its per-call overhead (broadcasting)."""
     a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
@@ -84,7 +90,7 @@ def point_line_distance(points: np.ndarray, origin: np.ndarray, direction: np.nd
     p = np.asarray(points, dtype=np.float64).reshape(-1, 3)
     d = np.asarray(direction, dtype=np.float64)
     vp = p - np.asarray(origin, dtype=np.float64)
-    return np.linalg.norm(_cross(d[None, :], vp), axis=1) / np.linalg.norm(d)
+    return np.linalg.norm(_cross(d[None, :], vp), axis=1) / _norm(d)
 
 
 def clip_to_frustum(p0: np.ndarray, p1: np.ndarray, camera: CameraModel, near: float = 1e-3) -> tuple[np.ndarray, np.ndarray] | None:
@@ -121,10 +127,10 @@ def plane_frame(plane: np.ndarray, direction: np.ndarray, through: np.ndarray) -
     n = np.asarray(plane[:3], dtype=np.float64)
     d = np.asarray(direction, dtype=np.float64)
     es = d - (d @ n) * n
-    ln = np.linalg.norm(es)
+    ln = _norm(es)
     if ln < 1e-9:  # direction along the normal: any in-plane axis
         es = np.cross(n, [1.0, 0.0, 0.0] if abs(n[0]) < 0.9 else [0.0, 1.0, 0.0])
-        ln = np.linalg.norm(es)
+        ln = _norm(es)
     es = es / ln
     el = np.cross(n, es)
     c = np.asarray(through, dtype=np.float64)
@@ -300,12 +306,12 @@ class PairCandidate:
 
     @property
     def length(self) -> float:  # Eq. 4-19
-        return float(np.linalg.norm(self.p1 - self.p0))
+        return _norm(self.p1 - self.p0)
 
     @property
     def direction(self) -> np.ndarray:
         v = self.p1 - self.p0
-        return v / max(np.linalg.norm(v), 1e-12)
+        return v / max(_norm(v), 1e-12)
 
 
 def pair_lines(lines: Lines3D, tol: Tolerances) -> list[PairCandidate]:
@@ -385,6 +391,8 @@ def pair_lines(lines: Lines3D, tol: Tolerances) -> list[PairCandidate]:
 
 
 # ---------------------------------------------------------------------------- cylinder axis
+_EPS4 = np.eye(4) * 1e-12  # keeps a degenerate 4x4 normal matrix positive definite
+
 @dataclass
 class Axis:
     """A fitted pipe axis in its plane-aligned frame; ``s0``/``s1`` the visible extent."""
@@ -411,7 +419,7 @@ class Axis:
     @property
     def direction(self) -> np.ndarray:
         v = self.es + self.coef[1] * self.el + self.coef[3] * self.n
-        return v / np.linalg.norm(v)
+        return v / _norm(v)
 
     def height_at(self, s: float | np.ndarray) -> np.ndarray:
         return self.coef[2] + self.coef[3] * np.asarray(s, dtype=np.float64)
@@ -428,7 +436,8 @@ class Axis:
 
     @property
     def length(self) -> float:
-        return float(np.linalg.norm(self.endpoints[1] - self.endpoints[0]))
+        e = self.endpoints
+        return _norm(e[1] - e[0])
 
     def coords(self, pts: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         q = pts - self.o
@@ -442,23 +451,26 @@ class Axis:
 
 
 def fit_axis(s: np.ndarray, lat: np.ndarray, h: np.ndarray, radius: float, sigma: float, init: np.ndarray,
-             iterations: int = 6, max_points: int = 400, _mirror_guard: bool = True
+             iterations: int = 6, max_points: int = 400, warm: bool = False, _mirror_guard: bool = True
              ) -> tuple[np.ndarray, float, np.ndarray]:
     """Known-radius cylinder fit: axis ``l = a0 + a1 s``, ``h = b0 + b1 s`` to points ``(s, l, h)``.
 
     Robust Gauss-Newton (Cauchy weights, scale from the pipe radius down to ``2 sigma``) on an
     even subsample of at most ``max_points``. Returns the coefficients, the RMS of the radial residual ``|p - axis| - r``
-    of the points within 3 scales, and that inlier mask (of the subsample).
+    of the points within 3 scales, and that inlier mask (of the subsample). ``warm``: ``init`` is
+    already a fit of most of the points (a refit after the run grew): the scale schedule starts
+    at a quarter of the radius instead of the radius.
     """
     coef = np.asarray(init, dtype=np.float64).copy()
     c = max(2.0 * sigma, 1e-6)
     s = np.asarray(s, dtype=np.float64)
     if s.size > max_points:  # an even subsample is plenty for 4 parameters
-        k = np.linspace(0, s.size - 1, max_points).astype(np.int64)
+        k = np.arange(max_points, dtype=np.int64) * (s.size - 1) // (max_points - 1)
         s, lat, h = s[k], lat[k], h[k]
     J = np.empty((s.size, 4))
     span = max(float(np.abs(s).max()), 1e-9) if s.size else 1.0
-    for k in range(iterations):
+    k0 = 2 if warm else 0
+    for k in range(k0, k0 + iterations):
         # graduated robustness: the Cauchy scale starts at the pipe radius and halves down to 2 sigma,
         # so that a poor start (wrong slope) is not frozen by down-weighting the points it misses
         ck = max(c, radius * 0.5**k)
@@ -475,10 +487,11 @@ def fit_axis(s: np.ndarray, lat: np.ndarray, h: np.ndarray, radius: float, sigma
         J[:, 2] = uh
         J[:, 3] = uh * s
         JW = J * w[:, None]
-        try:
-            step = np.linalg.solve(JW.T @ J + np.eye(4) * 1e-12, JW.T @ res)
-        except np.linalg.LinAlgError:
+        # 4x4 normal equations: cv2.solve costs a few microseconds, np.linalg.solve ~40 on a 4x4
+        ok, step = cv2.solve(JW.T @ J + _EPS4, (JW.T @ res).reshape(4, 1), flags=cv2.DECOMP_CHOLESKY)
+        if not ok:
             break
+        step = step.ravel()
         coef += step
         moved = abs(step[0]) + abs(step[2]) + span * (abs(step[1]) + abs(step[3]))  # at the ends of the span
         if ck <= c and moved < 0.05 * sigma:  # converged well below the noise
@@ -487,7 +500,9 @@ def fit_axis(s: np.ndarray, lat: np.ndarray, h: np.ndarray, radius: float, sigma
     dh = h - (coef[2] + coef[3] * s)
     res = np.hypot(dl, dh) - radius
     keep = np.abs(res) <= 3 * c
-    if _mirror_guard and keep.sum() >= 8 and float(np.median(dh[keep])) < 0.0:
+    n_keep = int(np.count_nonzero(keep))
+    # median(dh) < 0 (most points below the axis), counted rather than sorted
+    if _mirror_guard and n_keep >= 8 and 2 * int(np.count_nonzero(dh[keep] < 0.0)) > n_keep:
         # the mirrored minimum (axis above the seen surface, points on the circle's far half):
         # restart one radius lower, where only the true solution is downhill
         lower = coef.copy()
@@ -497,20 +512,23 @@ def fit_axis(s: np.ndarray, lat: np.ndarray, h: np.ndarray, radius: float, sigma
     return coef, rms, keep
 
 
-def _strip(camera: CameraModel, z: np.ndarray, a_px: np.ndarray, b_px: np.ndarray, half: int
-           ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Pixels of a strip along the image segment ``a_px``-``b_px`` (1 px steps, ``2 half + 1`` wide).
+def _strip(camera: CameraModel, z: np.ndarray, a_px: np.ndarray, b_px: np.ndarray, half: int, pitch: float = 1.0,
+           row_pitch: float | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Pixels of a strip along the image segment ``a_px``-``b_px``: rows every ``row_pitch``
+    (default ``pitch``) pixels along it, ``2 half + 1`` samples ``pitch`` pixels apart across it
+    (nearest pixel).
 
     Returns the depth ``(L, K)`` float32 (0 outside the image or invalid), the ray slopes
     ``(u - cx) / fx`` and ``(v - cy) / fy`` ``(L, K)`` float32, the flat pixel index ``(L, K)`` and
-    whether each row lies wholly inside the image ``(L,)``.
+    whether each row lies wholly inside the image ``(L,)``. Row ``i`` is at ``t = i / (L - 1)``
+    of the segment.
     """
     v = b_px - a_px
     length = float(np.hypot(*v))
-    n_along = max(int(math.ceil(length)) + 1, 2)
+    n_along = max(int(math.ceil(length / (pitch if row_pitch is None else row_pitch))) + 1, 2)
     t = np.linspace(0.0, 1.0, n_along, dtype=np.float32)
     nrm = np.array([-v[1], v[0]], np.float32) / np.float32(max(length, 1e-9))
-    off = np.arange(-half, half + 1, dtype=np.float32)
+    off = np.arange(-half, half + 1, dtype=np.float32) * np.float32(pitch)
     dpt = camera.depth
     uf = np.float32(a_px[0]) + t[:, None] * np.float32(v[0]) + off[None, :] * nrm[0]
     vf = np.float32(a_px[1]) + t[:, None] * np.float32(v[1]) + off[None, :] * nrm[1]
@@ -520,21 +538,34 @@ def _strip(camera: CameraModel, z: np.ndarray, a_px: np.ndarray, b_px: np.ndarra
     np.clip(u, 0, dpt.width - 1, out=u)
     np.clip(w, 0, dpt.height - 1, out=w)
     flat = w * dpt.width + u
-    zz = z.reshape(-1)[flat]
+    zz = np.take(z.reshape(-1), flat)
     zz *= inside  # 0 outside the image
     rx = (u.astype(np.float32) - np.float32(dpt.cx)) * np.float32(1.0 / dpt.fx)
     ry = (w.astype(np.float32) - np.float32(dpt.cy)) * np.float32(1.0 / dpt.fy)
     return zz, rx, ry, flat, inside.all(axis=1)
 
 
-def _coord(zz: np.ndarray, rx: np.ndarray, ry: np.ndarray, e: np.ndarray, off: float) -> np.ndarray:
-    """``e . p - off`` for the points ``p = z (rx, ry, 1)``, float32."""
-    a = rx * np.float32(e[0])
-    a += ry * np.float32(e[1])
-    a += np.float32(e[2])
-    a *= zz
-    a -= np.float32(off)
-    return a
+def _frame_coords(zz: np.ndarray, rx: np.ndarray, ry: np.ndarray, frame: tuple[np.ndarray, ...]
+                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(s, l, h)`` float32 of the points ``p = z (rx, ry, 1)`` in the plane-aligned frame
+    ``(o, e_s, e_l, n)``: one ``(N, 3) @ (3, 3)`` product instead of three dot products."""
+    o, es, el, n = frame
+    E = np.stack([es, el, n], axis=1).astype(np.float32)  # (3, 3): columns e_s, e_l, n
+    q = np.empty(zz.shape + (3,), np.float32)
+    np.multiply(rx, zz, out=q[..., 0])
+    np.multiply(ry, zz, out=q[..., 1])
+    q[..., 2] = zz
+    c = q.reshape(-1, 3) @ E
+    c -= (o @ np.stack([es, el, n], axis=1)).astype(np.float32)
+    c = c.reshape(zz.shape + (3,))
+    return c[..., 0], c[..., 1], c[..., 2]
+
+
+def _median(x: np.ndarray) -> float:
+    """Median of a non-empty 1-D array (``np.median`` without its overhead)."""
+    k = x.size // 2
+    part = np.partition(x, (k - 1, k) if x.size % 2 == 0 and k > 0 else k)
+    return float(0.5 * (part[k - 1] + part[k])) if x.size % 2 == 0 and k > 0 else float(part[k])
 
 
 def _ray_axis_distance(rx: np.ndarray, ry: np.ndarray, axis: Axis) -> np.ndarray:
@@ -589,7 +620,7 @@ def _trim_drift(inl: np.ndarray, dl: np.ndarray, thr: float, whole: np.ndarray, 
     n = cnt.size
     if valid.sum() < 2 * min_rows + 1:
         return 0, n - 1, None, None
-    off = mean - np.median(mean[valid])
+    off = mean - _median(mean[valid])
     dev = valid & (np.abs(off) > thr)
     good = np.flatnonzero(valid & ~dev)
     if good.size == 0:
@@ -619,12 +650,15 @@ def _trim_drift(inl: np.ndarray, dl: np.ndarray, thr: float, whole: np.ndarray, 
     return (first if b0 is not None else 0), (last if b1 is not None else n - 1), b0, b1
 
 
-def _follow(inl: np.ndarray, absent: np.ndarray, i0: int, i1: int) -> tuple[int, int] | None:
-    """Rows of the run of inlier rows containing ``[i0, i1]``; it ends where 3 consecutive rows show
-    the pipe absent (ground behind it or an occluder in front)."""
+def _follow(inl: np.ndarray, absent: np.ndarray, i0: int, i1: int, gap: int = 3) -> tuple[int, int] | None:
+    """Rows of the run of inlier rows containing ``[i0, i1]``; it ends where ``gap`` consecutive
+    rows show the pipe absent (ground behind it or an occluder in front)."""
     has = inl.any(axis=1)
     L = has.size
-    ab2 = absent[:-2] & absent[1:-1] & absent[2:]  # 3 rows: gaps of <= 2 px are bridged (as the labels)
+    n = max(L - gap + 1, 0)
+    ab2 = absent[:n].copy()  # windows of `gap` absent rows; 3 full-resolution rows bridge gaps of <= 2 px (as the labels)
+    for k in range(1, gap):
+        ab2 &= absent[k : k + n]
     fwd = np.flatnonzero(ab2[i1:])
     stop_f = i1 + int(fwd[0]) if fwd.size else L
     bwd = np.flatnonzero(ab2[:i0][::-1])
@@ -635,13 +669,36 @@ def _follow(inl: np.ndarray, absent: np.ndarray, i0: int, i1: int) -> tuple[int,
     return int(ls[0]), int(ls[-1])
 
 
+def _end_inliers(camera: CameraModel, z: np.ndarray, a_px: np.ndarray, b_px: np.ndarray, t0: float, t1: float,
+                 half_px: float, coef: tuple[float, float, float, float],
+                 frame: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray], max_rho: float) -> np.ndarray:
+    """Along-axis coordinates ``s`` of the full-resolution pixels on the cylinder surface (axis
+    distance ``<= max_rho``) between strip positions ``t0`` and ``t1`` of the image segment
+    ``a_px``-``b_px``."""
+    v = b_px - a_px
+    zz, rx, ry, _, _ = _strip(camera, z, a_px + t0 * v, a_px + t1 * v, int(math.ceil(half_px)))
+    s, lat, hh = _frame_coords(zz, rx, ry, frame)
+    a0, a1, b0, b1 = coef
+    inl = (zz > 0) & (np.hypot(lat - (a0 + a1 * s), hh - (b0 + b1 * s)) <= max_rho)
+    return s[inl]
+
+
 def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: np.ndarray, tol: Tolerances,
-                ground: np.ndarray | None = None) -> Axis | None:
+                ground: np.ndarray | None = None, samples_across: float = 12.0, min_row_pitch: float = 1.0
+                ) -> Axis | None:
     """Fit the pipe axis around a pair's centre line and follow it to the visible ends.
 
     ``ground``: full-resolution local ground above the plane (or None for a flat ground); the
     band, clearance, "ground seen" and "occluded" tests use heights above it, the axis and the
     reported heights are above the plane.
+
+    The strip along the axis is sampled so that the pipe's width holds about ``samples_across``
+    samples (every pixel for a pipe narrower than that, every ``width / samples_across`` pixels
+    across a wider one), its rows at the same pitch but at least ``min_row_pitch`` pixels apart
+    (1 by default: a 2-px row step on a 6-px pipe split a run at a post in the rig-3seg flight
+    and saved nothing measurable): the work per candidate no longer grows with the square of the pipe's image width,
+    and the row and gap tests keep their metric meaning. The ends found on that grid are refined
+    on the full-resolution pixels between the last sampled rows.
 
     Returns the accepted :class:`Axis` (``meta['reason']`` unset) or, for a rejected candidate,
     an Axis with ``meta['reason']`` saying which test failed, or None when it cannot be
@@ -670,16 +727,20 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     fp_pipe = zc / camera.depth.fx  # one pixel at the pipe, metres
     width_px = 2 * r * camera.depth.fx / zc
     shift = camera.depth.fx * 0.6 * r / zc  # parallax of the pipe's top vs its axis, px
+    pitch = max(1.0, width_px / samples_across)  # strip sampling across the axis, full-resolution pixels
+    row_pitch = max(pitch, min_row_pitch)  # and along it
+    fp_col = fp_pipe * pitch  # one strip column at the pipe, metres
+    fp_row = fp_pipe * row_pitch  # one strip row at the pipe, metres
     # a cylinder's silhouette is symmetric about its projected axis: half its width plus the
-    # "beside" band of 2.5 px each side
-    half = int(math.ceil(0.5 * width_px + 2.5))
-    reach = max(1, int(round(r / fp_pipe)))  # rows: an object crossing obliquely meets both sides within ~r
-    zz, rx, ry, flat, whole = _strip(camera, z, span[2], span[3], half)
+    # "beside" band of 2.5 px each side (at least one sample wide)
+    beside_px = max(2.5, 0.5 + 1.25 * pitch)
+    half = int(math.ceil((0.5 * width_px + beside_px) / pitch))
+    reach = max(1, int(round(r / fp_row)))  # rows: an object crossing obliquely meets both sides within ~r
+    gap = max(2, int(math.ceil(3.0 / row_pitch)))  # absent rows that end a run: ~3 px
+    zz, rx, ry, flat, whole = _strip(camera, z, span[2], span[3], half, pitch, row_pitch)
     ok = zz > 0
-    s = _coord(zz, rx, ry, es, float(o @ es))
-    lat = _coord(zz, rx, ry, el, float(o @ el))
-    hh = _coord(zz, rx, ry, n, float(o @ n))
-    hl = hh - ground.reshape(-1)[flat] if ground is not None else hh  # above the local ground
+    s, lat, hh = _frame_coords(zz, rx, ry, (o, es, el, n))
+    hl = hh - np.take(ground.reshape(-1), flat) if ground is not None else hh  # above the local ground
     gl = hh - hl
     # seed: the pair's extent; initial axis from the in-band points there
     sc0, sc1 = sorted((float((cand.p0 - o) @ es), float((cand.p1 - o) @ es)))
@@ -693,10 +754,10 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     hs = hh[in_seed] - np.float32(slope) * s[in_seed]
     # the median height of a cylinder's top seen from above is ~0.87 r over the axis: starting one
     # radius below the median keeps the fit clear of the mirrored solution above the surface
-    axis.coef = np.array([float(np.median(lat[in_seed])), 0.0, float(np.median(hs)) - r, slope])
+    axis.coef = np.array([_median(lat[in_seed]), 0.0, _median(hs) - r, slope])
     # early exits for the commonest bait (a hose on the ground) and tall objects, from the seed's
     # median height above the local ground (~0.87 r over the axis), with a margin
-    h0 = float(np.median(hl[in_seed])) - 0.87 * r
+    h0 = _median(hl[in_seed]) - 0.87 * r
     margin = max(3.0 * tol.sigma, 0.5 * r)
     if h0 - r < tol.clearance - margin:
         return Axis(o, es, el, n, axis.coef, meta={"reason": f"on the ground (axis {h0:.3f} m)"})
@@ -725,18 +786,18 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
         # by majority of surface vs. non-surface readings
         rd = _ray_axis_distance(rx, ry, axis)
         ard = np.abs(rd)
-        core = ok & (ard <= max(0.25 * r, fp_pipe))
+        core = ok & (ard <= max(0.25 * r, fp_col))
         shell = core & (np.abs(rho - r) <= tol.radial)
         absent = np.count_nonzero(core & ~shell, axis=1) > np.count_nonzero(shell, axis=1)
         # an object lying across the pipe (a bucket, an arm) shows on both sides of the silhouette
         # reaching at least the pipe's bottom; a post or an object beside the pipe shows on one
         # side only, a wall or hose passing under it stays below its bottom
-        beside = ok & (ard > r + 0.5 * fp_pipe) & (ard <= r + 2.5 * fp_pipe)
+        beside = ok & (ard > r + 0.5 * fp_pipe) & (ard <= r + beside_px * fp_pipe)
         beside &= dh >= -(r + max(3.0 * tol.sigma, 0.25 * r))
         left = _dilate_rows((beside & (rd > 0)).any(axis=1), reach)
         right = _dilate_rows((beside & (rd < 0)).any(axis=1), reach)
         absent |= left & right
-        new_run = _follow(inl, absent, i0, i1)
+        new_run = _follow(inl, absent, i0, i1, gap)
         if new_run is None:
             return Axis(o, es, el, n, axis.coef, meta={"reason": "no inliers on the axis"})
         if new_run == run:
@@ -749,7 +810,7 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
             return Axis(o, es, el, n, axis.coef, meta={"reason": "too few inliers"})
         old_coef = axis.coef
         axis.coef, rms, _ = fit_axis(s[j0 : j1 + 1][fs], lat[j0 : j1 + 1][fs], hh[j0 : j1 + 1][fs],
-                                     r, tol.sigma, axis.coef)
+                                     r, tol.sigma, axis.coef, warm=True)
         i0, i1 = j0, j1
         # an axis that moved by well under the noise over the run cannot change the run: done
         sr = s[j0 : j1 + 1][fs]
@@ -766,7 +827,7 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     # true vertex by join_bends.
     sub = inl[j0 : j1 + 1]
     srow = np.where(sub, s[j0 : j1 + 1], 0).sum(axis=1) / np.maximum(sub.sum(axis=1), 1)
-    tail_rows = max(3, int(math.ceil(r / fp_pipe)))  # a bent arm stays in the tube >= r along the axis
+    tail_rows = max(3, int(math.ceil(r / fp_row)))  # a bent arm stays in the tube >= r along the axis
     t0, t1, bs0, bs1 = _trim_drift(sub, dl[j0 : j1 + 1], 0.3 * r, whole[j0 : j1 + 1], srow, math.sin(tol.min_bend),
                                    tail_rows)
     if bs0 is not None or bs1 is not None:
@@ -776,7 +837,7 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
                                           hh[k0 : k1 + 1] - (b0_ + b1_ * s[k0 : k1 + 1])) <= r + 3 * tol.radial)
         if np.count_nonzero(fs) >= 8:
             axis.coef, rms, _ = fit_axis(s[k0 : k1 + 1][fs], lat[k0 : k1 + 1][fs], hh[k0 : k1 + 1][fs], r, tol.sigma,
-                                         axis.coef)
+                                         axis.coef, warm=True)
             a0_, a1_, b0_, b1_ = (float(c) for c in axis.coef)
             dl = lat - (a0_ + a1_ * s)
             dh = hh - (b0_ + b1_ * s)
@@ -786,9 +847,19 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     if ss.size < 8:
         return Axis(o, es, el, n, axis.coef, meta={"reason": "too few inliers"})
     s0, s1 = float(ss.min()), float(ss.max())
-    # clipped by the image: the run reaches the strip's end, or only unknown pixels remain
     L = ok.shape[0]
-    border = max(3, int(math.ceil(shift)) + 2)
+    if row_pitch > 1.0:  # the true ends lie up to a row beyond the last sampled inliers
+        seg_a, seg_b = span[2], span[3]
+        a0_, a1_, b0_, b1_ = (float(c) for c in axis.coef)
+        for k, j, jn in ((0, j0, j0 - 1), (1, j1, j1 + 1)):
+            if not 0 <= jn < L:
+                continue
+            fine = _end_inliers(camera, z, seg_a, seg_b, j / (L - 1), jn / (L - 1), half * pitch, (a0_, a1_, b0_, b1_),
+                                (o, es, el, n), r + tol.radial)
+            if fine.size:
+                s0, s1 = (min(s0, float(fine.min())), s1) if k == 0 else (s0, max(s1, float(fine.max())))
+    # clipped by the image: the run reaches the strip's end, or only unknown pixels remain
+    border = max(1, int(math.ceil(max(3.0, math.ceil(shift) + 2.0) / row_pitch)))  # >= 3 px
     clip0 = j0 <= border or not absent[:j0].any()
     clip1 = j1 >= L - 1 - border or not absent[j1 + 1 :].any()
     span = image_span(axis)
@@ -799,10 +870,10 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     axis.clipped = (clip0, clip1)
     # acceptance: Eq. 4-19 length, support ("vicinity" count), bait tests
     axis.inliers = int(np.count_nonzero(sel))
-    axis.support = axis.inliers / ((j1 - j0 + 1) * max(0.85 * width_px, 1.0))
+    axis.support = axis.inliers / ((j1 - j0 + 1) * max(0.85 * width_px / pitch, 1.0))
     axis.rms = rms
     h_c = float(axis.height_at(0.5 * (s0 + s1)))
-    g_run = float(np.median(gl[j0 : j1 + 1][sel]))
+    g_run = _median(gl[j0 : j1 + 1][sel])
     h_loc = h_c - g_run  # axis above the local ground
     # something solid under the axis (a wall's face seen obliquely); a pipe has only its posts
     lo_r = j0, j1 + 1

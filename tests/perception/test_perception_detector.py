@@ -158,3 +158,31 @@ def _errors_cam(det, label, cam) -> tuple[float, float]:
     assert ev.missed_segments == 0 and ev.spurious_segments == 0, ev
     return (max(abs(v) for v in ev.endpoints.mean[:2]) + max(ev.endpoints.std[:2]),
             abs(ev.segment_height_error[0]) + ev.segment_height_error[1])
+
+
+@pytest.mark.parametrize("seed", [1, 2])
+def test_wide_pipe_sampled_strip_matches_full_resolution(seed, monkeypatch) -> None:
+    """A 5 cm pipe from 1 m is ~28 px wide: verification samples its strip every ~2.4 px (and
+    refines the ends on full-resolution pixels); the result matches the every-pixel strip."""
+    import functools
+
+    import onboard.perception.detector as detector_mod
+    from onboard.perception import verify
+
+    mission = Mission(pipe_diameter=0.05, pipe_max_height=0.25, row_distance=0.5, min_visible_length=0.3)
+    scene = Scene(pipes=[Pipe([(-0.15, -0.9), (0.05, 0.1), (0.3, 0.2)], diameter=0.05, height=0.12,
+                              post_spacing=0.5, post_diameter=0.02)])  # one end inside the view
+    r = render(scene, camera_pose((0.0, 0.0, 1.0), yaw=0.3 + seed, roll=math.radians(3)), VGA, holes=0.02,
+               seed=seed, rgb=False)
+    sampled = PipelineDetector(VGA, mission).detect(r.depth)
+    monkeypatch.setattr(detector_mod, "extend_axis", functools.partial(verify.extend_axis, samples_across=1e6))
+    full = PipelineDetector(VGA, mission).detect(r.depth)
+    for res in (sampled, full):
+        assert res.pipeline and len(res.segments) == 2, res.reason
+        ev = evaluate([res], [{"frame": 0, **r.label}], mission, VGA)
+        assert ev.spurious_segments == 0 and ev.missed_segments == 0
+        assert max(abs(v) for v in ev.endpoints.mean[:2]) + max(ev.endpoints.std[:2]) < 0.003
+        assert abs(ev.segment_height_error[0]) + ev.segment_height_error[1] < 0.001
+    a = np.sort(np.array([s.endpoints for s in sampled.segments]).reshape(-1, 3), axis=0)
+    b = np.sort(np.array([s.endpoints for s in full.segments]).reshape(-1, 3), axis=0)
+    np.testing.assert_allclose(a, b, atol=0.002)
