@@ -13,7 +13,7 @@ right-of-way is still an intrusion.
 from __future__ import annotations
 
 import logging
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Collection, Sequence
 from dataclasses import dataclass, field
 from typing import Protocol, runtime_checkable
 
@@ -104,6 +104,7 @@ CLUTTER_PROTOTYPES: tuple[Prototype, ...] = (
 )
 DEFAULT_PROTOTYPES: tuple[Prototype, ...] = THIRD_PARTY_PROTOTYPES + CLUTTER_PROTOTYPES
 CLUTTER_CLASSES: tuple[str, ...] = tuple(p.name for p in CLUTTER_PROTOTYPES)
+THIRD_PARTY_CLASSES: tuple[str, ...] = tuple(p.name for p in THIRD_PARTY_PROTOTYPES)
 
 
 @dataclass
@@ -178,16 +179,20 @@ class CascadeClassifier:
             return None
         return cls(classify_roi)
 
-    def classify(self, obj: ObjectCandidate) -> list[tuple[str, float]]:
+    def classify(self, obj: ObjectCandidate, classes: Collection[str] | None = None) -> list[tuple[str, float]]:
+        """``classes``: consult only these cascades (default: all)."""
         if obj.roi is None or obj.roi.size == 0 or min(obj.roi.shape[:2]) < 4:
+            return []
+        if classes is not None and not classes:
             return []
         mask = obj.roi_mask if obj.roi_mask is not None and obj.roi_mask.shape == obj.roi.shape[:2] else None
         try:
-            out = self.fn(np.ascontiguousarray(obj.roi), mask)
+            out = self.fn(np.ascontiguousarray(obj.roi), mask) if classes is None else \
+                self.fn(np.ascontiguousarray(obj.roi), mask, classes)
         except (ValueError, cv2.error) as exc:  # a bad crop must never stop the frame
             log.debug("cascade failed on a %s crop: %s", obj.roi.shape, exc)
             return []
-        return sorted(((str(c), float(s)) for c, s in out), key=lambda cs: -cs[1])
+        return sorted(((str(c), float(s)) for c, s in out if classes is None or c in classes), key=lambda cs: -cs[1])
 
 
 @dataclass
@@ -200,6 +205,11 @@ class FusedClassifier:
     keep theirs. So the cascades decide between classes the object's size allows (a truck or an
     excavator of that size) but cannot turn a 7 m tall tree into an excavator, which a weighted
     sum of the two opinions would. No cascade firing is no evidence (they miss small regions).
+
+    Only the cascades that could change the decision run: class ``c`` is consulted when
+    ``(1 + boost) * p_size(c)`` reaches the size opinion's best probability (a class the size
+    rules out cannot win however its cascade fires). On our flights this runs 1-2 of the four
+    cascades per object instead of all four.
     """
 
     size: Classifier = field(default_factory=lambda: SizeClassifier())
@@ -210,7 +220,13 @@ class FusedClassifier:
         base = dict(self.size.classify(obj))
         if not base:
             base = {"unknown": 1.0}
-        fired = self.cascade.classify(obj) if self.cascade is not None else []
+        fired: list[tuple[str, float]] = []
+        if isinstance(self.cascade, CascadeClassifier):
+            best = max(base.values())
+            fired = self.cascade.classify(obj, classes=[c for c in THIRD_PARTY_CLASSES
+                                                        if (1.0 + self.boost) * base.get(c, 1e-3) >= best])
+        elif self.cascade is not None:
+            fired = self.cascade.classify(obj)
         if fired:
             for c, sc in fired:
                 base[c] = base.get(c, 1e-3) * (1.0 + self.boost * sc)

@@ -34,6 +34,7 @@ from __future__ import annotations
 
 import logging
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import cv2
@@ -58,6 +59,18 @@ GROUND_ROUGHNESS_M = 0.10  # bumps, grass, stones that are still "ground"
 MERGE_GAP_M = 0.5  # parts of one object closer than this are one object
 GROUND_WINDOW_M = 8.0  # wider than any vehicle (excavator ~3.4 m) and most tree crowns; narrower than terrain
 MAX_POINTS_PER_OBJECT = 1500  # subsample for shape statistics and projections
+
+
+def _percentiles(x: np.ndarray, qs: Sequence[float]) -> np.ndarray:
+    """``np.percentile(x, qs, axis=0)`` (linear interpolation) for ``(N,)`` or ``(N, k)`` arrays,
+    by one ``np.partition`` -- several times faster on the few-hundred-point objects here."""
+    n = x.shape[0]
+    pos = np.asarray(qs, dtype=np.float64) / 100.0 * (n - 1)
+    lo = np.floor(pos).astype(np.int64)
+    hi = np.minimum(lo + 1, n - 1)
+    part = np.partition(x, np.unique(np.concatenate([lo, hi])), axis=0)
+    frac = (pos - lo).reshape((-1,) + (1,) * (x.ndim - 1))
+    return part[lo] + frac * (part[hi] - part[lo])
 
 
 def _line_distance(points: np.ndarray, segments: np.ndarray, normal: np.ndarray) -> np.ndarray:
@@ -455,7 +468,7 @@ class InterferenceDetector:
         area = float((zz * zz / g).sum(dtype=np.float64) * pix_area)
         sub_idx = idx if idx.size <= MAX_POINTS_PER_OBJECT else idx[:: idx.size // MAX_POINTS_PER_OBJECT + 1]
         hh = flat_h[sub_idx]
-        top = float(np.percentile(hh, 98)) if hh.size >= 20 else float(hh.max())
+        top = float(_percentiles(hh, (98.0,))[0]) if hh.size >= 20 else float(hh.max())
         if top < self.min_height or area < self.min_area:
             return None
         sub = self._points(z, sub_idx).astype(np.float64)
@@ -466,7 +479,7 @@ class InterferenceDetector:
         cov = np.cov((xy - c2).T) if xy.shape[0] > 2 else np.eye(2) * 1e-8
         evals, evecs = np.linalg.eigh(cov)
         proj = (xy - c2) @ evecs[:, ::-1]  # principal axis first
-        lo, hi = np.percentile(proj, [1, 99], axis=0)
+        lo, hi = _percentiles(proj, (1.0, 99.0))
         length, width = float(hi[0] - lo[0]), float(hi[1] - lo[1])
         length, width = max(length, 1e-4), max(width, 1e-4)
         fill = min(1.0, area / (length * width))
@@ -499,7 +512,7 @@ class InterferenceDetector:
             ok = np.all(np.isfinite(uv), axis=1)
             if ok.any():
                 rw, rh = rgb.shape[1], rgb.shape[0]
-                (ru0, rv0), (ru1, rv1) = np.percentile(uv[ok], [0.5, 99.5], axis=0)
+                (ru0, rv0), (ru1, rv1) = _percentiles(uv[ok], (0.5, 99.5))
                 ru0, rv0 = int(np.clip(np.floor(ru0), 0, rw - 1)), int(np.clip(np.floor(rv0), 0, rh - 1))
                 ru1, rv1 = int(np.clip(np.ceil(ru1), 0, rw - 1)), int(np.clip(np.ceil(rv1), 0, rh - 1))
                 bbox = (ru0, rv0, max(1, ru1 - ru0 + 1), max(1, rv1 - rv0 + 1))
@@ -514,7 +527,7 @@ class InterferenceDetector:
                 grow = max(1, int(round(cam.rgb.fx / cam.depth.fx * s)))
                 roi_mask = cv2.dilate(roi_mask, np.ones((2 * grow + 1, 2 * grow + 1), np.uint8)).astype(bool)
         # ---- classification
-        ratio = float(np.median(hh)) / top if top > 0 else 1.0
+        ratio = float(_percentiles(hh, (50.0,))[0]) / top if top > 0 else 1.0
         cand = ObjectCandidate(size=(length, width, top), scale=self.scale, fill=fill, height_ratio=ratio,
                                area_m2=area, roi=roi, roi_mask=roi_mask, touches_border=touches)
         scores = self.classifier.classify(cand) or [("unknown", 0.0)]

@@ -168,8 +168,13 @@ def test_detection_is_fast_enough_on_vga() -> None:
 def test_cascades_decide_between_sizes_but_cannot_overrule_them() -> None:
     from gcs.detect.classifier import CascadeClassifier, FusedClassifier
 
+    consulted: list[tuple[str, ...] | None] = []
+
     def fake(label: str):  # noqa: ANN202 - a stand-in for gcs.classify.runtime.classify_roi
-        return CascadeClassifier(lambda roi, mask=None: [(label, 0.9)])
+        def fn(roi, mask=None, classes=None):  # noqa: ANN001, ANN202
+            consulted.append(None if classes is None else tuple(classes))
+            return [(label, 0.9)] if classes is None or label in classes else []
+        return CascadeClassifier(fn)
 
     roi = np.zeros((20, 40, 3), np.uint8)
     s = 0.02
@@ -179,7 +184,13 @@ def test_cascades_decide_between_sizes_but_cannot_overrule_them() -> None:
     cut = ObjectCandidate(size=(3.0 * s, 2.7 * s, 3.6 * s), scale=s, fill=0.8, roi=roi, touches_border=True)
     assert FusedClassifier(SizeClassifier(), fake("truck")).classify(cut)[0][0] == "truck"
     assert FusedClassifier(SizeClassifier(), fake("excavator")).classify(cut)[0][0] == "excavator"
+    # only the cascades that could change the decision run: none for a tree, truck and excavator for the cut one
+    consulted.clear()
+    FusedClassifier(SizeClassifier(), fake("excavator")).classify(tree)
+    assert consulted == []  # no intruder class is close enough in size to a tree to be worth asking
+    FusedClassifier(SizeClassifier(), fake("excavator")).classify(cut)
+    assert len(consulted) == 1 and {"truck", "excavator"} <= set(consulted[0]) and "person" not in consulted[0]
     # a cascade that does not fire is no evidence
-    silent = CascadeClassifier(lambda roi, mask=None: [])
+    silent = CascadeClassifier(lambda roi, mask=None, classes=None: [])
     car = ObjectCandidate(size=(4.6 * s, 1.8 * s, 1.55 * s), scale=s, fill=0.97, height_ratio=0.72, roi=roi)
     assert FusedClassifier(SizeClassifier(), silent).classify(car)[0][0] == "car"
