@@ -78,6 +78,12 @@ def _norm(v: np.ndarray) -> float:
     return math.sqrt(float(v @ v))
 
 
+def _cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Cross product of two 3-vectors (``np.cross`` costs ~15 us of overhead per call)."""
+    (a0, a1, a2), (b0, b1, b2) = a.tolist(), b.tolist()
+    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
+
+
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """``np.cross`` over the last axis without its per-call overhead (broadcasting)."""
     a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
@@ -105,12 +111,13 @@ def clip_to_frustum(p0: np.ndarray, p1: np.ndarray, camera: CameraModel, near: f
     ay0, ay1 = (-0.5 - d.cy) / d.fy, (d.height - 0.5 - d.cy) / d.fy
     a = np.asarray(p0, dtype=np.float64)
     b = np.asarray(p1, dtype=np.float64)
+    (a0, a1, a2), (b0, b1, b2) = a.tolist(), b.tolist()  # python floats: this runs per candidate
     cons = ((1.0, 0.0, -ax0, 0.0), (-1.0, 0.0, ax1, 0.0), (0.0, 1.0, -ay0, 0.0), (0.0, -1.0, ay1, 0.0),
             (0.0, 0.0, 1.0, -near))
     lo, hi = 0.0, 1.0
     for cx, cy, cz, c0 in cons:
-        f0 = cx * a[0] + cy * a[1] + cz * a[2] + c0
-        f1 = cx * b[0] + cy * b[1] + cz * b[2] + c0
+        f0 = cx * a0 + cy * a1 + cz * a2 + c0
+        f1 = cx * b0 + cy * b1 + cz * b2 + c0
         if f0 < 0 and f1 < 0:
             return None
         if f0 < 0:
@@ -129,10 +136,10 @@ def plane_frame(plane: np.ndarray, direction: np.ndarray, through: np.ndarray) -
     es = d - (d @ n) * n
     ln = _norm(es)
     if ln < 1e-9:  # direction along the normal: any in-plane axis
-        es = np.cross(n, [1.0, 0.0, 0.0] if abs(n[0]) < 0.9 else [0.0, 1.0, 0.0])
+        es = _cross3(n, np.array([1.0, 0.0, 0.0] if abs(n[0]) < 0.9 else [0.0, 1.0, 0.0]))
         ln = _norm(es)
     es = es / ln
-    el = np.cross(n, es)
+    el = _cross3(n, es)
     c = np.asarray(through, dtype=np.float64)
     o = c - (n @ c + plane[3]) * n
     return o, es, el, n
@@ -391,6 +398,7 @@ def pair_lines(lines: Lines3D, tol: Tolerances) -> list[PairCandidate]:
 
 
 # ---------------------------------------------------------------------------- cylinder axis
+LOOP_TOL = 0.5
 _EPS4 = np.eye(4) * 1e-12  # keeps a degenerate 4x4 normal matrix positive definite
 
 @dataclass
@@ -508,7 +516,8 @@ def fit_axis(s: np.ndarray, lat: np.ndarray, h: np.ndarray, radius: float, sigma
         lower = coef.copy()
         lower[2] -= radius
         return fit_axis(s, lat, h, radius, sigma, lower, iterations, max_points, _mirror_guard=False)
-    rms = float(np.sqrt(np.mean(res[keep] ** 2))) if keep.any() else math.inf
+    rk = res[keep]
+    rms = math.sqrt(float(rk @ rk) / rk.size) if rk.size else math.inf
     return coef, rms, keep
 
 
@@ -545,10 +554,9 @@ def _strip(camera: CameraModel, z: np.ndarray, a_px: np.ndarray, b_px: np.ndarra
     return zz, rx, ry, flat, inside.all(axis=1)
 
 
-def _frame_coords(zz: np.ndarray, rx: np.ndarray, ry: np.ndarray, frame: tuple[np.ndarray, ...]
-                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """``(s, l, h)`` float32 of the points ``p = z (rx, ry, 1)`` in the plane-aligned frame
-    ``(o, e_s, e_l, n)``: one ``(N, 3) @ (3, 3)`` product instead of three dot products."""
+def _frame_coords(zz: np.ndarray, rx: np.ndarray, ry: np.ndarray, frame: tuple[np.ndarray, ...]) -> np.ndarray:
+    """``(L, K, 3)`` float32 ``(s, l, h)`` of the points ``p = z (rx, ry, 1)`` in the plane-aligned
+    frame ``(o, e_s, e_l, n)``: one ``(N, 3) @ (3, 3)`` product instead of three dot products."""
     o, es, el, n = frame
     E = np.stack([es, el, n], axis=1).astype(np.float32)  # (3, 3): columns e_s, e_l, n
     q = np.empty(zz.shape + (3,), np.float32)
@@ -557,8 +565,19 @@ def _frame_coords(zz: np.ndarray, rx: np.ndarray, ry: np.ndarray, frame: tuple[n
     q[..., 2] = zz
     c = q.reshape(-1, 3) @ E
     c -= (o @ np.stack([es, el, n], axis=1)).astype(np.float32)
-    c = c.reshape(zz.shape + (3,))
-    return c[..., 0], c[..., 1], c[..., 2]
+    return c.reshape(zz.shape + (3,))
+
+
+def _even_points(coords: np.ndarray, mask: np.ndarray, row0: int, max_points: int
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """``(s, l, h)`` of an even subsample (at most ``max_points``) of the strip points selected by
+    ``mask`` -- a boolean ``(rows, K)`` over the strip rows from ``row0`` -- taken from the
+    contiguous ``(L, K, 3)`` coordinates without materialising the full selection first."""
+    idx = np.flatnonzero(mask)
+    if idx.size > max_points:
+        idx = idx[np.arange(max_points, dtype=np.int64) * (idx.size - 1) // (max_points - 1)]
+    p = coords.reshape(-1, 3)[idx + row0 * coords.shape[1]]
+    return p[:, 0], p[:, 1], p[:, 2]
 
 
 def _median(x: np.ndarray) -> float:
@@ -677,7 +696,8 @@ def _end_inliers(camera: CameraModel, z: np.ndarray, a_px: np.ndarray, b_px: np.
     ``a_px``-``b_px``."""
     v = b_px - a_px
     zz, rx, ry, _, _ = _strip(camera, z, a_px + t0 * v, a_px + t1 * v, int(math.ceil(half_px)))
-    s, lat, hh = _frame_coords(zz, rx, ry, frame)
+    c = _frame_coords(zz, rx, ry, frame)
+    s, lat, hh = c[..., 0], c[..., 1], c[..., 2]
     a0, a1, b0, b1 = coef
     inl = (zz > 0) & (np.hypot(lat - (a0 + a1 * s), hh - (b0 + b1 * s)) <= max_rho)
     return s[inl]
@@ -711,13 +731,19 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     h_mid = float(n @ mid + plane[3])
     axis = Axis(o, es, el, n, np.array([0.0, 0.0, max(h_mid - 0.3 * r, r), 0.0]))
 
+    dpt = camera.depth
+
     def image_span(ax: Axis) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray] | None:
-        clip = clip_to_frustum(ax.point(-far), ax.point(far), camera)
+        ends = ax.point(np.array([-far, far]))
+        clip = clip_to_frustum(ends[0], ends[1], camera)
         if clip is None:
             return None
-        uv = camera.project_depth(np.stack(clip))
-        if not np.all(np.isfinite(uv)):
-            return None
+        uv = []
+        for q in clip:  # project both ends (python floats; clip_to_frustum keeps them in front)
+            x, y, zq = q.tolist()
+            if not (zq > 0 and math.isfinite(x) and math.isfinite(y)):
+                return None
+            uv.append(np.array([dpt.fx * x / zq + dpt.cx, dpt.fy * y / zq + dpt.cy]))
         return clip[0], clip[1], uv[0], uv[1]
 
     span = image_span(axis)
@@ -739,7 +765,8 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     gap = max(2, int(math.ceil(3.0 / row_pitch)))  # absent rows that end a run: ~3 px
     zz, rx, ry, flat, whole = _strip(camera, z, span[2], span[3], half, pitch, row_pitch)
     ok = zz > 0
-    s, lat, hh = _frame_coords(zz, rx, ry, (o, es, el, n))
+    coords = _frame_coords(zz, rx, ry, (o, es, el, n))
+    s, lat, hh = coords[..., 0], coords[..., 1], coords[..., 2]
     hl = hh - np.take(ground.reshape(-1), flat) if ground is not None else hh  # above the local ground
     gl = hh - hl
     # seed: the pair's extent; initial axis from the in-band points there
@@ -764,7 +791,7 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     if h0 + r > tol.top + margin:
         return Axis(o, es, el, n, axis.coef, meta={"reason": f"too high (top {h0 + r:.3f} m)"})
     # fit on the seed points first, so that the first follow already tests against the pipe
-    axis.coef, rms, _ = fit_axis(s[in_seed], lat[in_seed], hh[in_seed], r, tol.sigma, axis.coef, max_points=300)
+    axis.coef, rms, _ = fit_axis(*_even_points(coords, in_seed, 0, 300), r, tol.sigma, axis.coef, max_points=300)
     # follow from the middle of the seed (the pair's extent may straddle an occluder): the seed row
     # whose points' along-axis coordinate is nearest the pair's centre
     cnt_seed = in_seed.sum(axis=1)
@@ -809,14 +836,13 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
         if np.count_nonzero(fs) < 8:
             return Axis(o, es, el, n, axis.coef, meta={"reason": "too few inliers"})
         old_coef = axis.coef
-        axis.coef, rms, _ = fit_axis(s[j0 : j1 + 1][fs], lat[j0 : j1 + 1][fs], hh[j0 : j1 + 1][fs],
-                                     r, tol.sigma, axis.coef, warm=True)
+        axis.coef, rms, _ = fit_axis(*_even_points(coords, fs, j0, 400), r, tol.sigma, axis.coef, warm=True)
         i0, i1 = j0, j1
         # an axis that moved by well under the noise over the run cannot change the run: done
         sr = s[j0 : j1 + 1][fs]
         reach_s = float(max(abs(sr.min()), abs(sr.max())))
         dc = np.abs(axis.coef - old_coef)
-        if dc[0] + dc[2] + reach_s * (dc[1] + dc[3]) < 0.5 * tol.sigma:
+        if dc[0] + dc[2] + reach_s * (dc[1] + dc[3]) < LOOP_TOL * tol.sigma:
             break
     assert run is not None
     j0, j1 = run
@@ -836,8 +862,7 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
         fs = ok[k0 : k1 + 1] & (np.hypot(lat[k0 : k1 + 1] - (a0_ + a1_ * s[k0 : k1 + 1]),
                                           hh[k0 : k1 + 1] - (b0_ + b1_ * s[k0 : k1 + 1])) <= r + 3 * tol.radial)
         if np.count_nonzero(fs) >= 8:
-            axis.coef, rms, _ = fit_axis(s[k0 : k1 + 1][fs], lat[k0 : k1 + 1][fs], hh[k0 : k1 + 1][fs], r, tol.sigma,
-                                         axis.coef, warm=True)
+            axis.coef, rms, _ = fit_axis(*_even_points(coords, fs, k0, 400), r, tol.sigma, axis.coef, warm=True)
             a0_, a1_, b0_, b1_ = (float(c) for c in axis.coef)
             dl = lat - (a0_ + a1_ * s)
             dh = hh - (b0_ + b1_ * s)
