@@ -469,41 +469,46 @@ def fit_axis(s: np.ndarray, lat: np.ndarray, h: np.ndarray, radius: float, sigma
     already a fit of most of the points (a refit after the run grew): the scale schedule starts
     at a quarter of the radius instead of the radius.
     """
-    coef = np.asarray(init, dtype=np.float64).copy()
     c = max(2.0 * sigma, 1e-6)
     s = np.asarray(s, dtype=np.float64)
     if s.size > max_points:  # an even subsample is plenty for 4 parameters
         k = np.arange(max_points, dtype=np.int64) * (s.size - 1) // (max_points - 1)
         s, lat, h = s[k], lat[k], h[k]
-    J = np.empty((s.size, 4))
+    lat = np.asarray(lat, dtype=np.float64)
+    h = np.asarray(h, dtype=np.float64)
+    B = np.empty((4, s.size))  # Jacobian rows: d res / d (a0, a1, b0, b1)
     span = max(float(np.abs(s).max()), 1e-9) if s.size else 1.0
+    c0, c1, c2, c3 = (float(v) for v in np.asarray(init, dtype=np.float64).ravel())
     k0 = 2 if warm else 0
     for k in range(k0, k0 + iterations):
         # graduated robustness: the Cauchy scale starts at the pipe radius and halves down to 2 sigma,
         # so that a poor start (wrong slope) is not frozen by down-weighting the points it misses
         ck = max(c, radius * 0.5**k)
         gate = 3 * ck + 0.5 * radius
-        dl = lat - (coef[0] + coef[1] * s)
-        dh = h - (coef[2] + coef[3] * s)
-        rho = np.maximum(np.hypot(dl, dh), 1e-9)
+        dl = lat - (c0 + c1 * s)
+        dh = h - (c2 + c3 * s)
+        rho = np.hypot(dl, dh)
+        np.maximum(rho, 1e-9, out=rho)
         res = rho - radius
-        w = (np.abs(res) <= gate) / (1.0 + (res / ck) ** 2)
-        ul = dl / rho
-        uh = dh / rho
-        J[:, 0] = ul
-        J[:, 1] = ul * s
-        J[:, 2] = uh
-        J[:, 3] = uh * s
-        JW = J * w[:, None]
+        cauchy = res * (1.0 / ck)
+        cauchy *= cauchy
+        cauchy += 1.0
+        w = (np.abs(res) <= gate) / cauchy
+        np.divide(dl, rho, out=B[0])
+        np.multiply(B[0], s, out=B[1])
+        np.divide(dh, rho, out=B[2])
+        np.multiply(B[2], s, out=B[3])
+        BW = B * w
         # 4x4 normal equations: cv2.solve costs a few microseconds, np.linalg.solve ~40 on a 4x4
-        ok, step = cv2.solve(JW.T @ J + _EPS4, (JW.T @ res).reshape(4, 1), flags=cv2.DECOMP_CHOLESKY)
+        ok, step = cv2.solve(BW @ B.T + _EPS4, (BW @ res).reshape(4, 1), flags=cv2.DECOMP_CHOLESKY)
         if not ok:
             break
-        step = step.ravel()
-        coef += step
-        moved = abs(step[0]) + abs(step[2]) + span * (abs(step[1]) + abs(step[3]))  # at the ends of the span
+        d0, d1, d2, d3 = step.ravel().tolist()
+        c0, c1, c2, c3 = c0 + d0, c1 + d1, c2 + d2, c3 + d3
+        moved = abs(d0) + abs(d2) + span * (abs(d1) + abs(d3))  # at the ends of the span
         if ck <= c and moved < 0.05 * sigma:  # converged well below the noise
             break
+    coef = np.array([c0, c1, c2, c3])
     dl = lat - (coef[0] + coef[1] * s)
     dh = h - (coef[2] + coef[3] * s)
     res = np.hypot(dl, dh) - radius
@@ -539,19 +544,25 @@ def _strip(camera: CameraModel, z: np.ndarray, a_px: np.ndarray, b_px: np.ndarra
     nrm = np.array([-v[1], v[0]], np.float32) / np.float32(max(length, 1e-9))
     off = np.arange(-half, half + 1, dtype=np.float32) * np.float32(pitch)
     dpt = camera.depth
-    uf = np.float32(a_px[0]) + t[:, None] * np.float32(v[0]) + off[None, :] * nrm[0]
-    vf = np.float32(a_px[1]) + t[:, None] * np.float32(v[1]) + off[None, :] * nrm[1]
-    u = np.rint(uf).astype(np.int32)
-    w = np.rint(vf).astype(np.int32)
-    inside = (u >= 0) & (u < dpt.width) & (w >= 0) & (w < dpt.height)
-    np.clip(u, 0, dpt.width - 1, out=u)
-    np.clip(w, 0, dpt.height - 1, out=w)
-    flat = w * dpt.width + u
+    # nearest pixel of every sample, rounded in float32, then clipped to the image (fewest full-size ops)
+    uf = np.add.outer(np.float32(a_px[0]) + t * np.float32(v[0]), off * nrm[0])
+    vf = np.add.outer(np.float32(a_px[1]) + t * np.float32(v[1]), off * nrm[1])
+    np.rint(uf, out=uf)
+    np.rint(vf, out=vf)
+    uc = np.clip(uf, 0.0, np.float32(dpt.width - 1))
+    vc = np.clip(vf, 0.0, np.float32(dpt.height - 1))
+    inside = uc == uf
+    inside &= vc == vf
+    flat = vc.astype(np.int32)
+    flat *= dpt.width
+    flat += uc.astype(np.int32)
     zz = np.take(z.reshape(-1), flat)
     zz *= inside  # 0 outside the image
-    rx = (u.astype(np.float32) - np.float32(dpt.cx)) * np.float32(1.0 / dpt.fx)
-    ry = (w.astype(np.float32) - np.float32(dpt.cy)) * np.float32(1.0 / dpt.fy)
-    return zz, rx, ry, flat, inside.all(axis=1)
+    uc -= np.float32(dpt.cx)
+    uc *= np.float32(1.0 / dpt.fx)
+    vc -= np.float32(dpt.cy)
+    vc *= np.float32(1.0 / dpt.fy)
+    return zz, uc, vc, flat, inside.all(axis=1)
 
 
 def _frame_coords(zz: np.ndarray, rx: np.ndarray, ry: np.ndarray, frame: tuple[np.ndarray, ...]) -> np.ndarray:
@@ -614,10 +625,9 @@ def _dilate_rows(flags: np.ndarray, k: int) -> np.ndarray:
     """Boolean 1-D dilation by ``k`` samples each way."""
     if k <= 0 or not flags.any():
         return flags
-    c = np.concatenate([[0], np.cumsum(flags, dtype=np.int32)])
-    n = flags.size
-    idx = np.arange(n)
-    return (c[np.minimum(idx + k + 1, n)] - c[np.maximum(idx - k, 0)]) > 0
+    out = cv2.dilate(flags.astype(np.uint8).reshape(-1, 1), np.ones((2 * k + 1, 1), np.uint8),
+                     borderType=cv2.BORDER_CONSTANT, borderValue=0)
+    return out.reshape(-1).astype(bool)
 
 
 def _trim_drift(inl: np.ndarray, dl: np.ndarray, thr: float, whole: np.ndarray, srow: np.ndarray,
