@@ -30,6 +30,12 @@ __all__ = ["ClassSpec", "CLASS_SPECS", "CLASS_NAMES", "MODELS_DIR", "class_spec"
 #: Where the shipped cascade XML files live (package data).
 MODELS_DIR = Path(__file__).resolve().parent.parent / "models"
 
+#: RGB pixels per full-size metre at which the cascades' size priors were measured: the training
+#: renders' 525-px focal length at the nominal 55 m (full size) or 1.1 m (1:50 rig) range. An
+#: object seen by another camera or from another range has ``size_scale`` = its own pixels per
+#: full-size metre over this (``RoiClassifier.classify(..., size_scale=...)``).
+NOMINAL_PX_PER_M: float = 525.0 / 55.0
+
 
 @dataclass(frozen=True)
 class ClassSpec:

@@ -129,23 +129,26 @@ class RoiClassifier:
         return axes_from_image(bgr_roi if bgr_roi.ndim == 3 else cv2.cvtColor(bgr_roi, cv2.COLOR_GRAY2BGR))
 
     def hits(self, bgr_roi: np.ndarray, mask: np.ndarray | None = None,
-             classes: Collection[str] | None = None) -> dict[str, int]:
-        """Accepted-window counts per class for one region (``classes``: only these cascades)."""
+             classes: Collection[str] | None = None, size_scale: float | None = None) -> dict[str, int]:
+        """Accepted-window counts per class for one region (``classes``: only these cascades;
+        ``size_scale``: this object's pixel scale against the training geometry, default the
+        classifier's)."""
+        scale = self.size_scale if size_scale is None else float(size_scale)
         roi = np.asarray(bgr_roi)
         if roi.ndim not in (2, 3) or roi.shape[0] < 2 or roi.shape[1] < 2 or roi.dtype != np.uint8:
             raise ValueError(f"region must be an (H, W[, 3]) uint8 image, got {roi.shape} {roi.dtype}")
         axes = self.axes(roi, mask)
         gray = to_gray(roi)
         with self._lock:
-            return {name: m.hits(gray, axes, self.scale_factor, self.size_scale) for name, m in self.models.items()
+            return {name: m.hits(gray, axes, self.scale_factor, scale) for name, m in self.models.items()
                     if classes is None or name in classes}
 
     def classify(self, bgr_roi: np.ndarray, mask: np.ndarray | None = None,
-                 classes: Collection[str] | None = None) -> list[tuple[str, float]]:
+                 classes: Collection[str] | None = None, size_scale: float | None = None) -> list[tuple[str, float]]:
         """``[(class, score)]`` of the classes whose cascade fires, best first (``classes``: consult
-        only these cascades; default all)."""
+        only these cascades, default all; ``size_scale`` as in :meth:`hits`)."""
         out = []
-        for name, n in self.hits(bgr_roi, mask, classes).items():
+        for name, n in self.hits(bgr_roi, mask, classes, size_scale).items():
             k = self.min_hits.get(name, DEFAULT_MIN_HITS)
             if n >= k:
                 out.append((name, n / (n + k)))
@@ -166,11 +169,13 @@ def default_classifier() -> RoiClassifier:
 
 
 def classify_roi(bgr_roi: np.ndarray, mask: np.ndarray | None = None,
-                 classes: Collection[str] | None = None) -> list[tuple[str, float]]:
+                 classes: Collection[str] | None = None, size_scale: float | None = None) -> list[tuple[str, float]]:
     """Classify one object region (BGR uint8, the detector's padded box) with the shipped cascades.
 
     ``mask``: the object's pixels in the region (e.g. its depth blob projected into RGB), used
     for the orientation when given. Returns ``[(class, score)]`` best first (scores 0.5..1),
     empty when no class fires. ``classes``: consult only these cascades (default: all).
+    ``size_scale``: the object's RGB pixels per full-size metre over
+    :data:`gcs.classify.classes.NOMINAL_PX_PER_M` (another camera or range; default 1).
     """
-    return default_classifier().classify(bgr_roi, mask, classes)
+    return default_classifier().classify(bgr_roi, mask, classes, size_scale)

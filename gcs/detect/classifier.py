@@ -44,7 +44,8 @@ class ObjectCandidate:
     the object's depth pixels projected into that crop (bool, same height and width);
     ``touches_border``: the object is cut by the image border (its size is a lower bound);
     ``height_ratio``: median / top height of its points (a box-bodied truck ~0.9, an
-    excavator's tracks, body, cab and boom ~0.5).
+    excavator's tracks, body, cab and boom ~0.5); ``px_per_m``: RGB pixels per metre (model
+    scale) at the object's range, ``fx_rgb / z`` (None: unknown).
     """
 
     size: tuple[float, float, float]
@@ -55,6 +56,7 @@ class ObjectCandidate:
     roi: np.ndarray | None = None
     roi_mask: np.ndarray | None = None
     touches_border: bool = False
+    px_per_m: float | None = None
 
     @property
     def full_size(self) -> np.ndarray:
@@ -186,9 +188,17 @@ class CascadeClassifier:
         if classes is not None and not classes:
             return []
         mask = obj.roi_mask if obj.roi_mask is not None and obj.roi_mask.shape == obj.roi.shape[:2] else None
+        kwargs: dict = {}
+        if classes is not None:
+            kwargs["classes"] = classes
+        if obj.px_per_m is not None and obj.px_per_m > 0:
+            # the cascades' size priors are in pixels of the training geometry: rescale them for this
+            # camera and range (pixels per full-size metre against the nominal)
+            from gcs.classify.classes import NOMINAL_PX_PER_M
+
+            kwargs["size_scale"] = obj.px_per_m * obj.scale / NOMINAL_PX_PER_M
         try:
-            out = self.fn(np.ascontiguousarray(obj.roi), mask) if classes is None else \
-                self.fn(np.ascontiguousarray(obj.roi), mask, classes)
+            out = self.fn(np.ascontiguousarray(obj.roi), mask, **kwargs)
         except (ValueError, cv2.error) as exc:  # a bad crop must never stop the frame
             log.debug("cascade failed on a %s crop: %s", obj.roi.shape, exc)
             return []

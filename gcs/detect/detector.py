@@ -528,8 +528,10 @@ class InterferenceDetector:
                 roi_mask = cv2.dilate(roi_mask, np.ones((2 * grow + 1, 2 * grow + 1), np.uint8)).astype(bool)
         # ---- classification
         ratio = float(_percentiles(hh, (50.0,))[0]) / top if top > 0 else 1.0
+        z_obj = float(sub[:, 2].mean())
         cand = ObjectCandidate(size=(length, width, top), scale=self.scale, fill=fill, height_ratio=ratio,
-                               area_m2=area, roi=roi, roi_mask=roi_mask, touches_border=touches)
+                               area_m2=area, roi=roi, roi_mask=roi_mask, touches_border=touches,
+                               px_per_m=cam.rgb.fx / z_obj if z_obj > 0 else None)
         scores = self.classifier.classify(cand) or [("unknown", 0.0)]
         cls_name, score = scores[0]
         # ---- localisation and right-of-way

@@ -194,3 +194,24 @@ def test_cascades_decide_between_sizes_but_cannot_overrule_them() -> None:
     silent = CascadeClassifier(lambda roi, mask=None, classes=None: [])
     car = ObjectCandidate(size=(4.6 * s, 1.8 * s, 1.55 * s), scale=s, fill=0.97, height_ratio=0.72, roi=roi)
     assert FusedClassifier(SizeClassifier(), silent).classify(car)[0][0] == "car"
+
+
+def test_cascade_size_prior_follows_the_camera_and_range() -> None:
+    """The cascades' pixel size priors are rescaled by the object's pixels per full-size metre."""
+    from gcs.classify.classes import NOMINAL_PX_PER_M
+    from gcs.detect.classifier import CascadeClassifier
+
+    seen: list[float | None] = []
+
+    def fn(roi, mask=None, classes=None, size_scale=None):  # noqa: ANN001, ANN202
+        seen.append(size_scale)
+        return []
+
+    roi = np.zeros((20, 40, 3), np.uint8)
+    clf = CascadeClassifier(fn)
+    clf.classify(ObjectCandidate(size=(0.09, 0.036, 0.03), scale=0.02, roi=roi))  # range unknown: the default
+    clf.classify(ObjectCandidate(size=(0.09, 0.036, 0.03), scale=0.02, roi=roi, px_per_m=525.0 / 1.1))
+    clf.classify(ObjectCandidate(size=(4.5, 1.8, 1.5), scale=1.0, roi=roi, px_per_m=1050.0 / 27.5))  # 2x fx, half range
+    assert seen[0] is None
+    assert seen[1] == pytest.approx(525.0 / 1.1 * 0.02 / NOMINAL_PX_PER_M) == pytest.approx(1.0)
+    assert seen[2] == pytest.approx(4.0)
