@@ -32,7 +32,7 @@ system-deps:
 
 test: setup $(MAVPROXY) system-deps
 	@PGURL=$$(bash scripts/postgres.sh 2>.postgres.log) || { echo "PostgreSQL unavailable (see .postgres.log): its tests are skipped"; PGURL=; }; \
-	GCS_TEST_POSTGRES_URL=$$PGURL $(PY) -m pytest -q
+	GCS_TEST_POSTGRES_URL=$$PGURL PIPEWATCH_REQUIRE_SYSTEM_DEPS=1 $(PY) -m pytest -q
 
 demo: setup
 	$(PY) -m gcs demo

@@ -1,9 +1,30 @@
 from __future__ import annotations
 
+import os
+from collections.abc import Callable
+from pathlib import Path
+
 import numpy as np
 import pytest
 
 from onboard.camera import CameraModel, DepthIntrinsics, Extrinsics, Intrinsics
+
+
+@pytest.fixture(scope="session")
+def system_dep() -> Callable[[Path, str], None]:
+    """``system_dep(path, how)``: skip the test when a system dependency (Chromium, the MAVProxy
+    venv) is missing -- for a bare ``pytest`` run -- but fail under ``make test``, which installs
+    them and sets ``PIPEWATCH_REQUIRE_SYSTEM_DEPS=1``, so CI can never pass by skipping them."""
+
+    def check(path: Path, how: str) -> None:
+        if Path(path).exists():
+            return
+        reason = f"{path} is missing ({how})"
+        if os.environ.get("PIPEWATCH_REQUIRE_SYSTEM_DEPS"):
+            pytest.fail(reason + "; make test installs it, so this is a set-up failure")
+        pytest.skip(reason)
+
+    return check
 
 
 @pytest.fixture(scope="session")

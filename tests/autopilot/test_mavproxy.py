@@ -20,9 +20,8 @@ ROOT = Path(__file__).resolve().parents[2]
 MAVPROXY = Path(os.environ.get("MAVPROXY", ROOT / ".venv-mavproxy" / "bin" / "mavproxy.py"))
 
 
-@pytest.mark.skipif(not MAVPROXY.exists(),
-                    reason=f"MAVProxy not installed at {MAVPROXY} (make mavproxy creates .venv-mavproxy)")
-def test_mavproxy_connects_changes_mode_and_sees_the_vehicle_move() -> None:
+def test_mavproxy_connects_changes_mode_and_sees_the_vehicle_move(system_dep) -> None:
+    system_dep(MAVPROXY, "make mavproxy creates .venv-mavproxy")
     with running_sim() as sim:
         proc = subprocess.Popen(
             [str(MAVPROXY), f"--master=udpout:127.0.0.1:{sim.address[1]}", "--no-state", "--quadcopter",

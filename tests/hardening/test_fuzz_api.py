@@ -13,11 +13,10 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+import schemathesis
 from appkit import add_people, fly, make_app
 from fastapi.testclient import TestClient
-
-schemathesis = pytest.importorskip("schemathesis", reason="schemathesis not installed (pip install schemathesis)")
-from hypothesis import HealthCheck, given, settings  # noqa: E402
+from hypothesis import HealthCheck, given, settings
 
 EXAMPLES = int(os.environ.get("HARDENING_FUZZ_EXAMPLES", "12"))
 PUBLIC = {("POST", "/api/v1/auth/login"), ("GET", "/api/v1/healthz")}

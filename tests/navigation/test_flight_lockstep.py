@@ -61,7 +61,6 @@ def test_blackout_loiters_within_half_a_second_and_resumes(truth_feed) -> None: 
 
 def test_rig_route_simulator_and_detector() -> None:
     """The real chain: ray-cast depth with sensor noise and clutter -> depth detector -> navigator."""
-    pytest.importorskip("onboard.perception.detector")
     from onboard.perception.detector import PipelineDetector
 
     feed = make_feed("sim", "rig-3seg", resolution=0.5)

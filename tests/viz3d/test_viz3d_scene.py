@@ -10,13 +10,10 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from onboard.camera import CameraModel, DepthIntrinsics, Extrinsics, Intrinsics
-from onboard.geometry import Pose
-
-viser = pytest.importorskip("viser")
-
 from gcs.viz3d import AlertMarker, Scene3D, start_viz3d  # noqa: E402
 from gcs.viz3d.scene import RouteAccumulator  # noqa: E402
+from onboard.camera import CameraModel, DepthIntrinsics, Extrinsics, Intrinsics
+from onboard.geometry import Pose
 
 CAM = CameraModel(
     depth=DepthIntrinsics(320, 240, 285.0, 285.0, 159.5, 119.5, 1000.0, 0.3, 4.0),

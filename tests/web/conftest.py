@@ -23,10 +23,10 @@ def station(tmp_path_factory: pytest.TempPathFactory):
 
 
 @pytest.fixture(scope="module")
-def browser():
-    if not Path(CHROMIUM).exists():
-        pytest.skip(f"{CHROMIUM} is missing: install Debian's chromium (make system-deps) to run the browser tests")
-    sync_api = pytest.importorskip("playwright.sync_api")
+def browser(system_dep):
+    from playwright import sync_api
+
+    system_dep(Path(CHROMIUM), "Debian's chromium: make system-deps")
     with sync_api.sync_playwright() as p:
         b = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
         yield b
