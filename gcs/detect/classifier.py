@@ -20,6 +20,8 @@ from typing import Protocol, runtime_checkable
 import cv2
 import numpy as np
 
+from gcs.classify.classes import NOMINAL_PX_PER_M
+
 __all__ = [
     "CLUTTER_CLASSES",
     "CascadeClassifier",
@@ -194,8 +196,6 @@ class CascadeClassifier:
         if obj.px_per_m is not None and obj.px_per_m > 0:
             # the cascades' size priors are in pixels of the training geometry: rescale them for this
             # camera and range (pixels per full-size metre against the nominal)
-            from gcs.classify.classes import NOMINAL_PX_PER_M
-
             kwargs["size_scale"] = obj.px_per_m * obj.scale / NOMINAL_PX_PER_M
         try:
             out = self.fn(np.ascontiguousarray(obj.roi), mask, **kwargs)
@@ -223,22 +223,17 @@ class FusedClassifier:
     """
 
     size: Classifier = field(default_factory=lambda: SizeClassifier())
-    cascade: Classifier | None = None
+    cascade: CascadeClassifier | None = None
     boost: float = 4.0
 
     def classify(self, obj: ObjectCandidate) -> list[tuple[str, float]]:
         base = dict(self.size.classify(obj))
         if not base:
             base = {"unknown": 1.0}
-        fired: list[tuple[str, float]] = []
-        if isinstance(self.cascade, CascadeClassifier):
+        if self.cascade is not None:
             best = max(base.values())
-            fired = self.cascade.classify(obj, classes=[c for c in THIRD_PARTY_CLASSES
-                                                        if (1.0 + self.boost) * base.get(c, 1e-3) >= best])
-        elif self.cascade is not None:
-            fired = self.cascade.classify(obj)
-        if fired:
-            for c, sc in fired:
+            worth_asking = [c for c in THIRD_PARTY_CLASSES if (1.0 + self.boost) * base.get(c, 1e-3) >= best]
+            for c, sc in self.cascade.classify(obj, classes=worth_asking):
                 base[c] = base.get(c, 1e-3) * (1.0 + self.boost * sc)
         total = sum(base.values())
         return sorted(((c, v / total) for c, v in base.items()), key=lambda cs: -cs[1])

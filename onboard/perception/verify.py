@@ -398,7 +398,6 @@ def pair_lines(lines: Lines3D, tol: Tolerances) -> list[PairCandidate]:
 
 
 # ---------------------------------------------------------------------------- cylinder axis
-LOOP_TOL = 0.5
 _EPS4 = np.eye(4) * 1e-12  # keeps a degenerate 4x4 normal matrix positive definite
 
 @dataclass
@@ -526,11 +525,10 @@ def fit_axis(s: np.ndarray, lat: np.ndarray, h: np.ndarray, radius: float, sigma
     return coef, rms, keep
 
 
-def _strip(camera: CameraModel, z: np.ndarray, a_px: np.ndarray, b_px: np.ndarray, half: int, pitch: float = 1.0,
-           row_pitch: float | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
-    """Pixels of a strip along the image segment ``a_px``-``b_px``: rows every ``row_pitch``
-    (default ``pitch``) pixels along it, ``2 half + 1`` samples ``pitch`` pixels apart across it
-    (nearest pixel).
+def _strip(camera: CameraModel, z: np.ndarray, a_px: np.ndarray, b_px: np.ndarray, half: int, pitch: float = 1.0
+           ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Pixels of a strip along the image segment ``a_px``-``b_px``: rows every ``pitch`` pixels
+    along it, ``2 half + 1`` samples ``pitch`` pixels apart across it (nearest pixel).
 
     Returns the depth ``(L, K)`` float32 (0 outside the image or invalid), the ray slopes
     ``(u - cx) / fx`` and ``(v - cy) / fy`` ``(L, K)`` float32, the flat pixel index ``(L, K)`` and
@@ -539,7 +537,7 @@ def _strip(camera: CameraModel, z: np.ndarray, a_px: np.ndarray, b_px: np.ndarra
     """
     v = b_px - a_px
     length = float(np.hypot(*v))
-    n_along = max(int(math.ceil(length / (pitch if row_pitch is None else row_pitch))) + 1, 2)
+    n_along = max(int(math.ceil(length / pitch)) + 1, 2)
     t = np.linspace(0.0, 1.0, n_along, dtype=np.float32)
     nrm = np.array([-v[1], v[0]], np.float32) / np.float32(max(length, 1e-9))
     off = np.arange(-half, half + 1, dtype=np.float32) * np.float32(pitch)
@@ -569,13 +567,13 @@ def _frame_coords(zz: np.ndarray, rx: np.ndarray, ry: np.ndarray, frame: tuple[n
     """``(L, K, 3)`` float32 ``(s, l, h)`` of the points ``p = z (rx, ry, 1)`` in the plane-aligned
     frame ``(o, e_s, e_l, n)``: one ``(N, 3) @ (3, 3)`` product instead of three dot products."""
     o, es, el, n = frame
-    E = np.stack([es, el, n], axis=1).astype(np.float32)  # (3, 3): columns e_s, e_l, n
+    E = np.stack([es, el, n], axis=1)  # (3, 3): columns e_s, e_l, n
     q = np.empty(zz.shape + (3,), np.float32)
     np.multiply(rx, zz, out=q[..., 0])
     np.multiply(ry, zz, out=q[..., 1])
     q[..., 2] = zz
-    c = q.reshape(-1, 3) @ E
-    c -= (o @ np.stack([es, el, n], axis=1)).astype(np.float32)
+    c = q.reshape(-1, 3) @ E.astype(np.float32)
+    c -= (o @ E).astype(np.float32)
     return c.reshape(zz.shape + (3,))
 
 
@@ -714,8 +712,7 @@ def _end_inliers(camera: CameraModel, z: np.ndarray, a_px: np.ndarray, b_px: np.
 
 
 def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: np.ndarray, tol: Tolerances,
-                ground: np.ndarray | None = None, samples_across: float = 12.0, min_row_pitch: float = 1.0
-                ) -> Axis | None:
+                ground: np.ndarray | None = None, samples_across: float = 12.0) -> Axis | None:
     """Fit the pipe axis around a pair's centre line and follow it to the visible ends.
 
     ``ground``: full-resolution local ground above the plane (or None for a flat ground); the
@@ -724,9 +721,9 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
 
     The strip along the axis is sampled so that the pipe's width holds about ``samples_across``
     samples (every pixel for a pipe narrower than that, every ``width / samples_across`` pixels
-    across a wider one), its rows at the same pitch but at least ``min_row_pitch`` pixels apart
-    (1 by default: a 2-px row step on a 6-px pipe split a run at a post in the rig-3seg flight
-    and saved nothing measurable): the work per candidate no longer grows with the square of the pipe's image width,
+    across a wider one), its rows at the same pitch (a coarser row step on a narrow pipe was
+    tried: it split a run at a post in the rig-3seg flight and saved nothing measurable): the
+    work per candidate no longer grows with the square of the pipe's image width,
     and the row and gap tests keep their metric meaning. The ends found on that grid are refined
     on the full-resolution pixels between the last sampled rows.
 
@@ -763,17 +760,15 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     fp_pipe = zc / camera.depth.fx  # one pixel at the pipe, metres
     width_px = 2 * r * camera.depth.fx / zc
     shift = camera.depth.fx * 0.6 * r / zc  # parallax of the pipe's top vs its axis, px
-    pitch = max(1.0, width_px / samples_across)  # strip sampling across the axis, full-resolution pixels
-    row_pitch = max(pitch, min_row_pitch)  # and along it
-    fp_col = fp_pipe * pitch  # one strip column at the pipe, metres
-    fp_row = fp_pipe * row_pitch  # one strip row at the pipe, metres
+    pitch = max(1.0, width_px / samples_across)  # strip sampling along and across, full-resolution pixels
+    fp_step = fp_pipe * pitch  # one strip row (or column) at the pipe, metres
     # a cylinder's silhouette is symmetric about its projected axis: half its width plus the
     # "beside" band of 2.5 px each side (at least one sample wide)
     beside_px = max(2.5, 0.5 + 1.25 * pitch)
     half = int(math.ceil((0.5 * width_px + beside_px) / pitch))
-    reach = max(1, int(round(r / fp_row)))  # rows: an object crossing obliquely meets both sides within ~r
-    gap = max(2, int(math.ceil(3.0 / row_pitch)))  # absent rows that end a run: ~3 px
-    zz, rx, ry, flat, whole = _strip(camera, z, span[2], span[3], half, pitch, row_pitch)
+    reach = max(1, int(round(r / fp_step)))  # rows: an object crossing obliquely meets both sides within ~r
+    gap = max(2, int(math.ceil(3.0 / pitch)))  # absent rows that end a run: ~3 px
+    zz, rx, ry, flat, whole = _strip(camera, z, span[2], span[3], half, pitch)
     ok = zz > 0
     coords = _frame_coords(zz, rx, ry, (o, es, el, n))
     s, lat, hh = coords[..., 0], coords[..., 1], coords[..., 2]
@@ -823,7 +818,7 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
         # by majority of surface vs. non-surface readings
         rd = _ray_axis_distance(rx, ry, axis)
         ard = np.abs(rd)
-        core = ok & (ard <= max(0.25 * r, fp_col))
+        core = ok & (ard <= max(0.25 * r, fp_step))
         shell = core & (np.abs(rho - r) <= tol.radial)
         absent = np.count_nonzero(core & ~shell, axis=1) > np.count_nonzero(shell, axis=1)
         # an object lying across the pipe (a bucket, an arm) shows on both sides of the silhouette
@@ -852,7 +847,7 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
         sr = s[j0 : j1 + 1][fs]
         reach_s = float(max(abs(sr.min()), abs(sr.max())))
         dc = np.abs(axis.coef - old_coef)
-        if dc[0] + dc[2] + reach_s * (dc[1] + dc[3]) < LOOP_TOL * tol.sigma:
+        if dc[0] + dc[2] + reach_s * (dc[1] + dc[3]) < 0.5 * tol.sigma:
             break
     assert run is not None
     j0, j1 = run
@@ -863,7 +858,7 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     # true vertex by join_bends.
     sub = inl[j0 : j1 + 1]
     srow = np.where(sub, s[j0 : j1 + 1], 0).sum(axis=1) / np.maximum(sub.sum(axis=1), 1)
-    tail_rows = max(3, int(math.ceil(r / fp_row)))  # a bent arm stays in the tube >= r along the axis
+    tail_rows = max(3, int(math.ceil(r / fp_step)))  # a bent arm stays in the tube >= r along the axis
     t0, t1, bs0, bs1 = _trim_drift(sub, dl[j0 : j1 + 1], 0.3 * r, whole[j0 : j1 + 1], srow, math.sin(tol.min_bend),
                                    tail_rows)
     if bs0 is not None or bs1 is not None:
@@ -883,7 +878,7 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
         return Axis(o, es, el, n, axis.coef, meta={"reason": "too few inliers"})
     s0, s1 = float(ss.min()), float(ss.max())
     L = ok.shape[0]
-    if row_pitch > 1.0:  # the true ends lie up to a row beyond the last sampled inliers
+    if pitch > 1.0:  # the true ends lie up to a row beyond the last sampled inliers
         seg_a, seg_b = span[2], span[3]
         a0_, a1_, b0_, b1_ = (float(c) for c in axis.coef)
         for k, j, jn in ((0, j0, j0 - 1), (1, j1, j1 + 1)):
@@ -894,7 +889,7 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
             if fine.size:
                 s0, s1 = (min(s0, float(fine.min())), s1) if k == 0 else (s0, max(s1, float(fine.max())))
     # clipped by the image: the run reaches the strip's end, or only unknown pixels remain
-    border = max(1, int(math.ceil(max(3.0, math.ceil(shift) + 2.0) / row_pitch)))  # >= 3 px
+    border = max(1, int(math.ceil(max(3.0, math.ceil(shift) + 2.0) / pitch)))  # >= 3 px
     clip0 = j0 <= border or not absent[:j0].any()
     clip1 = j1 >= L - 1 - border or not absent[j1 + 1 :].any()
     span = image_span(axis)
