@@ -91,6 +91,14 @@ def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
 
 
+def _hypot(x: np.ndarray, y: np.ndarray) -> np.ndarray:
+    """``sqrt(x^2 + y^2)`` elementwise: ``np.hypot`` guards against overflow at metre scale for
+    nothing and costs four times as much on float32 strips."""
+    out = x * x
+    out += y * y
+    return np.sqrt(out, out=out)
+
+
 def point_line_distance(points: np.ndarray, origin: np.ndarray, direction: np.ndarray) -> np.ndarray:
     """Eq. 4-17: distance ``|V_L x V_P| / |V_L|`` of ``(N, 3)`` points to the infinite line, metres."""
     p = np.asarray(points, dtype=np.float64).reshape(-1, 3)
@@ -454,7 +462,7 @@ class Axis:
         a0, a1, b0, b1 = self.coef
         dl = lat - (a0 + a1 * s)
         dh = h - (b0 + b1 * s)
-        return np.hypot(dl, dh), dl, dh
+        return _hypot(dl, dh), dl, dh
 
 
 def fit_axis(s: np.ndarray, lat: np.ndarray, h: np.ndarray, radius: float, sigma: float, init: np.ndarray,
@@ -486,7 +494,7 @@ def fit_axis(s: np.ndarray, lat: np.ndarray, h: np.ndarray, radius: float, sigma
         gate = 3 * ck + 0.5 * radius
         dl = lat - (c0 + c1 * s)
         dh = h - (c2 + c3 * s)
-        rho = np.hypot(dl, dh)
+        rho = _hypot(dl, dh)
         np.maximum(rho, 1e-9, out=rho)
         res = rho - radius
         cauchy = res * (1.0 / ck)
@@ -510,7 +518,8 @@ def fit_axis(s: np.ndarray, lat: np.ndarray, h: np.ndarray, radius: float, sigma
     coef = np.array([c0, c1, c2, c3])
     dl = lat - (coef[0] + coef[1] * s)
     dh = h - (coef[2] + coef[3] * s)
-    res = np.hypot(dl, dh) - radius
+    res = _hypot(dl, dh)
+    res -= radius
     keep = np.abs(res) <= 3 * c
     n_keep = int(np.count_nonzero(keep))
     # median(dh) < 0 (most points below the axis), counted rather than sorted
@@ -526,67 +535,80 @@ def fit_axis(s: np.ndarray, lat: np.ndarray, h: np.ndarray, radius: float, sigma
 
 
 def _strip(camera: CameraModel, z: np.ndarray, a_px: np.ndarray, b_px: np.ndarray, half: int, pitch: float = 1.0
-           ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+           ) -> tuple[np.ndarray, np.ndarray, np.ndarray, tuple[np.ndarray, np.ndarray], np.ndarray]:
     """Pixels of a strip along the image segment ``a_px``-``b_px``: rows every ``pitch`` pixels
     along it, ``2 half + 1`` samples ``pitch`` pixels apart across it (nearest pixel).
 
     Returns the depth ``(L, K)`` float32 (0 outside the image or invalid), the ray slopes
-    ``(u - cx) / fx`` and ``(v - cy) / fy`` ``(L, K)`` float32, the flat pixel index ``(L, K)`` and
-    whether each row lies wholly inside the image ``(L,)``. Row ``i`` is at ``t = i / (L - 1)``
-    of the segment.
+    ``(u - cx) / fx`` and ``(v - cy) / fy`` ``(L, K)`` float32, the sampling maps (the pixel
+    columns and rows, float32 ``(L, K)``, for :func:`_sample` of other images) and whether each
+    row lies wholly inside the image ``(L,)``. Row ``i`` is at ``t = i / (L - 1)`` of the segment.
     """
     v = b_px - a_px
     length = float(np.hypot(*v))
     n_along = max(int(math.ceil(length / pitch)) + 1, 2)
-    t = np.linspace(0.0, 1.0, n_along, dtype=np.float32)
+    t = np.arange(n_along, dtype=np.float32)
+    t *= np.float32(1.0 / (n_along - 1))  # np.linspace's overhead is 3x this
     nrm = np.array([-v[1], v[0]], np.float32) / np.float32(max(length, 1e-9))
     off = np.arange(-half, half + 1, dtype=np.float32) * np.float32(pitch)
     dpt = camera.depth
-    # nearest pixel of every sample, rounded in float32, then clipped to the image (fewest full-size ops)
+    # nearest pixel of every sample, rounded in float32
     uf = np.add.outer(np.float32(a_px[0]) + t * np.float32(v[0]), off * nrm[0])
     vf = np.add.outer(np.float32(a_px[1]) + t * np.float32(v[1]), off * nrm[1])
     np.rint(uf, out=uf)
     np.rint(vf, out=vf)
-    uc = np.clip(uf, 0.0, np.float32(dpt.width - 1))
-    vc = np.clip(vf, 0.0, np.float32(dpt.height - 1))
-    inside = uc == uf
-    inside &= vc == vf
-    flat = vc.astype(np.int32)
-    flat *= dpt.width
-    flat += uc.astype(np.int32)
-    zz = np.take(z.reshape(-1), flat)
-    zz *= inside  # 0 outside the image
-    uc -= np.float32(dpt.cx)
-    uc *= np.float32(1.0 / dpt.fx)
-    vc -= np.float32(dpt.cy)
-    vc *= np.float32(1.0 / dpt.fy)
-    return zz, uc, vc, flat, inside.all(axis=1)
+    zz = _sample(z, (uf, vf))
+    # a row is a straight run of samples: wholly inside when both of its ends are
+    w1, h1 = dpt.width - 1, dpt.height - 1
+    whole = (uf[:, 0] >= 0) & (uf[:, 0] <= w1) & (uf[:, -1] >= 0) & (uf[:, -1] <= w1)
+    whole &= (vf[:, 0] >= 0) & (vf[:, 0] <= h1) & (vf[:, -1] >= 0) & (vf[:, -1] <= h1)
+    rx = uf - np.float32(dpt.cx)
+    rx *= np.float32(1.0 / dpt.fx)
+    ry = vf - np.float32(dpt.cy)
+    ry *= np.float32(1.0 / dpt.fy)
+    return zz, rx, ry, (uf, vf), whole
+
+
+def _sample(img: np.ndarray, maps: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
+    """``img`` (float32, any row stride) at the integer pixel positions ``maps`` (float32 columns,
+    rows), 0 outside the image: a nearest-neighbour ``cv2.remap``, three times faster than a
+    clipped flat-index ``np.take`` and no contiguous copy of ``img`` needed."""
+    return cv2.remap(img, maps[0], maps[1], cv2.INTER_NEAREST, borderMode=cv2.BORDER_CONSTANT, borderValue=0)
 
 
 def _frame_coords(zz: np.ndarray, rx: np.ndarray, ry: np.ndarray, frame: tuple[np.ndarray, ...]) -> np.ndarray:
-    """``(L, K, 3)`` float32 ``(s, l, h)`` of the points ``p = z (rx, ry, 1)`` in the plane-aligned
-    frame ``(o, e_s, e_l, n)``: one ``(N, 3) @ (3, 3)`` product instead of three dot products."""
+    """``(3, L, K)`` float32 ``(s, l, h)`` planes of the points ``p = z (rx, ry, 1)`` in the
+    plane-aligned frame ``(o, e_s, e_l, n)``: one ``(3, 3) @ (3, N)`` product. Planes, not
+    ``(L, K, 3)`` triplets: every later test runs on one coordinate, and contiguous float32 is
+    twice as fast as a stride-3 view (the product itself five times)."""
     o, es, el, n = frame
-    E = np.stack([es, el, n], axis=1)  # (3, 3): columns e_s, e_l, n
-    q = np.empty(zz.shape + (3,), np.float32)
-    np.multiply(rx, zz, out=q[..., 0])
-    np.multiply(ry, zz, out=q[..., 1])
-    q[..., 2] = zz
-    c = q.reshape(-1, 3) @ E.astype(np.float32)
-    c -= (o @ E).astype(np.float32)
-    return c.reshape(zz.shape + (3,))
+    E = np.stack([es, el, n])  # (3, 3): rows e_s, e_l, n
+    q = np.empty((3,) + zz.shape, np.float32)
+    np.multiply(rx, zz, out=q[0])
+    np.multiply(ry, zz, out=q[1])
+    q[2] = zz
+    c = E.astype(np.float32) @ q.reshape(3, -1)
+    c -= (E @ o).astype(np.float32)[:, None]
+    return c.reshape((3,) + zz.shape)
 
 
 def _even_points(coords: np.ndarray, mask: np.ndarray, row0: int, max_points: int
                  ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """``(s, l, h)`` of an even subsample (at most ``max_points``) of the strip points selected by
     ``mask`` -- a boolean ``(rows, K)`` over the strip rows from ``row0`` -- taken from the
-    contiguous ``(L, K, 3)`` coordinates without materialising the full selection first."""
+    ``(3, L, K)`` coordinate planes without materialising the full selection first."""
     idx = np.flatnonzero(mask)
     if idx.size > max_points:
         idx = idx[np.arange(max_points, dtype=np.int64) * (idx.size - 1) // (max_points - 1)]
-    p = coords.reshape(-1, 3)[idx + row0 * coords.shape[1]]
-    return p[:, 0], p[:, 1], p[:, 2]
+    idx += row0 * coords.shape[2]
+    flat = coords.reshape(3, -1)
+    return flat[0, idx], flat[1, idx], flat[2, idx]
+
+
+def _row_sum(x: np.ndarray) -> np.ndarray:
+    """Sum of each row of a strip ``(L, K)`` (bool or float) as float32 ``(L,)``: a matrix-vector
+    product; numpy's reductions over a short last axis cost four times as much."""
+    return x.astype(np.float32, copy=False) @ np.ones(x.shape[1], np.float32)
 
 
 def _median(x: np.ndarray) -> float:
@@ -603,29 +625,54 @@ def _ray_axis_distance(rx: np.ndarray, ry: np.ndarray, axis: Axis) -> np.ndarray
     ``((r x u) . p0) / |r x u|``: the numerator is linear in the ray; the denominator changes by
     well under 0.1 % across a strip row and is taken at the row's centre pixel.
     """
-    p0 = axis.point(0.0)
-    u = axis.direction
-    alpha = u[1] * p0[2] - u[2] * p0[1]
-    beta = u[2] * p0[0] - u[0] * p0[2]
-    gamma = u[0] * p0[1] - u[1] * p0[0]
+    a0, a1, b0, b1 = axis.coef.tolist()  # python floats: a dozen scalar ops, no small arrays
+    (ox, oy, oz), (sx, sy, sz), (lx, ly, lz), (nx, ny, nz) = (v.tolist() for v in (axis.o, axis.es, axis.el, axis.n))
+    p = (ox + a0 * lx + b0 * nx, oy + a0 * ly + b0 * ny, oz + a0 * lz + b0 * nz)  # axis point at s = 0
+    u = (sx + a1 * lx + b1 * nx, sy + a1 * ly + b1 * ny, sz + a1 * lz + b1 * nz)  # direction (any length)
+    alpha = u[1] * p[2] - u[2] * p[1]
+    beta = u[2] * p[0] - u[0] * p[2]
+    gamma = u[0] * p[1] - u[1] * p[0]
     num = rx * np.float32(alpha)
     num += ry * np.float32(beta)
     num += np.float32(gamma)
     c = rx.shape[1] // 2
-    cx, cy = rx[:, c].astype(np.float64), ry[:, c].astype(np.float64)
-    n = np.stack([cy * u[2] - u[1], u[0] - cx * u[2], cx * u[1] - cy * u[0]], axis=1)
-    den = np.maximum(np.linalg.norm(n, axis=1), 1e-9).astype(np.float32)
+    cx, cy = rx[:, c], ry[:, c]
+    n0 = cy * np.float32(u[2]) - np.float32(u[1])
+    n1 = np.float32(u[0]) - cx * np.float32(u[2])
+    n2 = cx * np.float32(u[1]) - cy * np.float32(u[0])
+    den = n0 * n0
+    den += n1 * n1
+    den += n2 * n2
+    np.sqrt(den, out=den)
+    np.maximum(den, np.float32(1e-9 * math.sqrt(u[0] ** 2 + u[1] ** 2 + u[2] ** 2)), out=den)
     num /= den[:, None]
     return num
 
 
 def _dilate_rows(flags: np.ndarray, k: int) -> np.ndarray:
-    """Boolean 1-D dilation by ``k`` samples each way."""
+    """Boolean 1-D dilation by ``k`` samples each way (cv2 on a one-row image: ten times faster
+    than on a column)."""
     if k <= 0 or not flags.any():
         return flags
-    out = cv2.dilate(flags.astype(np.uint8).reshape(-1, 1), np.ones((2 * k + 1, 1), np.uint8),
+    out = cv2.dilate(np.ascontiguousarray(flags).view(np.uint8).reshape(1, -1), np.ones((1, 2 * k + 1), np.uint8),
                      borderType=cv2.BORDER_CONSTANT, borderValue=0)
-    return out.reshape(-1).astype(bool)
+    return out.reshape(-1).view(bool)
+
+
+def _parabola(x: np.ndarray, y: np.ndarray) -> tuple[float, float]:
+    """Least-squares ``y = c0 + c1 x + c2 x^2``: ``c2`` and its standard error (NaN, inf when
+    the fit is degenerate). Normal equations from power sums (``x`` is O(1), so they are well
+    conditioned) and cv2's 3x3 inverse: a tenth of the time of ``np.linalg`` on a stacked design."""
+    x2 = x * x
+    s0, s1, s2, s3, s4 = float(x.size), float(x.sum()), float(x2.sum()), float(x2 @ x), float(x2 @ x2)
+    t = np.array([[y.sum()], [x @ y], [x2 @ y]])
+    M = np.array([[s0, s1, s2], [s1, s2, s3], [s2, s3, s4]])
+    det, inv = cv2.invert(M, flags=cv2.DECOMP_LU)
+    if not det or not math.isfinite(det):
+        return math.nan, math.inf
+    c = inv @ t
+    sse = max(float(y @ y) - float((c * t).sum()), 0.0)  # |y - A c|^2 = y.y - c.(A^T y) at the optimum
+    return float(c[2, 0]), math.sqrt(sse / max(x.size - 3, 1) * max(float(inv[2, 2]), 0.0))
 
 
 def _trim_drift(inl: np.ndarray, dl: np.ndarray, thr: float, whole: np.ndarray, srow: np.ndarray,
@@ -641,8 +688,8 @@ def _trim_drift(inl: np.ndarray, dl: np.ndarray, thr: float, whole: np.ndarray, 
     slope must exceed a quarter of ``min_slope`` (``sin`` of the smallest bend) and grow away from
     the straight part.
     """
-    cnt = inl.sum(axis=1)
-    mean = np.where(cnt > 0, np.where(inl, dl, 0).sum(axis=1) / np.maximum(cnt, 1), 0.0)
+    cnt = _row_sum(inl)
+    mean = _row_sum(inl * dl) / np.maximum(cnt, 1)  # 0 on rows without inliers
     valid = (cnt >= 2) & whole
     n = cnt.size
     if valid.sum() < 2 * min_rows + 1:
@@ -662,7 +709,10 @@ def _trim_drift(inl: np.ndarray, dl: np.ndarray, thr: float, whole: np.ndarray, 
         x = srow[rows].astype(np.float64)
         if np.ptp(x) <= 0:
             return None
-        k, b = np.polyfit(x, t.astype(np.float64), 1)
+        xc = x - x.mean()
+        tt = t.astype(np.float64)
+        k = float(xc @ tt) / float(xc @ xc)  # least-squares line (np.polyfit's overhead is 20 us)
+        b = float(tt.mean()) - k * float(x.mean())
         # the centroid of a bent arm drifts at about sin(angle) / 2 per metre along the axis, away
         # from the straight part; a one-sided hole or shadow gives a constant shift
         away = np.sign(x.mean() - edge) * np.sign(t[0])
@@ -680,7 +730,7 @@ def _trim_drift(inl: np.ndarray, dl: np.ndarray, thr: float, whole: np.ndarray, 
 def _follow(inl: np.ndarray, absent: np.ndarray, i0: int, i1: int, gap: int = 3) -> tuple[int, int] | None:
     """Rows of the run of inlier rows containing ``[i0, i1]``; it ends where ``gap`` consecutive
     rows show the pipe absent (ground behind it or an occluder in front)."""
-    has = inl.any(axis=1)
+    has = _row_sum(inl) > 0
     L = has.size
     n = max(L - gap + 1, 0)
     ab2 = absent[:n].copy()  # windows of `gap` absent rows; 3 full-resolution rows bridge gaps of <= 2 px (as the labels)
@@ -704,10 +754,9 @@ def _end_inliers(camera: CameraModel, z: np.ndarray, a_px: np.ndarray, b_px: np.
     ``a_px``-``b_px``."""
     v = b_px - a_px
     zz, rx, ry, _, _ = _strip(camera, z, a_px + t0 * v, a_px + t1 * v, int(math.ceil(half_px)))
-    c = _frame_coords(zz, rx, ry, frame)
-    s, lat, hh = c[..., 0], c[..., 1], c[..., 2]
+    s, lat, hh = _frame_coords(zz, rx, ry, frame)
     a0, a1, b0, b1 = coef
-    inl = (zz > 0) & (np.hypot(lat - (a0 + a1 * s), hh - (b0 + b1 * s)) <= max_rho)
+    inl = (zz > 0) & (_hypot(lat - (a0 + a1 * s), hh - (b0 + b1 * s)) <= max_rho)
     return s[inl]
 
 
@@ -768,11 +817,11 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     half = int(math.ceil((0.5 * width_px + beside_px) / pitch))
     reach = max(1, int(round(r / fp_step)))  # rows: an object crossing obliquely meets both sides within ~r
     gap = max(2, int(math.ceil(3.0 / pitch)))  # absent rows that end a run: ~3 px
-    zz, rx, ry, flat, whole = _strip(camera, z, span[2], span[3], half, pitch)
+    zz, rx, ry, maps, whole = _strip(camera, z, span[2], span[3], half, pitch)
     ok = zz > 0
     coords = _frame_coords(zz, rx, ry, (o, es, el, n))
-    s, lat, hh = coords[..., 0], coords[..., 1], coords[..., 2]
-    hl = hh - np.take(ground.reshape(-1), flat) if ground is not None else hh  # above the local ground
+    s, lat, hh = coords
+    hl = hh - _sample(ground, maps) if ground is not None else hh  # above the local ground
     gl = hh - hl
     # seed: the pair's extent; initial axis from the in-band points there
     sc0, sc1 = sorted((float((cand.p0 - o) @ es), float((cand.p1 - o) @ es)))
@@ -799,9 +848,9 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     axis.coef, rms, _ = fit_axis(*_even_points(coords, in_seed, 0, 300), r, tol.sigma, axis.coef, max_points=300)
     # follow from the middle of the seed (the pair's extent may straddle an occluder): the seed row
     # whose points' along-axis coordinate is nearest the pair's centre
-    cnt_seed = in_seed.sum(axis=1)
+    cnt_seed = _row_sum(in_seed)
     rows = np.flatnonzero(cnt_seed)
-    row_s = np.where(in_seed[rows], s[rows], 0).sum(axis=1) / cnt_seed[rows]
+    row_s = _row_sum(in_seed[rows] * s[rows]) / cnt_seed[rows]
     mid_row = int(rows[np.argmin(np.abs(row_s - 0.5 * (sc0 + sc1)))])
     i0 = i1 = mid_row
     run = None
@@ -809,7 +858,7 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
         a0, a1, b0, b1 = (float(c) for c in axis.coef)  # python floats keep the arrays float32
         dl = lat - (a0 + a1 * s)
         dh = hh - (b0 + b1 * s)
-        rho = np.hypot(dl, dh)
+        rho = _hypot(dl, dh)
         inl = ok & (rho <= r + tol.radial)
         # the pipe is not there where a reading lies on a ray that would cross the pipe but is
         # not on its surface: ground behind it (its end) or something in front (an occluder, as
@@ -820,14 +869,14 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
         ard = np.abs(rd)
         core = ok & (ard <= max(0.25 * r, fp_step))
         shell = core & (np.abs(rho - r) <= tol.radial)
-        absent = np.count_nonzero(core & ~shell, axis=1) > np.count_nonzero(shell, axis=1)
+        absent = _row_sum(core) > 2.0 * _row_sum(shell)  # off-surface readings outnumber on-surface ones
         # an object lying across the pipe (a bucket, an arm) shows on both sides of the silhouette
         # reaching at least the pipe's bottom; a post or an object beside the pipe shows on one
         # side only, a wall or hose passing under it stays below its bottom
         beside = ok & (ard > r + 0.5 * fp_pipe) & (ard <= r + beside_px * fp_pipe)
         beside &= dh >= -(r + max(3.0 * tol.sigma, 0.25 * r))
-        left = _dilate_rows((beside & (rd > 0)).any(axis=1), reach)
-        right = _dilate_rows((beside & (rd < 0)).any(axis=1), reach)
+        left = _dilate_rows(_row_sum(beside & (rd > 0)) > 0, reach)
+        right = _dilate_rows(_row_sum(beside & (rd < 0)) > 0, reach)
         absent |= left & right
         new_run = _follow(inl, absent, i0, i1, gap)
         if new_run is None:
@@ -857,21 +906,21 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     # alone mistakes sensor holes near the border for bends; a detected next arm is cut at the
     # true vertex by join_bends.
     sub = inl[j0 : j1 + 1]
-    srow = np.where(sub, s[j0 : j1 + 1], 0).sum(axis=1) / np.maximum(sub.sum(axis=1), 1)
+    srow = _row_sum(sub * s[j0 : j1 + 1]) / np.maximum(_row_sum(sub), 1)
     tail_rows = max(3, int(math.ceil(r / fp_step)))  # a bent arm stays in the tube >= r along the axis
     t0, t1, bs0, bs1 = _trim_drift(sub, dl[j0 : j1 + 1], 0.3 * r, whole[j0 : j1 + 1], srow, math.sin(tol.min_bend),
                                    tail_rows)
     if bs0 is not None or bs1 is not None:
         k0, k1 = j0 + t0, j0 + t1
         a0_, a1_, b0_, b1_ = (float(c) for c in axis.coef)
-        fs = ok[k0 : k1 + 1] & (np.hypot(lat[k0 : k1 + 1] - (a0_ + a1_ * s[k0 : k1 + 1]),
+        fs = ok[k0 : k1 + 1] & (_hypot(lat[k0 : k1 + 1] - (a0_ + a1_ * s[k0 : k1 + 1]),
                                           hh[k0 : k1 + 1] - (b0_ + b1_ * s[k0 : k1 + 1])) <= r + 3 * tol.radial)
         if np.count_nonzero(fs) >= 8:
             axis.coef, rms, _ = fit_axis(*_even_points(coords, fs, k0, 400), r, tol.sigma, axis.coef, warm=True)
             a0_, a1_, b0_, b1_ = (float(c) for c in axis.coef)
             dl = lat - (a0_ + a1_ * s)
             dh = hh - (b0_ + b1_ * s)
-            inl = ok & (np.hypot(dl, dh) <= r + tol.radial)
+            inl = ok & (_hypot(dl, dh) <= r + tol.radial)
     sel = inl[j0 : j1 + 1]
     ss = s[j0 : j1 + 1][sel]
     if ss.size < 8:
@@ -912,10 +961,10 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     near = ok[lo_r[0] : lo_r[1]] & (np.abs(dl_r) <= r + tol.footprint)
     margin = max(3.0 * tol.sigma, 0.25 * r)
     solid = near & (hl[lo_r[0] : lo_r[1]] >= tol.band[0]) & (dh_r < -(r + margin))
-    below = float(solid.any(axis=1).mean())
+    below = float(np.count_nonzero(_row_sum(solid))) / solid.shape[0]
     # something standing over the pipe (a face rising above it); a real pipe has open sky
     tall = near & (dh_r > r + max(margin, r))
-    above = float(tall.any(axis=1).mean())
+    above = float(np.count_nonzero(_row_sum(tall))) / tall.shape[0]
     axis.meta["below"] = below
     axis.meta["above"] = above
     # cross-section profile: a round top drops towards its shoulders, a flat (wall) top does not;
@@ -923,18 +972,8 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     top = near & (np.abs(dl_r) <= 0.9 * r) & (dh_r > -0.3 * r) & (dh_r < 1.5 * r)
     crown, crown_sd = math.nan, math.inf
     if np.count_nonzero(top) >= 20:
-        x = dl_r[top].astype(np.float64) / r
-        y = dh_r[top].astype(np.float64) / r
-        A = np.stack([np.ones_like(x), x, x * x], axis=1)
-        AtA = A.T @ A
-        try:
-            inv = np.linalg.inv(AtA)
-            c2 = inv @ (A.T @ y)
-            res = y - A @ c2
-            crown = float(-c2[2])
-            crown_sd = float(np.sqrt(max(res @ res / max(len(y) - 3, 1), 0.0) * inv[2, 2]))
-        except np.linalg.LinAlgError:
-            pass
+        curv, curv_sd = _parabola(dl_r[top].astype(np.float64) / r, dh_r[top].astype(np.float64) / r)
+        crown, crown_sd = -curv, curv_sd
     axis.meta["crown"] = crown
     axis.meta["crown_sd"] = crown_sd
     axis.meta["height"] = h_c
