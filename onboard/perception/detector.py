@@ -50,6 +50,7 @@ from onboard.perception.plane import PlaneFit, fit_plane_lsq, ransac_plane
 from onboard.perception.types import PipelineDetection, PipeSegment
 from onboard.perception.verify import (
     Axis,
+    _median,
     Tolerances,
     covered,
     dedupe_axes,
@@ -174,7 +175,9 @@ class PipelineDetector:
             z[(z < d.min_depth) | (z > d.max_depth)] = 0.0
             return z, None
         if arr.dtype == np.uint16:
-            z = cv2.multiply(arr, 1.0 / d.depth_scale, dst=self._buf("z", arr.shape, np.float32), dtype=cv2.CV_32F)
+            # a scaled conversion (cv2.multiply by a scalar into float32 costs four times as much)
+            z = cv2.addWeighted(arr, 1.0 / d.depth_scale, arr, 0.0, 0.0, dst=self._buf("z", arr.shape, np.float32),
+                                dtype=cv2.CV_32F)
             cv2.threshold(z, d.max_depth, 0.0, cv2.THRESH_TOZERO_INV, dst=z)
             cv2.threshold(z, d.min_depth, 0.0, cv2.THRESH_TOZERO, dst=z)
             return z, None
@@ -235,7 +238,7 @@ class PipelineDetector:
         grid_pts = np.stack([xr[uu] * zz, yr[vv] * zz, zz], axis=1)
         pick = self._rng.choice(zz.size, p.ransac_points, replace=False) if zz.size > p.ransac_points else slice(None)
         pts = grid_pts[pick]
-        z_med = float(np.median(zz))
+        z_med = _median(zz)
         quantum = 1.0 / cam.depth.depth_scale
         # noise: last frame's measurement; the structured-light model only seeds the first frame,
         # capped at a third of the pipe radius (another sensor may be far less noisy)
@@ -317,11 +320,8 @@ class PipelineDetector:
         if ground_grid is not None:
             c = cell_g * st
             gshape = (ground_grid.shape[0] * c, ground_grid.shape[1] * c)
+            # a view of the padded upsampled grid: cv2 reads it with its row stride, no copy
             ground = upsample_cells(ground_grid, c, z.shape, out=self._buf("ground", gshape, np.float32))
-            # contiguous once per frame: verification gathers from it by flat pixel index per candidate
-            contiguous = self._buf("ground_c", z.shape, np.float32)
-            np.copyto(contiguous, ground)
-            ground = contiguous
             gp = ground[::stride, ::stride] if stride > 1 else ground
             cv2.subtract(h, np.ascontiguousarray(gp) if stride > 1 else gp, dst=h, mask=valid8)
         lap("height")

@@ -341,18 +341,20 @@ def pair_lines(lines: Lines3D, tol: Tolerances) -> list[PairCandidate]:
     a, b = lines.endpoints()
     d = lines.d
     cosang = np.abs(d @ d.T)
-    # distances of both ends of line j to line i (Eq. 4-17), (m, m)
-    def dist_to(i_c: np.ndarray, i_d: np.ndarray, p: np.ndarray) -> np.ndarray:
-        vp = p[None, :, :] - i_c[:, None, :]
-        return np.linalg.norm(_cross(i_d[:, None, :], vp), axis=2)
+    # position of both ends of line j along line i and their distance to it (Eq. 4-17's
+    # |V_L x V_P| / |V_L| with a unit V_L is sqrt(|V_P|^2 - (V_P . V_L)^2)), (m, m)
+    def along_and_dist(p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        vp = p[None, :, :] - lines.c[:, None, :]
+        t = np.einsum("ijk,ik->ij", vp, d)
+        sq = np.einsum("ijk,ijk->ij", vp, vp)
+        sq -= t * t
+        return t, np.sqrt(np.maximum(sq, 0.0, out=sq), out=sq)
 
-    da = dist_to(lines.c, d, a)
-    db = dist_to(lines.c, d, b)
+    ta, da = along_and_dist(a)
+    tb, db = along_and_dist(b)
     spacing = 0.5 * (da + db)
     par = np.abs(da - db)
     # overlap of j's projection on i with i's extent
-    ta = np.einsum("ijk,ik->ij", a[None, :, :] - lines.c[:, None, :], d)
-    tb = np.einsum("ijk,ik->ij", b[None, :, :] - lines.c[:, None, :], d)
     lo = np.maximum(np.minimum(ta, tb), lines.t[:, :1])
     hi = np.minimum(np.maximum(ta, tb), lines.t[:, 1:])
     overlap = hi - lo
@@ -374,9 +376,7 @@ def pair_lines(lines: Lines3D, tol: Tolerances) -> list[PairCandidate]:
     # upper limit is where a tall object's face leaves the band, not a pipe)
     rim_ok = (lines.h >= 0.75 * (tol.clearance + tol.radius)) & (lines.h <= tol.top - tol.radius)
     ok &= rim_ok[:, None] & rim_ok[None, :]
-    iu = np.triu_indices(m, 1)
-    sel = ok[iu]
-    pi, pj = iu[0][sel], iu[1][sel]
+    pi, pj = np.nonzero(np.triu(ok, 1))  # row-major, as triu_indices would order them
     if pi.size == 0:
         return []
     swap = ~ref_i[pi, pj]  # make pi the longer line of each pair
@@ -390,17 +390,17 @@ def pair_lines(lines: Lines3D, tol: Tolerances) -> list[PairCandidate]:
     c = c + np.einsum("ij,ij->i", mid_i - c, dc)[:, None] * dc
     half = 0.5 * (hi_p - lo_p)
     order = np.argsort(-half)
-    cos_tol = math.cos(tol.angle)
+    # dup[i, k]: centre line k lies on centre line i (parallel, within 2 r of its axis, overlapping)
+    diff = c[None, :, :] - c[:, None, :]  # c[k] - c[i]
+    along = np.einsum("ikj,ij->ik", diff, dc)
+    off = np.einsum("ikj,ikj->ik", diff, diff) - along * along
+    np.abs(along, out=along)
+    dup = ((np.abs(dc @ dc.T) >= math.cos(tol.angle)) & (off <= (2 * tol.radius) ** 2)
+           & (along <= half[:, None] + half[None, :]))
     kept: list[int] = []
-    for k in order:  # greedy duplicate removal, longest first
-        if kept:
-            kk = np.asarray(kept)
-            par = np.abs(dc[kk] @ dc[k]) >= cos_tol
-            off = np.linalg.norm(_cross(dc[kk], (c[k] - c[kk])), axis=1)
-            along = np.abs(np.einsum("ij,ij->i", c[k] - c[kk], dc[kk]))
-            if np.any(par & (off <= 2 * tol.radius) & (along <= half[kk] + half[k])):
-                continue
-        kept.append(int(k))
+    for k in order.tolist():  # greedy duplicate removal, longest first
+        if not kept or not dup[kept, k].any():
+            kept.append(k)
     return [PairCandidate(c[k] - half[k] * dc[k], c[k] + half[k] * dc[k], float(spacing[pi[k], pj[k]]),
                           (int(pi[k]), int(pj[k])), (float(lines.h[pi[k]]), float(lines.h[pj[k]]))) for k in kept]
 
