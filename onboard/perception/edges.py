@@ -18,6 +18,7 @@ object-side pixel of every strong step.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import cv2
@@ -63,18 +64,22 @@ def height_edges(
     lo_clip, hi_clip = clip
     unit = (hi_clip - lo_clip) / 255.0
 
-    def buf(name: str) -> np.ndarray | None:  # reused uint8 frame buffers (see height_map_masked)
+    def buf(name: str, dtype: type = np.uint8) -> np.ndarray | None:  # reused frame buffers (see height_map_masked)
         if scratch is None:
             return None
         b = scratch.get(name)
-        if b is None or b.shape != h.shape:
-            b = scratch[name] = np.empty(h.shape, np.uint8)
+        if b is None or b.shape != h.shape or b.dtype != dtype:
+            b = scratch[name] = np.empty(h.shape, dtype)
         return b
 
     h8 = cv2.addWeighted(h, 1.0 / unit, h, 0.0, -lo_clip / unit, dst=buf("h8"), dtype=cv2.CV_8U)  # saturating
-    canny = cv2.Canny(h8, 4.0 * step_low / unit, 4.0 * step_high / unit, edges=buf("canny"), L2gradient=True)
-    lo8 = int(np.clip(np.ceil((band[0] - lo_clip) / unit), 0, 255))
-    hi8 = int(np.clip(np.floor((band[1] - lo_clip) / unit), 0, 255))
+    # Canny's own 3x3 Sobel (replicated border), computed outside it: the same edges, and on one
+    # core cv2.Canny(dx, dy) plus two Sobel passes take 60 % of cv2.Canny(image)
+    dx = cv2.Sobel(h8, cv2.CV_16S, 1, 0, dst=buf("dx", np.int16), borderType=cv2.BORDER_REPLICATE)
+    dy = cv2.Sobel(h8, cv2.CV_16S, 0, 1, dst=buf("dy", np.int16), borderType=cv2.BORDER_REPLICATE)
+    canny = cv2.Canny(dx, dy, 4.0 * step_low / unit, 4.0 * step_high / unit, edges=buf("canny"), L2gradient=True)
+    lo8 = min(max(math.ceil((band[0] - lo_clip) / unit), 0), 255)
+    hi8 = min(max(math.floor((band[1] - lo_clip) / unit), 0), 255)
     inband = cv2.inRange(h8, lo8, hi8, dst=buf("band"))
     cv2.bitwise_and(inband, valid8, dst=inband)
     rim = cv2.erode(inband, _CROSS, dst=buf("rim"))

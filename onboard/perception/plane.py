@@ -12,8 +12,11 @@ Differences from the thesis, and why:
   (adaptive RANSAC), so a frame whose ground covers 90 % of the image stops after a handful of
   hypotheses instead of the worst-case count.
 - The tie-break is the thesis's (equal support -> smaller spread of the inlier distances), but
-  hypotheses are scored in vectorised batches on a few thousand subsampled points, not on the
-  full 300 k-point cloud, and the winner is refined by total least squares on its inliers
+  hypotheses are scored in vectorised batches of 8 on a thousand subsampled points, not on the
+  full 300 k-point cloud (a batch of 24 scored three times the hypotheses the adaptive count
+  asks for at 80-90 % ground: the previous frame's plane often misses after an attitude change,
+  18 % support on a flight6 frame, and the first batch then decides), the spread only for the
+  batch's best-supported hypotheses, and the winner is refined by total least squares on its inliers
   (twice: inliers are re-selected with the refined plane), which removes the 3-point
   hypothesis's noise from the result.
 - Temporal prior. The previous frame's plane is scored first; when it still fits, its support
@@ -127,7 +130,7 @@ def ransac_plane(
     expected_normal: np.ndarray | None = None,
     max_tilt: float = math.radians(45.0),
     rng: np.random.Generator | None = None,
-    batch: int = 24,
+    batch: int = 8,
     refits: int = 2,
 ) -> PlaneFit | None:
     """Fit the dominant plane of ``(N, 3)`` points (depth camera frame, metres).
@@ -154,23 +157,31 @@ def ransac_plane(
 
     thr32 = np.float32(threshold)
 
-    def score(normals: np.ndarray, offsets: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def score(normals: np.ndarray, offsets: np.ndarray) -> tuple[int, float, int]:
+        """Support of each hypothesis; the best one's index, count and inlier spread (the thesis's
+        tie-break among equal counts). The spread is computed only for the hypotheses that share
+        the batch's largest count, usually one."""
         dist = pts32 @ normals.T.astype(np.float32)  # (m, k) float32: a few thousand points
         dist += offsets.astype(np.float32)[None, :]
         np.abs(dist, out=dist)
         inl = dist <= thr32
-        cnt = inl.sum(axis=0)
-        dist[~inl] = 0.0
-        with np.errstate(invalid="ignore", divide="ignore"):
-            mean = dist.sum(axis=0, dtype=np.float64) / cnt
-            var = np.einsum("ij,ij->j", dist, dist, dtype=np.float64) / cnt - mean * mean
-        return cnt, np.sqrt(np.maximum(np.nan_to_num(var, nan=np.inf), 0))
+        cnt = np.count_nonzero(inl, axis=0)
+        top = int(cnt.max())
+        best_j, best_s = -1, math.inf
+        if top == 0:
+            return best_j, best_s, 0
+        for j in np.flatnonzero(cnt == top).tolist():
+            dj = dist[inl[:, j], j].astype(np.float64)
+            spr = float(np.std(dj))
+            if spr < best_s:
+                best_j, best_s = j, spr
+        return best_j, best_s, top
 
     if prior is not None:
         pl = orient_plane(prior)
-        cnt, spr = score(pl[None, :3], pl[3:4])
-        if cnt[0] >= 3:
-            best_count, best_spread, best_plane, from_prior = int(cnt[0]), float(spr[0]), pl, True
+        _, spr, cnt = score(pl[None, :3], pl[3:4])
+        if cnt >= 3:
+            best_count, best_spread, best_plane, from_prior = cnt, spr, pl, True
             needed = ransac_iterations(alpha, 1.0 - best_count / m, 3, max_iterations)
 
     while done < needed:
@@ -190,12 +201,10 @@ def ransac_plane(
         if nrm.shape[0] == 0:
             continue
         off = -np.einsum("ij,ij->i", nrm, a)
-        cnt, spr = score(nrm, off)
+        j, spr, cnt = score(nrm, off)
         # thesis tie-break: more support wins, equal support -> smaller spread
-        order = np.lexsort((spr, -cnt))
-        j = order[0]
-        if cnt[j] > best_count or (cnt[j] == best_count and spr[j] < best_spread):
-            best_count, best_spread = int(cnt[j]), float(spr[j])
+        if cnt > best_count or (cnt == best_count and spr < best_spread):
+            best_count, best_spread = cnt, spr
             best_plane = orient_plane(np.array([*nrm[j], off[j]]))
             from_prior = False
             needed = ransac_iterations(alpha, 1.0 - best_count / m, 3, max_iterations)
