@@ -200,10 +200,8 @@ class Lines3D:
 
 
 def _points_at(camera: CameraModel, z: np.ndarray, u: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """3-D points at integer pixels (clipped to the image) and their validity."""
+    """3-D points at integer pixels inside the image and their validity."""
     dpt = camera.depth
-    u = np.clip(u, 0, dpt.width - 1)
-    v = np.clip(v, 0, dpt.height - 1)
     zz = z[v, u]
     pts = np.empty(zz.shape + (3,), np.float64)
     pts[..., 0] = (u - dpt.cx) / dpt.fx * zz
@@ -273,9 +271,11 @@ def _lift(s: np.ndarray, z: np.ndarray, camera: CameraModel, plane: np.ndarray, 
     frac = (np.arange(ids.size) - start[ids]) / (ns[ids] - 1)
     u = np.rint(s[ids, 0] + frac * (s[ids, 2] - s[ids, 0])).astype(np.int64)
     v = np.rint(s[ids, 1] + frac * (s[ids, 3] - s[ids, 1])).astype(np.int64)
+    np.clip(u, 0, z.shape[1] - 1, out=u)
+    np.clip(v, 0, z.shape[0] - 1, out=v)
     pts, ok = _points_at(camera, z, u, v)
     hh = pts @ plane[:3] + plane[3]
-    hl = hh if ground is None else hh - ground[np.clip(v, 0, z.shape[0] - 1), np.clip(u, 0, z.shape[1] - 1)]
+    hl = hh if ground is None else hh - ground[v, u]
     ok &= (hl >= band[0]) & (hl <= band[1])
     ids, pts, hl = ids[ok], pts[ok], hl[ok]
     m = len(s)
@@ -300,11 +300,10 @@ def _lift(s: np.ndarray, z: np.ndarray, camera: CameraModel, plane: np.ndarray, 
     remap[keep] = np.arange(keep.size)
     j = remap[ids]
     tt = np.einsum("ij,ij->i", q, d[j])
-    order = np.argsort(j, kind="stable")
-    js, ts = j[order], tt[order]
-    starts = np.flatnonzero(np.r_[True, js[1:] != js[:-1]])
-    t0 = np.minimum.reduceat(ts, starts)
-    t1 = np.maximum.reduceat(ts, starts)
+    # the samples are grouped by line already (np.repeat, then masks that keep the order)
+    starts = np.concatenate(([0], np.cumsum(n[keep])[:-1]))
+    t0 = np.minimum.reduceat(tt, starts)
+    t1 = np.maximum.reduceat(tt, starts)
     hm = np.bincount(j, hl, keep.size) / n[keep]
     return Lines3D(mean[keep], d, np.stack([t0, t1], axis=1), hm, n[keep]), rms, keep
 
@@ -442,7 +441,11 @@ class Axis:
     @property
     def endpoints(self) -> np.ndarray:
         """``(2, 3)`` ends at ``s0`` / ``s1``; a bend vertex set by :func:`join_bends` replaces its end."""
-        e = self.point(np.array([self.s0, self.s1]))
+        a0, a1, b0, b1 = self.coef.tolist()
+        s0, s1 = self.s0, self.s1
+        # one (2, 4) @ (4, 3) product: this runs for every candidate against every accepted axis
+        e = np.array([[1.0, s0, a0 + a1 * s0, b0 + b1 * s0], [1.0, s1, a0 + a1 * s1, b0 + b1 * s1]]) @ np.array(
+            [self.o, self.es, self.el, self.n])
         for k in (0, 1):
             v = self.meta.get(f"vertex{k}")
             if v is not None:
@@ -1023,14 +1026,18 @@ def leftovers(cand: PairCandidate, axis: Axis, min_length: float) -> list[PairCa
 def covered(cand: PairCandidate, axes: list[Axis], tol: Tolerances) -> bool:
     """True when the candidate lies on an accepted axis within its visible extent (already found)."""
     mid = 0.5 * (cand.p0 + cand.p1)
+    dc = cand.direction
+    cos_t, lim = math.cos(tol.angle), 2 * tol.radius + 2 * tol.footprint
     for a in axes:
-        if abs(float(cand.direction @ a.direction)) < math.cos(tol.angle):
+        u = a.direction
+        if abs(float(dc @ u)) < cos_t:
             continue
         e = a.endpoints
-        if point_line_distance(mid[None], e[0], a.direction)[0] > 2 * tol.radius + 2 * tol.footprint:
+        w = mid - e[0]
+        t = float(w @ u)
+        if float(w @ w) - t * t > lim * lim:  # Eq. 4-17 distance to the axis line, squared
             continue
-        t = float((mid - e[0]) @ a.direction)
-        if 0.0 <= t <= a.length:
+        if 0.0 <= t <= _norm(e[1] - e[0]):
             return True
     return False
 
