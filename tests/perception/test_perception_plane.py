@@ -61,7 +61,11 @@ def test_ransac_recovers_the_ground_under_outliers(tilt, azimuth, d, outliers, s
     fit = ransac_plane(pts, 3 * sigma, expected_normal=DOWN, rng=np.random.default_rng(seed))
     assert fit is not None
     angle = math.degrees(math.acos(min(1.0, abs(float(fit.plane[:3] @ n_true)))))
-    assert angle < 0.5
+    # the noise grows with d (sigma = d / 1000) over a fixed 2 m patch: a least-squares normal
+    # has an angular std of sigma / (0.577 m sqrt(n_inliers)) per axis (0.11 deg at d = 42 m),
+    # so a fixed bound would fail on rare noise draws that no estimator could beat
+    angular_sd = math.degrees(sigma / (0.577 * math.sqrt((1 - outliers) * 1500)))
+    assert angle < max(0.5, 6 * angular_sd)
     assert abs(fit.plane[3] - d) < 3 * sigma
     assert fit.inlier_ratio > 0.9 * (1 - outliers)
     assert 0.5 * sigma < fit.sigma < 2 * sigma
