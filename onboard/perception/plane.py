@@ -148,7 +148,7 @@ def ransac_plane(
     points, or every hypothesis too steep).
     """
     pts = np.asarray(points, dtype=np.float64).reshape(-1, 3)
-    pts32 = pts.astype(np.float32)
+    pts32t = np.ascontiguousarray(pts.T, dtype=np.float32)  # (3, m): hypotheses score row-wise
     m = pts.shape[0]
     if m < 3:
         return None
@@ -166,17 +166,17 @@ def ransac_plane(
         """Support of each hypothesis; the best one's index, count and inlier spread (the thesis's
         tie-break among equal counts). The spread is computed only for the hypotheses that share
         the batch's largest count, usually one."""
-        dist = pts32 @ normals.T.astype(np.float32)  # (m, k) float32: a few thousand points
-        dist += offsets.astype(np.float32)[None, :]
+        dist = normals.astype(np.float32) @ pts32t  # (k, m) float32, a row per hypothesis
+        dist += offsets.astype(np.float32)[:, None]
         np.abs(dist, out=dist)
         inl = dist <= thr32
-        cnt = np.count_nonzero(inl, axis=0)
+        cnt = np.count_nonzero(inl, axis=1)
         top = int(cnt.max())
         best_j, best_s = -1, math.inf
         if top == 0:
             return best_j, best_s, 0
         for j in np.flatnonzero(cnt == top).tolist():
-            dj = dist[inl[:, j], j].astype(np.float64)
+            dj = dist[j][inl[j]].astype(np.float64)
             spr = float(np.std(dj))
             if spr < best_s:
                 best_j, best_s = j, spr

@@ -793,8 +793,8 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     dpt = camera.depth
 
     def image_span(ax: Axis) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray] | None:
-        ends = ax.point(np.array([-far, far]))
-        clip = clip_to_frustum(ends[0], ends[1], camera)
+        p0, u = ax.point(0.0), ax.es + ax.coef[1] * ax.el + ax.coef[3] * ax.n  # the axis is p0 + s u
+        clip = clip_to_frustum(p0 - far * u, p0 + far * u, camera)
         if clip is None:
             return None
         uv = []
@@ -878,9 +878,11 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
         # side only, a wall or hose passing under it stays below its bottom
         beside = ok & (ard > r + 0.5 * fp_pipe) & (ard <= r + beside_px * fp_pipe)
         beside &= dh >= -(r + max(3.0 * tol.sigma, 0.25 * r))
-        left = _dilate_rows(_row_sum(beside & (rd > 0)) > 0, reach)
-        right = _dilate_rows(_row_sum(beside & (rd < 0)) > 0, reach)
-        absent |= left & right
+        left = _row_sum(beside & (rd > 0)) > 0
+        if left.any():  # both sides needed: skip the right-hand side and the dilations otherwise
+            right = _row_sum(beside & (rd < 0)) > 0
+            if right.any():
+                absent |= _dilate_rows(left, reach) & _dilate_rows(right, reach)
         new_run = _follow(inl, absent, i0, i1, gap)
         if new_run is None:
             return Axis(o, es, el, n, axis.coef, meta={"reason": "no inliers on the axis"})
