@@ -824,8 +824,8 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     ok = zz > 0
     coords = _frame_coords(zz, rx, ry, (o, es, el, n))
     s, lat, hh = coords
-    hl = hh - _sample(ground, maps) if ground is not None else hh  # above the local ground
-    gl = hh - hl
+    gl = _sample(ground, maps) if ground is not None else np.zeros_like(hh)  # local ground above the plane
+    hl = hh - gl  # above the local ground
     # seed: the pair's extent; initial axis from the in-band points there
     sc0, sc1 = sorted((float((cand.p0 - o) @ es), float((cand.p1 - o) @ es)))
     in_seed = ok & (s >= sc0) & (s <= sc1) & (np.abs(lat) <= r + 2 * tol.footprint) & (hl >= tol.band[0])
