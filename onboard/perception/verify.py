@@ -835,6 +835,11 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     # initial axis: the pair's own 3-D direction gives the slope against the plane
     d = cand.direction
     slope = float(d @ n) / max(float(d @ es), 1e-9)
+    # an excavator's boom or a ramp: rims climbing at three times the admissible axis slope never
+    # fitted to a pipe in the simulated flights (accepted pipes' pairs: |slope| <= 0.18, their
+    # axes <= 0.03), so they are not worth a cylinder fit and a follow
+    if abs(slope) > 3.0 * tol.max_slope:
+        return Axis(o, es, el, n, axis.coef, meta={"reason": f"not along the ground (pair slope {slope:.2f})"})
     hs = hh[in_seed] - np.float32(slope) * s[in_seed]
     # the median height of a cylinder's top seen from above is ~0.87 r over the axis: starting one
     # radius below the median keeps the fit clear of the mirrored solution above the surface

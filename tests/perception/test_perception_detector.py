@@ -186,3 +186,24 @@ def test_wide_pipe_sampled_strip_matches_full_resolution(seed, monkeypatch) -> N
     a = np.sort(np.array([s.endpoints for s in sampled.segments]).reshape(-1, 3), axis=0)
     b = np.sort(np.array([s.endpoints for s in full.segments]).reshape(-1, 3), axis=0)
     np.testing.assert_allclose(a, b, atol=0.002)
+
+
+def test_steep_rim_pairs_are_rejected_before_the_cylinder_fit(rig_render) -> None:
+    """A pair whose rims climb at three times the admissible axis slope (an excavator's boom) is
+    rejected from the pair alone; the same pair along the ground is the pipe."""
+    from onboard.perception import verify
+
+    det = PipelineDetector(VGA, Mission())
+    det.debug = {}
+    det.detect(rig_render.depth, index=0)
+    cand, axis = next((c, a) for c, a in det.debug["cands"] if a is not None and "reason" not in a.meta)
+    tol, plane = det.debug["tol"], det.debug["plane"]
+    z = VGA.depth_to_metres(rig_render.depth)
+    n = np.asarray(plane[:3])
+    rise = 0.35 * cand.length  # slope 0.35 > 3 x tol.max_slope
+    steep = verify.PairCandidate(cand.p0, cand.p1 + rise * n, cand.spacing, cand.pair, cand.rim_heights)
+    rejected = verify.extend_axis(steep, z, VGA, plane, tol)
+    assert rejected is not None and rejected.meta["reason"].startswith("not along the ground (pair slope")
+    again = verify.extend_axis(cand, z, VGA, plane, tol)
+    assert again is not None and "reason" not in again.meta
+    np.testing.assert_allclose(again.coef, axis.coef, atol=1e-9)  # the detector's own fit (its ends move to the bend)
