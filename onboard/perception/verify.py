@@ -516,7 +516,9 @@ def fit_axis(s: np.ndarray, lat: np.ndarray, h: np.ndarray, radius: float, sigma
         d0, d1, d2, d3 = step.ravel().tolist()
         c0, c1, c2, c3 = c0 + d0, c1 + d1, c2 + d2, c3 + d3
         moved = abs(d0) + abs(d2) + span * (abs(d1) + abs(d3))  # at the ends of the span
-        if ck <= c and moved < 0.05 * sigma:  # converged well below the noise
+        # converged: a Gauss-Newton step this small leaves a far smaller one; stopping at 0.2 sigma
+        # rather than 0.05 saved one iteration in three and changed no figure of 17 evaluated flights
+        if ck <= c and moved < 0.2 * sigma:
             break
     coef = np.array([c0, c1, c2, c3])
     dl = lat - (coef[0] + coef[1] * s)
