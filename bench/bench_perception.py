@@ -5,7 +5,8 @@
 Prints
 
 1. milliseconds per stage and per frame (median, p95) of :class:`PipelineDetector` on one core
-   (``cv2.setNumThreads(1)``);
+   (``cv2.setNumThreads(1)``), between two timings of a fixed reference workload
+   (:func:`machine_reference`) that tell a slowed machine from a slower detector;
 2. the ground-plane step side by side with Open3D's ``segment_plane`` (100 iterations, one
    OpenMP thread) on the same point clouds -- the detector's subsample grid and the
    full-resolution cloud -- with the time ratio to our whole plane stage (RANSAC + local-ground
@@ -54,8 +55,29 @@ def load(flight: Path) -> tuple[FlightReader, list, list[dict]]:
     return reader, frames, read_labels(flight)
 
 
+def machine_reference(runs: int = 25) -> float:
+    """Median ms of a fixed workload shaped like the detector's (full-frame OpenCV passes and a few
+    hundred numpy calls on small arrays), on synthetic data. Printed before and after the stage
+    timings: a shared or throttled machine that slows down shows here too, so a slow run of the
+    machine can be told from a slower detector (this VM's reference drifts by up to 50 %)."""
+    rng = np.random.default_rng(0)
+    img = rng.random((480, 640), dtype=np.float32)
+    small = rng.random(400)
+    out = []
+    for _ in range(runs):
+        t = time.perf_counter()
+        for _ in range(4):
+            cv2.Canny(cv2.convertScaleAbs(img, alpha=255.0), 50, 100)
+            cv2.GaussianBlur(img, (5, 5), 0)
+        for _ in range(300):
+            np.sqrt(small * small + small)
+        out.append((time.perf_counter() - t) * 1000.0)
+    return statistics.median(out)
+
+
 def bench_stages(flights: list[Path], repeat: int) -> None:
     print("== per stage and per frame, ms (one core, cv2.setNumThreads(1))")
+    print(f"machine reference workload before: {machine_reference():.2f} ms")
     for flight in flights:
         reader, frames, _ = load(flight)
         det = PipelineDetector(reader.camera, mission_for_flight(flight))
@@ -75,6 +97,7 @@ def bench_stages(flights: list[Path], repeat: int) -> None:
         for k, v in stages.items():
             print(f"  {k:<8} median {statistics.median(v):6.2f}  p95 {pct(v, 95):6.2f}")
         print(f"  {'frame':<8} median {statistics.median(totals):6.2f}  p95 {pct(totals, 95):6.2f}")
+    print(f"machine reference workload after: {machine_reference():.2f} ms")
 
 
 def _angle(p: np.ndarray, q: np.ndarray) -> float:
