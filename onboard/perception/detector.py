@@ -50,8 +50,8 @@ from onboard.perception.plane import PlaneFit, fit_plane_lsq, ransac_plane
 from onboard.perception.types import PipelineDetection, PipeSegment
 from onboard.perception.verify import (
     Axis,
-    _median,
     Tolerances,
+    _median,
     covered,
     dedupe_axes,
     extend_axis,
