@@ -118,6 +118,15 @@ def fit_plane_lsq(points: np.ndarray, weights: np.ndarray | None = None) -> np.n
     return orient_plane(np.array([n[0], n[1], n[2], -float(n @ c)]))
 
 
+def _std(x: np.ndarray) -> float:
+    """Population standard deviation of a 1-D array (``np.std``'s generic path costs more than the
+    arithmetic on a thousand values)."""
+    x = x.astype(np.float64, copy=False)
+    n = x.size
+    mean = float(x.sum()) / n
+    return math.sqrt(max(float(x @ x) / n - mean * mean, 0.0))
+
+
 def _robust_sigma(res: np.ndarray) -> float:
     """RMS of the residuals passed in (already trimmed by the caller): unlike the MAD it keeps the
     variance of a coarse depth quantisation, under which a flat patch reads mostly one level."""
@@ -176,8 +185,7 @@ def ransac_plane(
         if top == 0:
             return best_j, best_s, 0
         for j in np.flatnonzero(cnt == top).tolist():
-            dj = dist[j][inl[j]].astype(np.float64)
-            spr = float(np.std(dj))
+            spr = _std(dist[j][inl[j]])
             if spr < best_s:
                 best_j, best_s = j, spr
         return best_j, best_s, top
@@ -193,7 +201,11 @@ def ransac_plane(
         k = min(batch, max(needed - done, 1))
         idx = rng.integers(0, m, size=(k, 3))
         a, b, c = pts[idx[:, 0]], pts[idx[:, 1]], pts[idx[:, 2]]
-        nrm = np.cross(b - a, c - a)
+        u, v = b - a, c - a
+        nrm = np.empty_like(u)  # u x v, without np.cross's per-call overhead
+        nrm[:, 0] = u[:, 1] * v[:, 2] - u[:, 2] * v[:, 1]
+        nrm[:, 1] = u[:, 2] * v[:, 0] - u[:, 0] * v[:, 2]
+        nrm[:, 2] = u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]
         ln = np.linalg.norm(nrm, axis=1)
         ok = ln > 1e-12
         nrm = nrm[ok] / ln[ok, None]
@@ -233,7 +245,7 @@ def ransac_plane(
         inliers=int(inl.sum()),
         n_points=m,
         sigma=_robust_sigma(res[near]),
-        spread=float(np.std(res[inl])) if inl.any() else math.inf,
+        spread=_std(res[inl]) if inl.any() else math.inf,
         iterations=done,
         from_prior=from_prior,
     )
