@@ -12,6 +12,7 @@ import numpy as np
 
 __all__ = [
     "Pose",
+    "cross",
     "point_segment_distance",
     "quat_from_matrix",
     "quat_to_matrix",
@@ -118,6 +119,14 @@ class Pose:
     def to_list(self) -> list[float]:
         """``[tx, ty, tz, qx, qy, qz, qw]`` (TUM groundtruth order)."""
         return [*map(float, self.t), *map(float, self.q)]
+
+
+def cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """``np.cross`` over the last axis (broadcasting) without its per-call overhead, which
+    dominates on the few-row arrays of the per-frame geometry."""
+    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
+    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
+    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
 
 
 def point_segment_distance(points: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:

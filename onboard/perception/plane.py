@@ -34,6 +34,8 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from onboard.geometry import cross
+
 __all__ = ["PlaneFit", "fit_plane_lsq", "orient_plane", "plane_distances", "ransac_iterations", "ransac_plane"]
 
 
@@ -201,11 +203,7 @@ def ransac_plane(
         k = min(batch, max(needed - done, 1))
         idx = rng.integers(0, m, size=(k, 3))
         a, b, c = pts[idx[:, 0]], pts[idx[:, 1]], pts[idx[:, 2]]
-        u, v = b - a, c - a
-        nrm = np.empty_like(u)  # u x v, without np.cross's per-call overhead
-        nrm[:, 0] = u[:, 1] * v[:, 2] - u[:, 2] * v[:, 1]
-        nrm[:, 1] = u[:, 2] * v[:, 0] - u[:, 0] * v[:, 2]
-        nrm[:, 2] = u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]
+        nrm = cross(b - a, c - a)
         ln = np.linalg.norm(nrm, axis=1)
         ok = ln > 1e-12
         nrm = nrm[ok] / ln[ok, None]

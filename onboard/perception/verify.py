@@ -53,6 +53,7 @@ import cv2
 import numpy as np
 
 from onboard.camera import CameraModel
+from onboard.geometry import cross
 
 __all__ = [
     "Axis",
@@ -84,13 +85,6 @@ def _cross3(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
 
 
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """``np.cross`` over the last axis without its per-call overhead (broadcasting)."""
-    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
-    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
-    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
-
-
 def _hypot(x: np.ndarray, y: np.ndarray) -> np.ndarray:
     """``sqrt(x^2 + y^2)`` elementwise: ``np.hypot`` guards against overflow at metre scale for
     nothing and costs four times as much on float32 strips."""
@@ -104,7 +98,7 @@ def point_line_distance(points: np.ndarray, origin: np.ndarray, direction: np.nd
     p = np.asarray(points, dtype=np.float64).reshape(-1, 3)
     d = np.asarray(direction, dtype=np.float64)
     vp = p - np.asarray(origin, dtype=np.float64)
-    return np.linalg.norm(_cross(d[None, :], vp), axis=1) / _norm(d)
+    return np.linalg.norm(cross(d[None, :], vp), axis=1) / _norm(d)
 
 
 def clip_to_frustum(p0: np.ndarray, p1: np.ndarray, camera: CameraModel, near: float = 1e-3) -> tuple[np.ndarray, np.ndarray] | None:
@@ -409,7 +403,8 @@ _EPS4 = np.eye(4) * 1e-12  # keeps a degenerate 4x4 normal matrix positive defin
 
 @dataclass
 class Axis:
-    """A fitted pipe axis in its plane-aligned frame; ``s0``/``s1`` the visible extent."""
+    """A fitted pipe axis in its plane-aligned frame; ``s0``/``s1`` the visible extent. The frame
+    ``(o, es, el, n)`` is fixed at construction; the fit changes ``coef`` only."""
 
     o: np.ndarray
     es: np.ndarray
@@ -424,15 +419,24 @@ class Axis:
     clipped: tuple[bool, bool] = (False, False)
     meta: dict = field(default_factory=dict)
 
+    def __post_init__(self) -> None:
+        self._basis = np.array([self.o, self.es, self.el, self.n])  # (4, 3): the frame never changes
+
     def point(self, s: float | np.ndarray) -> np.ndarray:
+        """Axis point(s) at ``s``, ``(..., 3)``: one ``(..., 4) @ (4, 3)`` product with the frame
+        (this runs for every candidate against every accepted axis)."""
         s = np.asarray(s, dtype=np.float64)
-        a0, a1, b0, b1 = self.coef
-        return (self.o + s[..., None] * self.es + (a0 + a1 * s)[..., None] * self.el
-                + (b0 + b1 * s)[..., None] * self.n)
+        a0, a1, b0, b1 = self.coef.tolist()
+        w = np.empty(s.shape + (4,))
+        w[..., 0] = 1.0
+        w[..., 1] = s
+        w[..., 2] = a0 + a1 * s
+        w[..., 3] = b0 + b1 * s
+        return w @ self._basis
 
     @property
     def direction(self) -> np.ndarray:
-        v = self.es + self.coef[1] * self.el + self.coef[3] * self.n
+        v = np.array([0.0, 1.0, float(self.coef[1]), float(self.coef[3])]) @ self._basis
         return v / _norm(v)
 
     def height_at(self, s: float | np.ndarray) -> np.ndarray:
@@ -441,11 +445,7 @@ class Axis:
     @property
     def endpoints(self) -> np.ndarray:
         """``(2, 3)`` ends at ``s0`` / ``s1``; a bend vertex set by :func:`join_bends` replaces its end."""
-        a0, a1, b0, b1 = self.coef.tolist()
-        s0, s1 = self.s0, self.s1
-        # one (2, 4) @ (4, 3) product: this runs for every candidate against every accepted axis
-        e = np.array([[1.0, s0, a0 + a1 * s0, b0 + b1 * s0], [1.0, s1, a0 + a1 * s1, b0 + b1 * s1]]) @ np.array(
-            [self.o, self.es, self.el, self.n])
+        e = self.point(np.array([self.s0, self.s1]))
         for k in (0, 1):
             v = self.meta.get(f"vertex{k}")
             if v is not None:
@@ -630,10 +630,8 @@ def _ray_axis_distance(rx: np.ndarray, ry: np.ndarray, axis: Axis) -> np.ndarray
     ``((r x u) . p0) / |r x u|``: the numerator is linear in the ray; the denominator changes by
     well under 0.1 % across a strip row and is taken at the row's centre pixel.
     """
-    a0, a1, b0, b1 = axis.coef.tolist()  # python floats: a dozen scalar ops, no small arrays
-    (ox, oy, oz), (sx, sy, sz), (lx, ly, lz), (nx, ny, nz) = (v.tolist() for v in (axis.o, axis.es, axis.el, axis.n))
-    p = (ox + a0 * lx + b0 * nx, oy + a0 * ly + b0 * ny, oz + a0 * lz + b0 * nz)  # axis point at s = 0
-    u = (sx + a1 * lx + b1 * nx, sy + a1 * ly + b1 * ny, sz + a1 * lz + b1 * nz)  # direction (any length)
+    p = axis.point(0.0).tolist()
+    u = axis.direction.tolist()
     alpha = u[1] * p[2] - u[2] * p[1]
     beta = u[2] * p[0] - u[0] * p[2]
     gamma = u[0] * p[1] - u[1] * p[0]
@@ -649,7 +647,7 @@ def _ray_axis_distance(rx: np.ndarray, ry: np.ndarray, axis: Axis) -> np.ndarray
     den += n1 * n1
     den += n2 * n2
     np.sqrt(den, out=den)
-    np.maximum(den, np.float32(1e-9 * math.sqrt(u[0] ** 2 + u[1] ** 2 + u[2] ** 2)), out=den)
+    np.maximum(den, np.float32(1e-9), out=den)
     num /= den[:, None]
     return num
 
@@ -795,8 +793,8 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     dpt = camera.depth
 
     def image_span(ax: Axis) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray] | None:
-        p0, u = ax.point(0.0), ax.es + ax.coef[1] * ax.el + ax.coef[3] * ax.n  # the axis is p0 + s u
-        clip = clip_to_frustum(p0 - far * u, p0 + far * u, camera)
+        ends = ax.point(np.array([-far, far]))
+        clip = clip_to_frustum(ends[0], ends[1], camera)
         if clip is None:
             return None
         uv = []
