@@ -26,12 +26,14 @@ $(MAVPROXY):
 	$(MAVPROXY_VENV)/bin/pip install -q --no-deps mavproxy
 	$(MAVPROXY_VENV)/bin/pip install -q pymavlink pyserial pynmeagps defusedxml numpy
 
-# System packages the tests use: Chromium for the dashboard's browser tests.
+# System packages the tests use: Chromium for the dashboard's browser tests, docker-compose to
+# validate docker-compose.yml (no daemon needed). PostgreSQL comes from scripts/postgres.sh.
 system-deps:
 	@scripts/apt-install.sh /usr/bin/chromium chromium
+	@scripts/apt-install.sh /usr/bin/docker-compose docker-compose
 
 test: setup $(MAVPROXY) system-deps
-	@PGURL=$$(bash scripts/postgres.sh 2>.postgres.log) || { echo "PostgreSQL unavailable (see .postgres.log): its tests are skipped"; PGURL=; }; \
+	@PGURL=$$(bash scripts/postgres.sh 2>.postgres.log) || { echo "PostgreSQL unavailable (see .postgres.log): its tests will fail"; PGURL=; }; \
 	GCS_TEST_POSTGRES_URL=$$PGURL PIPEWATCH_REQUIRE_SYSTEM_DEPS=1 $(PY) -m pytest -q
 
 demo: setup

@@ -3,11 +3,13 @@
 ``db_url`` is parametrised over SQLite and a real PostgreSQL server: the one named by
 ``GCS_TEST_POSTGRES_URL`` (``make test`` starts it with ``scripts/postgres.sh``), else the one
 ``scripts/postgres.sh`` installs (Debian packages) and starts here. Each test gets a fresh
-database. The PostgreSQL cases are skipped, with the reason, only when no server can be had.
+database. Without a server the PostgreSQL cases are skipped, with the reason, in a bare pytest
+run, and fail under ``make test`` (``PIPEWATCH_REQUIRE_SYSTEM_DEPS=1``), which installs one.
 """
 
 from __future__ import annotations
 
+import os
 import sys
 from collections.abc import Iterator
 from pathlib import Path
@@ -26,7 +28,10 @@ def pg_server() -> str:
     if "url" not in _PG:
         _PG["url"], _PG["why"] = start_postgres()
     if not _PG["url"]:
-        pytest.skip(f"PostgreSQL unavailable ({_PG['why']}); the SQLite cases still ran")
+        reason = f"PostgreSQL unavailable ({_PG['why']})"
+        if os.environ.get("PIPEWATCH_REQUIRE_SYSTEM_DEPS"):  # make test installs and starts it
+            pytest.fail(reason + "; make test installs it (scripts/postgres.sh), so this is a set-up failure")
+        pytest.skip(reason + "; the SQLite cases still ran")
     return str(_PG["url"])
 
 

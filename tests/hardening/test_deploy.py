@@ -10,7 +10,6 @@ import shutil
 import subprocess
 from pathlib import Path
 
-import pytest
 import yaml
 from harness import ROOT
 
@@ -48,10 +47,11 @@ def test_compose_structure() -> None:
     assert "--gcs" in svc["aircraft"]["command"] and "--key-file" in svc["aircraft"]["command"]
 
 
-def test_compose_config_validates(tmp_path: Path) -> None:
+def test_compose_config_validates(tmp_path: Path, system_dep) -> None:
     cmd = _compose_cmd()
-    if cmd is None:
-        pytest.skip("no Docker Compose client (docker compose plugin or docker-compose) installed")
+    if cmd is None:  # skipped by a bare pytest without a client; make test installs one and fails here
+        system_dep(Path("/usr/bin/docker-compose"), "Debian's docker-compose (no daemon needed): make system-deps")
+        cmd = ["/usr/bin/docker-compose"]
     env = {**os.environ, "POSTGRES_PASSWORD": "validation-only"}
     r = subprocess.run([*cmd, "-f", str(COMPOSE), "config", "-q"], capture_output=True, text=True, env=env,
                        cwd=ROOT, timeout=60)
