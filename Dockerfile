@@ -10,12 +10,12 @@ RUN apt-get update \
  && rm -rf /var/lib/apt/lists/*
 
 WORKDIR /opt/pipewatch
-COPY pyproject.toml constraints.txt README.md alembic.ini ./
+COPY pyproject.toml setup.py constraints.txt README.md alembic.ini ./
 COPY onboard ./onboard
 COPY gcs ./gcs
 COPY migrations ./migrations
-# editable: gcs.db.engine finds migrations/ next to the gcs package
-RUN pip install -c constraints.txt -e ".[gcs]" \
+# a regular install: the wheel ships the migrations as gcs.migrations (setup.py)
+RUN pip install -c constraints.txt ".[gcs]" \
  && useradd --system --create-home --home-dir /var/lib/gcs --shell /usr/sbin/nologin gcs \
  && mkdir -p /var/lib/gcs /keys && chown gcs:gcs /var/lib/gcs /keys
 

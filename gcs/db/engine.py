@@ -6,12 +6,14 @@ committed alert survives a crash *and* a power cut), foreign keys on. Any other 
 (``GCS_DATABASE_URL``, e.g. ``postgresql+psycopg://gcs@localhost/gcs``) works unchanged.
 
 :func:`upgrade` runs ``alembic upgrade head`` programmatically at start-up, from the
-``migrations/`` directory next to the ``gcs`` package (``alembic.ini`` at the repository root
-points at the same directory for command-line use).
+``migrations/`` directory of the repository, which the wheel ships as the package
+``gcs.migrations`` (``setup.py``), so a plain ``pip install .`` migrates too; ``alembic.ini`` at
+the repository root points at the same directory for command-line use.
 """
 
 from __future__ import annotations
 
+import importlib.util
 import logging
 from pathlib import Path
 
@@ -22,7 +24,18 @@ __all__ = ["MIGRATIONS_DIR", "alembic_config", "make_engine", "upgrade"]
 
 log = logging.getLogger(__name__)
 
-MIGRATIONS_DIR = Path(__file__).resolve().parents[2] / "migrations"
+
+
+def _migrations_dir() -> Path:
+    """Where the Alembic scripts are: the installed ``gcs.migrations`` package (the repository's
+    ``migrations/`` under an editable install), else ``migrations/`` beside the source tree."""
+    spec = importlib.util.find_spec("gcs.migrations")
+    if spec is not None and spec.submodule_search_locations:
+        return Path(next(iter(spec.submodule_search_locations))).resolve()
+    return Path(__file__).resolve().parents[2] / "migrations"
+
+
+MIGRATIONS_DIR = _migrations_dir()
 
 
 def make_engine(url: str, busy_timeout_ms: int = 5000, synchronous: str = "FULL", echo: bool = False) -> Engine:

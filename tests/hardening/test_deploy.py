@@ -65,7 +65,7 @@ def test_compose_config_validates(tmp_path: Path, system_dep) -> None:
 
 def test_dockerfile_and_systemd_unit() -> None:
     df = (ROOT / "Dockerfile").read_text()
-    assert "HEALTHCHECK" in df and "USER gcs" in df and "-e \".[gcs]\"" in df
+    assert "HEALTHCHECK" in df and "USER gcs" in df and "\".[gcs]\"" in df and "setup.py" in df  # migrations ship in the wheel
     assert "EXPOSE 8000/tcp 14600/udp" in df
     unit = configparser.ConfigParser(strict=False, interpolation=None)
     unit.optionxform = str  # type: ignore[assignment,method-assign]
