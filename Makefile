@@ -59,6 +59,7 @@ models: setup
 
 lint: setup
 	$(PY) -m ruff check onboard gcs tests bench
+	$(VENV)/bin/lint-imports --no-cache
 
 clean:
 	rm -rf $(VENV) .pytest_cache .ruff_cache var out
