@@ -19,6 +19,8 @@ def record_main(argv: list[str]) -> int:
     g = ap.add_mutually_exclusive_group(required=True)
     g.add_argument("--scenario", help=f"scenario name ({', '.join(SCENARIOS)}) or scenario .json file")
     g.add_argument("--all", action="store_true", help="record the six thesis flights into OUT/flight1..6")
+    g.add_argument("--randomize", type=int, metavar="SEED",
+                   help="a randomised sensor + scene drawn from SEED (writes OUT/randomization.json; default 20 frames)")
     ap.add_argument("--out", required=True, type=Path, help="output flight directory (with --all: parent directory)")
     ap.add_argument("--frames", type=int, default=None, help="frames per flight (default: the scenario's, 240)")
     ap.add_argument("--stride", type=int, default=None, help="30-fps ticks between frames (default: cover the route)")
@@ -29,6 +31,8 @@ def record_main(argv: list[str]) -> int:
     a = ap.parse_args(argv)
     if a.frames is not None and a.frames <= 0:
         ap.error("--frames must be > 0")
+    if a.randomize is not None:
+        return _record_randomized(a, ap)
     names = FLIGHTS if a.all else [a.scenario]
     for name in names:
         out = a.out / name if a.all else a.out
@@ -39,6 +43,23 @@ def record_main(argv: list[str]) -> int:
             print(f"onboard.sim record: {exc}", file=sys.stderr)
             return 1
         print(out)
+    return 0
+
+
+def _record_randomized(a: argparse.Namespace, ap: argparse.ArgumentParser) -> int:
+    from onboard.sim.randomize import record_randomized
+
+    if a.resolution != 1.0:
+        ap.error("--resolution does not apply to --randomize (the resolution is one of the drawn factors)")
+    if a.randomize < 0:
+        ap.error("--randomize SEED must be >= 0")
+    try:
+        record_randomized(a.randomize, a.out, frames=a.frames or 20, stride=a.stride, log_every=a.log_every,
+                          rgb_ext=".jpg" if a.jpeg else ".png")
+    except (ValueError, OSError) as exc:
+        print(f"onboard.sim record: {exc}", file=sys.stderr)
+        return 1
+    print(a.out)
     return 0
 
 

@@ -3,8 +3,9 @@
 World frame: local NED (x north, y east, z down), metres, origin on the ground at home; the
 ground height is z ~ 0 and "up" is negative z. A scene is
 
-- a :class:`Ground`: plane with an optional slope and smooth Gaussian bumps, RGB-textured
-  with seeded procedural grass / dirt / gravel;
+- a :class:`Ground`: plane with an optional slope, smooth Gaussian bumps and straight
+  trenches (ruts, ditches), an optional grass / stubble height texture, RGB-textured with
+  seeded procedural grass / dirt / gravel;
 - :class:`Pipeline` s: a polyline route of (north, east) vertices; the pipe is a straight
   cylinder between consecutive vertices (a sphere fills each bend) whose centre line stands
   ``height`` above the local ground at each vertex, carried by vertical support posts;
@@ -30,6 +31,7 @@ __all__ = [
     "THIRD_PARTY_KINDS",
     "Bump",
     "Ground",
+    "Trench",
     "Lighting",
     "Pipeline",
     "Scene",
@@ -65,12 +67,30 @@ class Bump(_Model):
     amplitude: float = Field(description="height at the centre, m, positive up")
 
 
+class Trench(_Model):
+    """A straight groove (negative amplitude: rut, ditch) or ridge along a segment, Gaussian cross-section.
+
+    ``height(p) = amplitude * exp(-d^2 / (2 sigma^2))`` with ``d`` the horizontal distance from
+    ``p`` to the segment (x0, y0)-(x1, y1), metres.
+    """
+
+    x0: float
+    y0: float
+    x1: float
+    y1: float
+    sigma: float = Field(gt=0, description="half-width (std of the cross-section), m")
+    amplitude: float = Field(description="height on the centre line, m, positive up (negative: a groove)")
+
+
 class Ground(_Model):
     """Ground surface: ``height(x, y) = slope_north * x + slope_east * y + sum(bumps)``, metres up."""
 
     slope_north: float = Field(0.0, description="rise per metre northwards (tan of the slope angle)")
     slope_east: float = Field(0.0, description="rise per metre eastwards")
     bumps: list[Bump] = Field(default_factory=list)
+    trenches: list[Trench] = Field(default_factory=list, description="ruts, ditches, ridges")
+    roughness: float = Field(0.0, ge=0, description="std of the grass / stubble height texture in depth, m (0 = off)")
+    roughness_scale: float = Field(0.004, gt=0, description="blade / clump size of that texture, m")
     texture: Literal["grass", "dirt", "gravel", "mixed"] = "mixed"
     texel: float = Field(0.002, gt=0, description="texture resolution, m per texel")
     patch_size: float = Field(0.6, gt=0, description="typical size of grass/dirt/gravel patches, m")

@@ -19,6 +19,10 @@ Applied to the true depth of the depth pass (metres along the optical axis):
 5. **Range.** Readings outside ``[min_depth, max_depth]`` are 0 (no reading).
 
 The raw image is ``round(z * depth_scale)`` as uint16 (``camera.json``).
+
+When ``noise`` holds a :class:`onboard.sim.noise.NoiseModel` (randomised flights), steps 1-4 are
+that model's instead (structured light, active stereo or time of flight, see
+:mod:`onboard.sim.noise`); the range check and the encoding stay the same.
 """
 
 from __future__ import annotations
@@ -28,6 +32,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
 from onboard.camera import CameraModel
+from onboard.sim.noise import NoiseModel, apply_noise_model
 
 __all__ = ["DepthSensor", "apply_depth_sensor", "projector_shadow"]
 
@@ -45,6 +50,7 @@ class DepthSensor(BaseModel):
     hole_fraction: float = Field(0.01, ge=0, le=0.5, description="fraction of pixels lost in random holes")
     hole_size_px: float = Field(5.0, gt=0, description="typical hole diameter, pixels")
     enabled: bool = True
+    noise: NoiseModel | None = Field(None, description="a randomised sensor's noise model (None: the fields above)")
 
 
 def projector_shadow(z: np.ndarray, fx: float, baseline: float, tol_px: float = 0.1) -> np.ndarray:
@@ -106,13 +112,20 @@ def _normal_bank(shape: tuple[int, int], rng: np.random.Generator) -> np.ndarray
     return out
 
 
-def apply_depth_sensor(z_true: np.ndarray, camera: CameraModel, sensor: DepthSensor, rng: np.random.Generator) -> np.ndarray:
-    """True depth (metres, 0 = nothing) -> raw uint16 depth image as the sensor would report it."""
+def apply_depth_sensor(z_true: np.ndarray, camera: CameraModel, sensor: DepthSensor, rng: np.random.Generator,
+                       albedo: np.ndarray | None = None) -> np.ndarray:
+    """True depth (metres, 0 = nothing) -> raw uint16 depth image as the sensor would report it.
+
+    ``albedo`` (float32 ``(H, W)`` in [0, 1], optional) is used only by a ``noise`` model.
+    """
     d = camera.depth
     z = np.asarray(z_true, np.float32)
     valid = z > 0
     if not sensor.enabled:
         zz = np.where(valid, z, 0.0)
+    elif sensor.noise is not None:
+        zz = apply_noise_model(z, d.fx, sensor.noise, rng, albedo)
+        valid = zz > 0
     else:
         shadow = projector_shadow(z, d.fx, sensor.projector_offset, sensor.shadow_tolerance_px)
         sigma = np.float32(sensor.sigma_coeff) * z * z + np.float32(sensor.sigma_const)

@@ -70,6 +70,7 @@ class Simulator:
         self.renderer = Renderer(self.world)
         self.sensor = scenario.sensor if noise else scenario.sensor.model_copy(update={"enabled": False})
         self.last: tuple[RenderResult, RenderResult] | None = None
+        self._albedo_lut: np.ndarray | None = None
 
     def render_passes(self, pose: Pose, index: int = 0) -> tuple[RenderResult, RenderResult]:
         """Noise-free depth pass (depth camera) and shaded RGB pass (RGB camera) for ``pose``."""
@@ -86,7 +87,8 @@ class Simulator:
         """One :class:`Frame` (raw depth, BGR, pose, truth) seen from depth-camera ``pose`` (world)."""
         dres, rres = self.render_passes(pose, index)
         rng = np.random.default_rng([self.seed, index, 2])
-        raw = apply_depth_sensor(dres.depth, self.camera, self.sensor, rng)
+        albedo = self._albedo(dres) if self.sensor.enabled and self.sensor.noise is not None else None
+        raw = apply_depth_sensor(dres.depth, self.camera, self.sensor, rng, albedo)
         truth = None
         if labels:
             truth = frame_labels(self.world, self.renderer, dres, rres, self.camera, self.mission, index, timestamp)
@@ -98,6 +100,13 @@ class Simulator:
         self.last = (dres, rres)
         meta: dict[str, Any] = {"scenario": self.scenario.name}
         return Frame(index=index, timestamp=float(timestamp), depth=raw, rgb=rres.bgr, pose=pose, truth=truth, meta=meta)
+
+    def _albedo(self, dres: RenderResult) -> np.ndarray:
+        """Per-pixel albedo in [0, 1] of the depth pass (primitive colour; ground 0.3), for noise models."""
+        if getattr(self, "_albedo_lut", None) is None:
+            cols = [float(np.mean(p.colour)) for p in self.world.prims]
+            self._albedo_lut = np.array([0.0, 0.3, *cols], np.float32)
+        return self._albedo_lut[dres.prim + 1]
 
     def render_vehicle(self, state: VehicleState, index: int = 0, labels: bool = True) -> Frame:
         """As :meth:`render` from a vehicle state (NED position, roll/pitch/yaw)."""

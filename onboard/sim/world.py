@@ -63,11 +63,15 @@ class GroundField:
         g = scene.ground
         self.sx, self.sy = g.slope_north, g.slope_east
         self.bumps = np.array([[b.x, b.y, b.sigma, b.amplitude] for b in g.bumps], dtype=np.float64).reshape(-1, 4)
+        self.trenches = np.array([[t.x0, t.y0, t.x1, t.y1, t.sigma, t.amplitude] for t in g.trenches],
+                                 dtype=np.float64).reshape(-1, 6)
         x0, x1, y0, y1 = bounds
-        self.has_bumps = len(self.bumps) > 0
+        self.has_bumps = len(self.bumps) > 0 or len(self.trenches) > 0
         self._maps: dict[tuple[int, int, int], tuple[np.ndarray, np.ndarray]] = {}
         if self.has_bumps:
-            res = max(float(self.bumps[:, 2].min()) / 16.0, max(x1 - x0, y1 - y0) / 3000.0)
+            fine = [float(self.bumps[:, 2].min()) / 16.0] if len(self.bumps) else []
+            fine += [float(self.trenches[:, 4].min()) / 8.0] if len(self.trenches) else []
+            res = max(min(fine), max(x1 - x0, y1 - y0) / 3000.0)
             self.res = res
             self.x0, self.y0 = x0 - 4 * res, y0 - 4 * res
             nx = int(np.ceil((x1 - x0) / res)) + 9
@@ -80,6 +84,36 @@ class GroundField:
             self.amp_max = float(np.abs(h).max())
         else:
             self.amp_max = 0.0
+        self.rough: np.ndarray | None = None
+        if g.roughness > 0:
+            self._init_roughness(g, bounds)
+
+    def _init_roughness(self, g, bounds: tuple[float, float, float, float]) -> None:
+        """World-anchored grass / stubble height texture (metres, zero mean, std ``g.roughness``).
+
+        Exponential (upward-skewed: blades and clumps stand out of the sward) white noise on a grid
+        of half the clump size, blurred by one texel; sampled bilinearly, so features are about
+        ``roughness_scale`` across. Seeded by the ground's ``seed``: every frame sees the same grass.
+        """
+        x0, x1, y0, y1 = bounds
+        texel = max(g.roughness_scale / 2.0, max(x1 - x0, y1 - y0) / 4000.0)
+        nx = int(np.ceil((x1 - x0) / texel)) + 3
+        ny = int(np.ceil((y1 - y0) / texel)) + 3
+        rng = np.random.default_rng([int(g.seed), 9173])
+        f = cv2.GaussianBlur(rng.exponential(1.0, (nx, ny)).astype(np.float32), (0, 0), 1.0)
+        f -= np.float32(f.mean())
+        f *= np.float32(g.roughness / max(float(f.std()), 1e-9))
+        self.rough = f
+        self.rough_x0, self.rough_y0, self.rough_res = x0 - texel, y0 - texel, texel
+
+    def roughness_height(self, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """Grass texture height (metres, up) at float32 world points (0 without roughness or outside)."""
+        if self.rough is None:
+            return np.zeros(np.shape(x), np.float32)
+        inv = np.float32(1.0 / self.rough_res)
+        mx = ((y - np.float32(self.rough_y0)) * inv).astype(np.float32, copy=False)
+        my = ((x - np.float32(self.rough_x0)) * inv).astype(np.float32, copy=False)
+        return cv2.remap(self.rough, mx, my, cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT, borderValue=0)
 
     def _bumps_analytic(self, x, y):
         x = np.asarray(x, np.float64)
@@ -89,6 +123,15 @@ class GroundField:
         hy = np.zeros_like(h)
         for bx, by, s, a in self.bumps:
             dx, dy = x - bx, y - by
+            e = a * np.exp(-(dx * dx + dy * dy) / (2 * s * s))
+            h += e
+            hx += -dx / (s * s) * e
+            hy += -dy / (s * s) * e
+        for ax, ay, bx, by, s, a in self.trenches:
+            # offset from the nearest point of the segment: d grad(d) = (p - q), so grad h = -(p - q) / s^2 * e
+            vx, vy = bx - ax, by - ay
+            f = np.clip(((x - ax) * vx + (y - ay) * vy) / max(vx * vx + vy * vy, 1e-18), 0.0, 1.0)
+            dx, dy = x - (ax + f * vx), y - (ay + f * vy)
             e = a * np.exp(-(dx * dx + dy * dy) / (2 * s * s))
             h += e
             hx += -dx / (s * s) * e
@@ -192,9 +235,13 @@ class GroundField:
                 hit &= np.isfinite(t) & (t > 0)
                 t = np.where(hit, t, 0.0).astype(np.float32)
         x = y = None
-        if want_surface:
+        if want_surface or self.rough is not None:
             x = cx + t * Dx
             y = cy + t * Dy
+        if self.rough is not None:
+            # the grass top stands h above the soil: the ray stops h / (d . up-normal) earlier
+            den = np.maximum(Dz + sx * Dx + sy * Dy, np.float32(0.05))
+            t = t - self.roughness_height(x, y) / den
         if hit is not None:
             t[~hit] = np.inf
         if want_surface and sun is not None and ndotl is None:
