@@ -215,7 +215,7 @@ def draw_scene(rng: np.random.Generator) -> SceneFactors:
     rut_depth = _u(rng, 0.003, 0.012) if ruts else 0.0
     h_hi = PIPE_MAX_HEIGHT - d / 2 - 0.004 - rut_depth
     h = _u(rng, max(0.025, d), h_hi)
-    baits = [b for b in BAITS if rng.random() < 0.4]
+    baits = [b for b in BAITS if rng.random() < 0.3]
     if not pipe and not baits:
         baits = [BAITS[int(rng.integers(len(BAITS)))]]
     grass = rng.random() < 0.5
