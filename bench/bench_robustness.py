@@ -15,7 +15,10 @@
    ground-station detector as ``python -m gcs detect FLIGHT --pipeline P.jsonl`` (the same
    pipeline detections ``gcs detect`` would compute itself: the detector is deterministic and
    sees the same frames in the same order) scored as ``python -m gcs evaluate`` with its defaults
-   (:func:`gcs.detect.evaluate.evaluate_flight`).
+   (:func:`gcs.detect.evaluate.evaluate_flight`). The ground station draws the right-of-way
+   around the pipeline it is given, so its figures inherit the onboard misses;
+   ``--gcs-pipeline truth`` scores it as ``gcs detect --truth-pipeline`` (the labels' pipeline)
+   to isolate the intruder detector.
 3. Prints, for every factor bin (:func:`onboard.sim.randomize.factor_bins`: noise model, focal
    length, resolution, depth scale, shadow side, pipe present / diameter / supports / albedo,
    slope, bend, bumps, ruts, grass, baits, occlusion, intruders, altitude; ``source`` for extra
@@ -110,13 +113,17 @@ def _onboard(flight: Path, out: Path) -> Any:
     return evaluate(load_detections(out), read_labels(flight), mission, camera)
 
 
-def _gcs(flight: Path, pipeline: Path, out: Path) -> Any:
-    """``gcs detect FLIGHT --pipeline P --out out`` then ``gcs evaluate FLIGHT out`` through their APIs."""
+def _gcs(flight: Path, pipeline: Path | None, out: Path) -> Any:
+    """``gcs detect FLIGHT --pipeline P --out out`` (``--truth-pipeline`` when ``pipeline`` is None) then
+    ``gcs evaluate FLIGHT out``, through their APIs."""
     from gcs.detect.cli import run_detect
     from gcs.detect.evaluate import evaluate_flight
 
     with open(out, "w") as fh:
-        run_detect(flight, fh, pipeline_file=str(pipeline))
+        if pipeline is None:
+            run_detect(flight, fh, truth_pipeline=True)
+        else:
+            run_detect(flight, fh, pipeline_file=str(pipeline))
     return evaluate_flight(flight, out)
 
 
@@ -139,7 +146,8 @@ def score_flight(task: dict[str, Any]) -> dict[str, Any]:
     t0 = time.perf_counter()
     onboard = _onboard(flight, outdir / "onboard.jsonl")
     t1 = time.perf_counter()
-    gcs = _gcs(flight, outdir / "onboard.jsonl", outdir / "gcs.jsonl")
+    truth = task.get("gcs_pipeline") == "truth"
+    gcs = _gcs(flight, None if truth else outdir / "onboard.jsonl", outdir / ("gcs-truth.jsonl" if truth else "gcs.jsonl"))
     t2 = time.perf_counter()
     return {"key": key, "flight": str(flight), "bins": _bins(flight, source), "onboard": onboard, "gcs": gcs,
             "render_s": render_s, "onboard_s": t1 - t0, "gcs_s": t2 - t1}
@@ -278,8 +286,9 @@ def _clean(v: Any) -> Any:
 
 # ----------------------------------------------------------------------------- main
 def run(args: argparse.Namespace) -> list[dict[str, Any]]:
-    tasks = [{"seed": args.seed0 + i, "frames": args.frames_per_flight, "cache": str(args.cache)} for i in range(args.flights)]
-    tasks += [{"path": str(p), "cache": str(args.cache)} for p in args.extra]
+    common = {"cache": str(args.cache), "gcs_pipeline": args.gcs_pipeline}
+    tasks = [{"seed": args.seed0 + i, "frames": args.frames_per_flight, **common} for i in range(args.flights)]
+    tasks += [{"path": str(p), **common} for p in args.extra]
     results: list[dict[str, Any]] = []
     t0 = time.perf_counter()
     frames = 0
@@ -316,6 +325,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--extra", nargs="*", type=Path, default=[], metavar="DIR", help="more recorded flights to score")
     ap.add_argument("--cache", type=Path, default=DEFAULT_CACHE, help="rendered flights and outputs (default var/robustness)")
     ap.add_argument("--json", type=Path, help="write every figure (overall, per bin, worst, per flight) here")
+    ap.add_argument("--gcs-pipeline", choices=("onboard", "truth"), default="onboard",
+                    help="pipeline the ground station scores against: the onboard detections (as gcs detect does, "
+                         "default) or the labels' (gcs detect --truth-pipeline: isolates the intruder detector)")
     ap.add_argument("--strict", action="store_true", help="exit 1 when an acceptance target is missed")
     a = ap.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(asctime)s %(levelname)s %(name)s: %(message)s")
@@ -330,6 +342,8 @@ def main(argv: list[str] | None = None) -> int:
     results = run(a)
     overall, bins = pool_bins(results)
     worst = worst_bins(bins)
+    print(f"== ground station scored against the {a.gcs_pipeline} pipeline "
+          f"({'gcs detect --pipeline <onboard detections>' if a.gcs_pipeline == 'onboard' else 'gcs detect --truth-pipeline'})")
     print(report(overall, bins, worst), flush=True)
     el = time.perf_counter() - t0
     print(f"== {overall['frames']} frames of {len(results)} flights in {el:.0f} s with {a.jobs} job(s) "
@@ -339,7 +353,7 @@ def main(argv: list[str] | None = None) -> int:
         flights = [{"key": r["key"], "flight": r["flight"], "bins": r["bins"], "onboard": r["onboard"].to_dict(),
                     "gcs": r["gcs"].to_json()} for r in results]
         doc = {"config": {"flights": a.flights, "frames_per_flight": a.frames_per_flight, "seed0": a.seed0,
-                          "extra": [str(p) for p in a.extra]},
+                          "extra": [str(p) for p in a.extra], "gcs_pipeline": a.gcs_pipeline},
                "targets": TARGETS, "overall": overall, "bins": bins, "worst": worst, "flights": flights,
                "seconds": el}
         a.json.parent.mkdir(parents=True, exist_ok=True)

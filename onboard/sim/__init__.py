@@ -20,6 +20,10 @@ Modules (one concept each)
       RenderResult with depth, primitive and entity masks, BGR), silhouettes, shadow map.
     - :mod:`~onboard.sim.sensor`: the depth sensor model (noise, disparity quantisation,
       projector shadow, holes, range).
+    - :mod:`~onboard.sim.noise`: the randomised sensors' noise models (structured light, active
+      stereo, time of flight; shadow side, edge dropout, holes, speckle), one function each.
+    - :mod:`~onboard.sim.randomize`: one seed -> one flight with every sensor / scene / flight
+      factor drawn (``record --randomize SEED``, ``randomization.json``).
     - :mod:`~onboard.sim.labels`: exact ``labels.jsonl`` truth (definitions in its docstring).
     - :mod:`~onboard.sim.trajectory`: :class:`Trajectory`, :class:`VehicleState`,
       :func:`camera_pose_from_vehicle`.
@@ -28,7 +32,7 @@ Modules (one concept each)
     - :mod:`~onboard.sim.source`: :class:`Simulator` (render a frame for a pose) and
       :class:`SimSource` (the ``sim:NAME`` frame source).
     - :mod:`~onboard.sim.record` / :mod:`~onboard.sim.preview`: recorder and PNG montage;
-      ``python -m onboard.sim record|preview|list``.
+      ``python -m onboard.sim record|preview|list`` (``record --randomize SEED`` for a randomised flight).
 
 Names listed in ``__all__`` are imported lazily from their modules.
 """
@@ -42,6 +46,7 @@ _EXPORTS = {
     "Scene": "onboard.sim.scene",
     "Ground": "onboard.sim.scene",
     "Bump": "onboard.sim.scene",
+    "Trench": "onboard.sim.scene",
     "Pipeline": "onboard.sim.scene",
     "SceneObject": "onboard.sim.scene",
     "Lighting": "onboard.sim.scene",
@@ -64,6 +69,11 @@ _EXPORTS = {
     "Simulator": "onboard.sim.source",
     "SimSource": "onboard.sim.source",
     "record_flight": "onboard.sim.record",
+    "NoiseModel": "onboard.sim.noise",
+    "Randomization": "onboard.sim.randomize",
+    "draw_randomization": "onboard.sim.randomize",
+    "randomized_scenario": "onboard.sim.randomize",
+    "record_randomized": "onboard.sim.randomize",
 }
 
 __all__ = sorted(_EXPORTS)

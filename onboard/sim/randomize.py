@@ -22,7 +22,8 @@ Factors (drawn independently per flight, ranges of issue #14):
   only baits, so specificity is measured), diameter 10-16 mm (``mission.json`` gets it: the
   operator knows the pipe), centre-line height from max(2.5 cm, d) to
   ``pipe_max_height - d/2 - margin`` (8 cm rig mission), on posts or without visible supports,
-  albedo 0.1-0.85, one bend of 0-90 deg inside the flown stretch, ground slope 0-10 deg in any
+  albedo 0.15-0.85 (above the dark-dropout threshold of every sensor: a pipe is never mostly
+  lost to low signal), one bend of 0-90 deg inside the flown stretch, ground slope 0-10 deg in any
   direction, bumps (kept off the pipe's line so the pipe's height stays in the mission's range)
   and ruts, grass / stubble height texture, partial occlusion by vehicles (an excavator's boom
   over the pipe, a tall vehicle right beside it), third-party intruders in and out of the
@@ -63,7 +64,7 @@ __all__ = ["FlightFactors", "Randomization", "SceneFactors", "SensorFactors", "d
 log = logging.getLogger(__name__)
 
 #: Bump when a change to the generator changes what a seed renders (invalidates bench caches).
-GENERATOR_VERSION = 1
+GENERATOR_VERSION = 2
 
 #: Depth modes of real sensors (Kinect / Xtion QVGA / VGA, RealSense D4xx, Kinect v2 ToF, 720p).
 RESOLUTIONS: tuple[tuple[int, int], ...] = ((320, 240), (424, 240), (480, 270), (512, 424), (640, 360), (640, 480),
@@ -189,7 +190,7 @@ def draw_noise(rng: np.random.Generator, kind: str, width_px: int) -> NoiseModel
     common = dict(
         edge_dropout_prob=_u(rng, 0.05, 0.5, 3), edge_dropout_px=int(rng.integers(1, 3)),
         hole_fraction=_u(rng, 0.0, 0.02, 4), hole_size_px=_u(rng, 3.0, 10.0, 2) * px,
-        dark_albedo=_u(rng, 0.05, 0.15, 3), dark_dropout_prob=_u(rng, 0.1, 0.8, 3),
+        dark_albedo=_u(rng, 0.03, 0.12, 3), dark_dropout_prob=_u(rng, 0.1, 0.6, 3),
     )
     if kind == "structured_light":
         return NoiseModel(kind=kind, baseline_m=side * _u(rng, 0.065, 0.08), disparity_sigma_px=_u(rng, 0.04, 0.1, 4),
@@ -221,7 +222,7 @@ def draw_scene(rng: np.random.Generator) -> SceneFactors:
     grass = rng.random() < 0.5
     return SceneFactors(
         pipe=pipe, pipe_diameter_m=d, pipe_height_m=h, supports="posts" if rng.random() < 0.6 else "none",
-        post_spacing_m=_u(rng, 0.2, 0.35), pipe_albedo=_u(rng, 0.1, 0.85, 3),
+        post_spacing_m=_u(rng, 0.2, 0.35), pipe_albedo=_u(rng, 0.15, 0.85, 3),
         bend_deg=round(float(rng.uniform(0, 90)) * (1 if rng.random() < 0.5 else -1), 2),
         pipe_extends_m=(_u(rng, -0.1, 0.4), _u(rng, -0.1, 0.4)),
         slope_deg=_u(rng, 0.0, 10.0, 3), slope_azimuth_deg=_u(rng, 0.0, 360.0, 2),
