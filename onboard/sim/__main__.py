@@ -20,7 +20,8 @@ def record_main(argv: list[str]) -> int:
     g.add_argument("--scenario", help=f"scenario name ({', '.join(SCENARIOS)}) or scenario .json file")
     g.add_argument("--all", action="store_true", help="record the six thesis flights into OUT/flight1..6")
     g.add_argument("--randomize", type=int, metavar="SEED",
-                   help="a randomised sensor + scene drawn from SEED (writes OUT/randomization.json; default 20 frames)")
+                   help="a randomised sensor + scene drawn from SEED (writes OUT/randomization.json; default 20 frames; "
+                        "--seed and --resolution do not apply)")
     ap.add_argument("--out", required=True, type=Path, help="output flight directory (with --all: parent directory)")
     ap.add_argument("--frames", type=int, default=None, help="frames per flight (default: the scenario's, 240)")
     ap.add_argument("--stride", type=int, default=None, help="30-fps ticks between frames (default: cover the route)")
