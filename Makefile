@@ -6,7 +6,7 @@ PY := $(VENV)/bin/python
 PIP := $(PY) -m pip
 STAMP := $(VENV)/.installed
 
-.PHONY: setup test demo bench lint models clean system-deps mavproxy
+.PHONY: setup test demo bench lint models clean system-deps open3d-deps mavproxy
 
 $(STAMP): pyproject.toml constraints.txt
 	@test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -28,9 +28,14 @@ $(MAVPROXY):
 
 # System packages the tests use: Chromium for the dashboard's browser tests, docker-compose to
 # validate docker-compose.yml (no daemon needed). PostgreSQL comes from scripts/postgres.sh.
-system-deps:
+system-deps: open3d-deps
 	@scripts/apt-install.sh /usr/bin/chromium chromium
 	@scripts/apt-install.sh /usr/bin/docker-compose docker-compose
+
+# Open3D (tests/render2's ray caster, the benchmark's plane peer) links libusb-1.0, which a fresh
+# Debian does not have: without it `import open3d` fails ("libusb-1.0.so.0: cannot open shared object").
+open3d-deps:
+	@ldconfig -p 2>/dev/null | grep -q 'libusb-1.0.so.0 ' || scripts/apt-install.sh libusb-1.0.so.0 libusb-1.0-0
 
 test: setup $(MAVPROXY) system-deps
 	@PGURL=$$(bash scripts/postgres.sh 2>.postgres.log) || { echo "PostgreSQL unavailable (see .postgres.log): its tests will fail"; PGURL=; }; \
@@ -39,7 +44,7 @@ test: setup $(MAVPROXY) system-deps
 demo: setup
 	$(PY) -m gcs demo
 
-bench: setup
+bench: setup open3d-deps
 	$(PIP) install -q -c constraints.txt -e ".[bench]"
 	@for b in bench/bench_*.py; do echo "== $$b"; $(PY) $$b || exit 1; done
 

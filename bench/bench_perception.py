@@ -26,6 +26,7 @@ import os
 import statistics
 import sys
 import time
+import types
 from pathlib import Path
 
 import cv2
@@ -104,13 +105,25 @@ def _angle(p: np.ndarray, q: np.ndarray) -> float:
     return math.degrees(math.acos(min(1.0, abs(float(np.asarray(p[:3]) @ np.asarray(q[:3]))))))
 
 
-def bench_plane(flights: list[Path]) -> None:
-    print("\n== ground plane: ours vs Open3D segment_plane (same clouds)")
+class PeerUnavailableError(RuntimeError):
+    """A peer library of the comparison cannot be loaded: the benchmark fails (issue #14)."""
+
+
+def load_open3d() -> types.ModuleType:
+    """Open3D, the plane step's peer. ``make bench`` installs it (pip extra ``[bench]``, the Debian
+    package ``libusb-1.0-0`` it links against); a peer that does not load fails the benchmark
+    with the reason instead of being skipped, so a broken install cannot pass as a result."""
     try:
         import open3d as o3d  # bench-only dependency
-    except ImportError:
-        print("  open3d not installed (pip install -e '.[bench]'): comparison skipped")
-        return
+    except (ImportError, OSError) as exc:
+        raise PeerUnavailableError(f"open3d cannot be loaded ({exc}); `make bench` installs it: pip extra [bench] "
+                              "and the Debian package libusb-1.0-0") from exc
+    return o3d
+
+
+def bench_plane(flights: list[Path]) -> None:
+    print("\n== ground plane: ours vs Open3D segment_plane (same clouds)")
+    o3d = load_open3d()
     o3d.utility.set_verbosity_level(o3d.utility.VerbosityLevel.Error)
     for flight in flights:
         reader, frames, labels = load(flight)
@@ -187,7 +200,11 @@ def main(argv: list[str] | None = None) -> int:
     if "stages" not in args.skip:
         bench_stages(flights, args.repeat)
     if "plane" not in args.skip:
-        bench_plane(flights)
+        try:
+            bench_plane(flights)
+        except PeerUnavailableError as exc:
+            print(f"FAILED: ground-plane comparison: {exc}", file=sys.stderr)
+            return 1
     if "lines" not in args.skip:
         bench_lines(flights)
     return 0

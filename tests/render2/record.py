@@ -20,8 +20,7 @@ from typing import Any
 import cv2
 import numpy as np
 
-from tests.render2 import labels as L
-from tests.render2 import noise
+from tests.render2 import labels, noise
 from tests.render2.camera import PROFILES, Profile, quaternion_xyzw
 from tests.render2.render import GroundTexture, camera_pose, render_depth, render_rgb
 from tests.render2.scene import FLIGHTS, Flight, flight_scene
@@ -52,7 +51,7 @@ def record_flight(flight: Flight, profile: Profile, out: Path, seed: int) -> Pat
                                        "frames": len(flight.positions), **flight.notes})
     rng = np.random.default_rng([seed, 7])
     texture = GroundTexture(np.random.default_rng([seed, 11]))
-    distances = {o.id: L.footprint_distance(o, flight.scene) for o in flight.scene.objects}
+    distances = {o.id: labels.footprint_distance(o, flight.scene) for o in flight.scene.objects}
     depth_lines, rgb_lines, gt_lines, label_lines = [], [], [], []
     t0 = time.perf_counter()
     for i, (pos, rpy) in enumerate(zip(flight.positions, flight.rpy, strict=True)):
@@ -69,7 +68,7 @@ def record_flight(flight: Flight, profile: Profile, out: Path, seed: int) -> Pat
         rgb_lines.append(f"{t + RGB_DELAY:.6f} rgb/{rgb_name}")
         q = quaternion_xyzw(pose.R)
         gt_lines.append(" ".join(f"{v:.6f}" for v in (t, *pose.t, *q)))
-        lab = L.frame_labels(flight, i, t, pose, profile, clean, rgb_ids, MISSION, distances)
+        lab = labels.frame_labels(flight, i, t, pose, profile, clean, rgb_ids, MISSION, distances)
         lab["vehicle"] = {"position": np.round(pos, 5).tolist(), "rpy_deg": np.round(np.degrees(rpy), 3).tolist()}
         label_lines.append(json.dumps(lab))
     (out / "depth.txt").write_text("# depth maps\n# timestamp filename\n" + "\n".join(depth_lines) + "\n")

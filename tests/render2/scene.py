@@ -21,7 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import open3d as o3d
 
-from tests.render2 import mesh as M
+from tests.render2 import mesh
 
 __all__ = ["FLIGHTS", "PIPE_ID", "RIG_SCALE", "SUPPORT_ID", "Flight", "Ground", "Pipeline", "Scene", "SceneObject",
            "flight_scene"]
@@ -89,7 +89,7 @@ class SceneObject:
 
     id: int
     kind: str
-    mesh: M.Mesh
+    mesh: mesh.Mesh
     colour: tuple[float, float, float]
 
     @property
@@ -100,19 +100,19 @@ class SceneObject:
 @dataclass
 class Scene:
     ground: Ground
-    ground_mesh: M.Mesh
+    ground_mesh: mesh.Mesh
     pipelines: list[Pipeline]
     objects: list[SceneObject]
     ground_colour: tuple[float, float, float] = (0.36, 0.42, 0.22)
     _raycaster: o3d.t.geometry.RaycastingScene | None = None
     _ids: np.ndarray | None = None
 
-    def meshes(self) -> list[tuple[int, M.Mesh]]:
+    def meshes(self) -> list[tuple[int, mesh.Mesh]]:
         """(label id, mesh) of everything in the scene."""
         out = [(0, self.ground_mesh)]
         for k, p in enumerate(self.pipelines):
             line = p.centre_line(self.ground)
-            out.append((PIPE_ID + k, M.tube(line, p.diameter / 2, 24)))
+            out.append((PIPE_ID + k, mesh.tube(line, p.diameter / 2, 24)))
             posts = _posts(p, line, self.ground)
             if posts is not None:
                 out.append((SUPPORT_ID + k, posts))
@@ -143,7 +143,7 @@ class Scene:
         return table
 
 
-def _posts(p: Pipeline, line: np.ndarray, ground: Ground) -> M.Mesh | None:
+def _posts(p: Pipeline, line: np.ndarray, ground: Ground) -> mesh.Mesh | None:
     if p.support_spacing <= 0:
         return None
     legs = np.diff(line, axis=0)
@@ -155,8 +155,8 @@ def _posts(p: Pipeline, line: np.ndarray, ground: Ground) -> M.Mesh | None:
         i = min(int(np.searchsorted(cum, s, side="right")) - 1, len(legs) - 1)
         top = line[i] + legs[i] * (s - cum[i]) / lengths[i]
         bottom = -float(ground.elevation(top[0], top[1])) + 0.005  # sunk 5 mm into the ground
-        posts.append(M.cylinder(top + [0, 0, p.diameter / 2], (top[0], top[1], bottom), p.diameter / 3, 10))
-    return M.merge(posts)
+        posts.append(mesh.cylinder(top + [0, 0, p.diameter / 2], (top[0], top[1], bottom), p.diameter / 3, 10))
+    return mesh.merge(posts)
 
 
 # ----------------------------------------------------------------------------------------- flights
@@ -217,7 +217,7 @@ def _ground(spec: dict, route: np.ndarray, rng: np.random.Generator) -> Ground:
     return Ground(tuple(spec["slope"]), bumps, ruts, ditches, roughness=0.0008 if spec["bumps"] > 0 else 0.0003)
 
 
-def _ground_mesh(ground: Ground, route: np.ndarray, rng: np.random.Generator, step: float = 0.008) -> M.Mesh:
+def _ground_mesh(ground: Ground, route: np.ndarray, rng: np.random.Generator, step: float = 0.008) -> mesh.Mesh:
     """Height field over the route +- 1.45 m (the widest profile sees +- 1.2 m at 1.2 m), 8 mm
     cells: a bump's linear-interpolation error is < 0.1 mm, the cell ~4 px at 1 m."""
     lo, hi = route.min(axis=0) - 1.45, route.max(axis=0) + 1.45
@@ -227,13 +227,13 @@ def _ground_mesh(ground: Ground, route: np.ndarray, rng: np.random.Generator, st
         rough = np.random.default_rng(noise_seed).normal(0.0, ground.roughness, x.shape)
         return ground.elevation(x, y) + rough
 
-    return M.heightfield(elev, (float(lo[0]), float(hi[0])), (float(lo[1]), float(hi[1])), step)
+    return mesh.heightfield(elev, (float(lo[0]), float(hi[0])), (float(lo[1]), float(hi[1])), step)
 
 
-def _place(kind: str, mesh: M.Mesh, route: np.ndarray, ground: Ground, s: float, lateral: float,
-           yaw_rel: float) -> M.Mesh:
+def _place(body: mesh.Mesh, route: np.ndarray, ground: Ground, s: float, lateral: float, yaw_rel: float) -> mesh.Mesh:
+    """``body`` (object frame) standing on the ground at arc length ``s``, ``lateral`` m right."""
     x, y, hd = _offset(route, s, lateral)
-    return mesh.placed(x, y, -float(ground.elevation(x, y)) + 0.002, hd + yaw_rel)  # sunk 2 mm: rests on bumps
+    return body.placed(x, y, -float(ground.elevation(x, y)) + 0.002, hd + yaw_rel)  # sunk 2 mm: rests on bumps
 
 
 _VEHICLE_COLOURS = [(0.85, 0.65, 0.10), (0.80, 0.12, 0.10), (0.15, 0.25, 0.60), (0.85, 0.85, 0.82),
@@ -251,15 +251,15 @@ def _intruders(route: np.ndarray, ground: Ground, rng: np.random.Generator, star
         lateral += rng.uniform(-0.02, 0.02)
         yaw += rng.uniform(-0.3, 0.3)
         if kind == "excavator":
-            m = M.excavator(swing_deg=rng.uniform(-40, 40), boom_reach=rng.uniform(0.7, 1.0))
+            m = mesh.excavator(swing_deg=rng.uniform(-40, 40), boom_reach=rng.uniform(0.7, 1.0))
             colour = (0.88, 0.68, 0.08)
         elif kind == "truck":
-            m, colour = M.truck(), _VEHICLE_COLOURS[int(rng.integers(len(_VEHICLE_COLOURS)))]
+            m, colour = mesh.truck(), _VEHICLE_COLOURS[int(rng.integers(len(_VEHICLE_COLOURS)))]
         elif kind == "car":
-            m, colour = M.car(), _VEHICLE_COLOURS[int(rng.integers(len(_VEHICLE_COLOURS)))]
+            m, colour = mesh.car(), _VEHICLE_COLOURS[int(rng.integers(len(_VEHICLE_COLOURS)))]
         else:
-            m, colour = M.person(arms_out=rng.uniform(0, 1)), tuple(rng.uniform(0.1, 0.8, 3))
-        out.append(SceneObject(start_id + i, kind, _place(kind, m.scaled(s), route, ground, along, lateral, yaw),
+            m, colour = mesh.person(arms_out=rng.uniform(0, 1)), tuple(rng.uniform(0.1, 0.8, 3))
+        out.append(SceneObject(start_id + i, kind, _place(m.scaled(s), route, ground, along, lateral, yaw),
                                colour))
     return out
 
@@ -274,17 +274,17 @@ def _baits(route: np.ndarray, ground: Ground, rng: np.random.Generator, start_id
     wave = 0.02 * np.sin(t * 2 * math.pi / rng.uniform(0.3, 0.6))
     xy = np.column_stack([x0 + t * math.cos(hd) - wave * math.sin(hd), y0 + t * math.sin(hd) + wave * math.cos(hd)])
     path = np.column_stack([xy, -(ground.elevation(xy[:, 0], xy[:, 1]) + 0.0038)])
-    out.append(SceneObject(start_id, "hose", M.tube(path, 0.004, 12), (0.12, 0.45, 0.15)))
+    out.append(SceneObject(start_id, "hose", mesh.tube(path, 0.004, 12), (0.12, 0.45, 0.15)))
     # a pipe of the pipeline's diameter lying on the ground, across the route at an angle
     x1, y1, hd1 = _offset(route, rng.uniform(1.5, 2.0), -0.1)
     a = hd1 + rng.uniform(0.3, 0.8)
     ends = np.array([[x1 - 0.35 * math.cos(a), y1 - 0.35 * math.sin(a)], [x1 + 0.35 * math.cos(a), y1 + 0.35 * math.sin(a)]])
     line = np.linspace(ends[0], ends[1], 12)
     path = np.column_stack([line, -(ground.elevation(line[:, 0], line[:, 1]) + 0.0058)])
-    out.append(SceneObject(start_id + 1, "pipe", M.tube(path, 0.006, 16), (0.50, 0.50, 0.48)))
+    out.append(SceneObject(start_id + 1, "pipe", mesh.tube(path, 0.006, 16), (0.50, 0.50, 0.48)))
     # a curb: 2.5 cm wide, 1.2 cm high, 0.8 m long, beside the route
     x2, y2, hd2 = _offset(route, rng.uniform(2.4, 2.8), -0.22)
-    curb = M.box((-0.4, -0.0125, 0.0), (0.4, 0.0125, 0.012))
+    curb = mesh.box((-0.4, -0.0125, 0.0), (0.4, 0.0125, 0.012))
     out.append(SceneObject(start_id + 2, "curb", curb.placed(x2, y2, -float(ground.elevation(x2, y2)) + 0.003, hd2),
                            (0.62, 0.62, 0.60)))
     return out
