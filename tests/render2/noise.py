@@ -19,8 +19,9 @@ baseline; a disparity error ``e`` px is a depth error ``z^2 e / (fx b)``.
 ``active_stereo`` (RealSense D4xx):
   1. invalid where the second imager does not see the point (the occlusion band beside
      every near edge) and at grazing incidence;
-  2. **edge fattening**: a background pixel within ``fatten_px`` of a disparity jump takes
-     the near surface's disparity with probability ``edge_fatten`` (block matching);
+  2. **edge fattening**: a pixel (valid or occluded) within ``fatten_px`` of a measured surface
+     more than ``jump_px`` nearer takes that surface's disparity with probability
+     ``edge_fatten`` (the block-matching window straddles the edge);
   3. sub-pixel noise ``sigma_disp`` + a smooth bias field ``bias_disp`` (``corr_px``), steps
      of ``disp_step`` (1/32 px);
   4. random holes.
@@ -89,9 +90,10 @@ def active_stereo(z: np.ndarray, second_visible: np.ndarray, cos_incidence: np.n
     """RealSense-D4xx-style noisy depth (metres, 0 = invalid); see the module docstring."""
     fb = fx * baseline
     valid = (z > 0) & second_visible & (cos_incidence > math.cos(math.radians(p["grazing_deg"])))
-    disp = np.where(valid, fb / np.where(z > 0, z, 1.0), 0.0)
-    near, rise = _jump(disp, int(round(p["fatten_px"])))
-    fatten = (rise > p["jump_px"]) & (rng.random(z.shape) < p["edge_fatten"])
+    clean = np.where(z > 0, fb / np.where(z > 0, z, 1.0), 0.0)
+    disp = np.where(valid, clean, 0.0)
+    near, _ = _jump(disp, int(round(p["fatten_px"])))  # the nearest *measured* surface around
+    fatten = (near - clean > p["jump_px"]) & (rng.random(z.shape) < p["edge_fatten"])
     disp = np.where(fatten, near, disp)
     valid |= fatten
     noisy = disp + p["sigma_disp"] * rng.standard_normal(z.shape) + p["bias_disp"] * _correlated(z.shape, p["corr_px"], rng)

@@ -2,6 +2,7 @@
 
     python -m tests.render2 record --seed S --out DIR [--flight KIND] [--frames N] [--profile NAME]
     python -m tests.render2 suite --out DIR [--seed S] [--frames N]
+    python -m tests.render2 score FLIGHT [FLIGHT ...] [--truth-pipeline]
 
 ``suite`` records every flight kind with every profile into ``DIR/render2-PROFILE-KIND``.
 Besides the spec's files each flight has ``render2.json``: the generator, flight kind, seed,
@@ -39,8 +40,9 @@ def _write_json(path: Path, obj: Any) -> None:
     path.write_text(json.dumps(obj, indent=2) + "\n")
 
 
-def record_flight(flight: Flight, profile: Profile, out: Path, seed: int) -> Path:
-    """Render every frame of ``flight`` with ``profile`` into the flight directory ``out``."""
+def record_flight(flight: Flight, profile: Profile, out: Path, seed: int, jpeg: bool = False) -> Path:
+    """Render every frame of ``flight`` with ``profile`` into the flight directory ``out``
+    (colour as JPEG, quality 92, with ``jpeg``: a tenth of the PNG's size, for checked-in data)."""
     out.mkdir(parents=True, exist_ok=True)
     (out / "depth").mkdir(exist_ok=True)
     (out / "rgb").mkdir(exist_ok=True)
@@ -62,8 +64,8 @@ def record_flight(flight: Flight, profile: Profile, out: Path, seed: int) -> Pat
         name = f"{t:.6f}.png"
         cv2.imwrite(str(out / "depth" / name), noise.encode(z, profile.depth_scale))
         bgr, rgb_ids = render_rgb(flight.scene, pose, profile, rng, texture)
-        rgb_name = f"{t + RGB_DELAY:.6f}.png"
-        cv2.imwrite(str(out / "rgb" / rgb_name), bgr)
+        rgb_name = f"{t + RGB_DELAY:.6f}.{'jpg' if jpeg else 'png'}"
+        cv2.imwrite(str(out / "rgb" / rgb_name), bgr, [cv2.IMWRITE_JPEG_QUALITY, 92] if jpeg else [])
         depth_lines.append(f"{t:.6f} depth/{name}")
         rgb_lines.append(f"{t + RGB_DELAY:.6f} rgb/{rgb_name}")
         q = quaternion_xyzw(pose.R)
@@ -81,11 +83,11 @@ def record_flight(flight: Flight, profile: Profile, out: Path, seed: int) -> Pat
     return out
 
 
-def record(kind: str, seed: int, out: Path, frames: int, profile: str) -> Path:
+def record(kind: str, seed: int, out: Path, frames: int, profile: str, jpeg: bool = False) -> Path:
     """Build flight ``kind`` with ``seed`` and record it with sensor ``profile`` into ``out``."""
     if profile not in PROFILES:
         raise ValueError(f"unknown profile {profile!r} (one of {', '.join(PROFILES)})")
-    return record_flight(flight_scene(kind, seed, frames), PROFILES[profile], Path(out), seed)
+    return record_flight(flight_scene(kind, seed, frames), PROFILES[profile], Path(out), seed, jpeg)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -99,18 +101,27 @@ def main(argv: list[str] | None = None) -> int:
     suite = sub.add_parser("suite", help="record every flight kind with every profile")
     suite.add_argument("--out", type=Path, required=True, help="directory for the render2-PROFILE-KIND flights")
     suite.add_argument("--profile", action="append", choices=sorted(PROFILES), help="profiles (default: all)")
+    score = sub.add_parser("score", help="score the onboard and ground-station detectors on recorded flights")
+    score.add_argument("flights", nargs="+", type=Path, help="flight directories (pooled per sensor profile)")
+    score.add_argument("--truth-pipeline", action="store_true", help="gcs detect gets the labelled pipeline")
+    score.add_argument("--workdir", type=Path, default=Path("var/render2-score"), help="detections go here")
     for p in (rec, suite):
         p.add_argument("--seed", type=int, default=1, help="scene / trajectory / noise seed (default 1)")
         p.add_argument("--frames", type=int, default=30, help="frames per flight (default 30)")
+        p.add_argument("--jpeg", action="store_true", help="colour images as JPEG (default PNG)")
         p.add_argument("-q", "--quiet", action="store_true")
     args = ap.parse_args(argv)
-    logging.basicConfig(level=logging.WARNING if args.quiet else logging.INFO, format="%(message)s")
+    logging.basicConfig(level=logging.WARNING if getattr(args, "quiet", False) else logging.INFO, format="%(message)s")
+    if args.cmd == "score":
+        from tests.render2.score import main as score_main
+
+        return score_main(args.flights, args.truth_pipeline, args.workdir)
     if args.frames < 1:
         ap.error("--frames must be at least 1")
     if args.cmd == "record":
-        record(args.flight, args.seed, args.out, args.frames, args.profile)
+        record(args.flight, args.seed, args.out, args.frames, args.profile, args.jpeg)
     else:
         for prof in args.profile or sorted(PROFILES):
             for kind in FLIGHTS:
-                record(kind, args.seed, args.out / f"render2-{prof}-{kind}", args.frames, prof)
+                record(kind, args.seed, args.out / f"render2-{prof}-{kind}", args.frames, prof, args.jpeg)
     return 0
