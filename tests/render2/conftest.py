@@ -3,7 +3,7 @@
 Rendering is deterministic for a seed, so the scoring flights are cached under
 ``var/render2-cache/<key>/`` where the key hashes the renderer's sources and the versions of
 Open3D, NumPy and OpenCV: a change to any of them renders anew (~1-2 s per frame on a busy
-2-core machine; the whole scoring set is about 100 frames). Open3D needs the Debian package
+2-core machine; the whole scoring set is 124 frames). Open3D needs the Debian package
 libusb-1.0-0 (``make test`` installs it); without it these tests skip under a bare ``pytest``
 and fail under ``make test``.
 """
@@ -22,8 +22,9 @@ CHECKED_IN = ROOT / "tests" / "data" / "render2-kinect-mix"
 
 #: (profile, flight kind, frames): the scoring set. Seeds differ per entry.
 SCORING_SET: list[tuple[str, str, int]] = [
-    ("kinect", "bend", 16), ("kinect", "bumpy", 16), ("kinect", "intruders", 20), ("kinect", "nopipe", 12),
-    ("d435", "bend", 12), ("d435", "intruders", 16), ("d435", "nopipe", 10),
+    ("kinect", "bend", 16), ("kinect", "bumpy", 16), ("kinect", "sharp", 12), ("kinect", "intruders", 20),
+    ("kinect", "nopipe", 12), ("d435", "bend", 12), ("d435", "sharp", 10), ("d435", "intruders", 16),
+    ("d435", "nopipe", 10),
 ]
 SCORING_SEED = 101
 

@@ -14,7 +14,10 @@ own geometry and its own clean depth / id buffers.
 - ``pipeline``: a connected visible stretch (segments meeting at a visible bend are joined)
   of at least ``min_visible_length``.
 - ``intruders``: every object with at least one pixel in the RGB or depth id buffer:
-  ``bbox`` / ``bbox_depth`` tight boxes of its pixels (``[u, v, w, h]``, null when absent),
+  ``bbox`` / ``bbox_depth`` tight boxes of its pixels (``[u, v, w, h]``); an object seen
+  only by the depth camera (the D435's depth field is wider than its colour one) gets as
+  ``bbox`` its silhouette's box on the unbounded RGB image plane (outside the image) with
+  ``pixels`` 0 and ``visible`` 0, and ``bbox_depth`` is null for one seen only in colour;
   ``pixels`` its RGB pixel count, ``visible`` = RGB pixels / pixels of its silhouette cast
   alone over the unbounded RGB image plane, ``center`` its 3D box centre (depth camera frame),
   ``distance_to_pipeline`` the horizontal distance from the convex hull of its footprint to
@@ -118,31 +121,22 @@ def _bbox(mask: np.ndarray) -> list[int] | None:
     return [int(us.min()), int(vs.min()), int(us.max() - us.min() + 1), int(vs.max() - vs.min() + 1)]
 
 
-_SCENES: dict[tuple[int, int], o3d.t.geometry.RaycastingScene] = {}
-
-
-def _object_scene(scene: Scene, obj: SceneObject) -> o3d.t.geometry.RaycastingScene:
-    key = (id(scene), obj.id)
-    if key not in _SCENES:
-        rc = o3d.t.geometry.RaycastingScene()
-        rc.add_triangles(o3d.core.Tensor(obj.mesh.vertices.astype(np.float32)),
-                         o3d.core.Tensor(obj.mesh.triangles.astype(np.uint32)))
-        _SCENES[key] = rc
-    return _SCENES[key]
-
-
-def silhouette_pixels(scene: Scene, obj: SceneObject, pose: CameraPose, cam: Pinhole) -> int:
-    """Pixels of ``obj``'s silhouette cast alone, on the unbounded image plane of ``cam``."""
+def silhouette(obj: SceneObject, pose: CameraPose, cam: Pinhole) -> tuple[int, list[int]]:
+    """Pixel count and tight box ``[u, v, w, h]`` of ``obj``'s silhouette cast alone on the
+    unbounded image plane of ``cam`` (the box may reach outside the image)."""
     pc = pose.to_camera(obj.mesh.vertices)
     if np.any(pc[:, 2] <= 1e-3):
-        return 0
+        raise ValueError(f"object {obj.id} reaches behind the camera")
     uv = cam.project(pc)
     u = np.arange(int(np.floor(uv[:, 0].min())), int(np.ceil(uv[:, 0].max())) + 1)
     v = np.arange(int(np.floor(uv[:, 1].min())), int(np.ceil(uv[:, 1].max())) + 1)
     dirs = cam.rays(u, v).reshape(-1, 3) @ pose.R.T
     rays = np.concatenate([np.broadcast_to(pose.t, dirs.shape), dirs], axis=1).astype(np.float32)
-    t = _object_scene(scene, obj).cast_rays(o3d.core.Tensor(rays))["t_hit"].numpy()
-    return int(np.isfinite(t).sum())
+    hit = np.isfinite(obj.raycaster().cast_rays(o3d.core.Tensor(rays))["t_hit"].numpy()).reshape(len(v), len(u))
+    box = _bbox(hit)
+    if box is None:  # thinner than a pixel: the vertices' box
+        return 0, [int(u[0]), int(v[0]), len(u), len(v)]
+    return int(hit.sum()), [box[0] + int(u[0]), box[1] + int(v[0]), box[2], box[3]]
 
 
 def footprint_distance(obj: SceneObject, scene: Scene) -> float | None:
@@ -179,14 +173,14 @@ def frame_labels(flight: Flight, frame: int, t: float, pose: CameraPose, profile
         pixels = int(in_rgb.sum())
         if pixels == 0 and not in_depth.any():
             continue
-        full = silhouette_pixels(scene, obj, pose.rgb(profile), profile.rgb)
+        full, outline = silhouette(obj, pose.rgb(profile), profile.rgb)
         lo, hi = obj.mesh.vertices.min(axis=0), obj.mesh.vertices.max(axis=0)
         dist = distances[obj.id]
         intruders.append({
             "id": obj.id, "class": obj.kind, "third_party": obj.third_party,
             "in_row": bool(dist is not None and dist <= mission["row_distance"]),
             "center": np.round(pose.to_camera(((lo + hi) / 2)[None])[0], 5).tolist(),
-            "bbox": _bbox(in_rgb), "bbox_depth": _bbox(in_depth),
+            "bbox": _bbox(in_rgb) if pixels else outline, "bbox_depth": _bbox(in_depth),
             "visible": round(min(1.0, pixels / full) if full else 0.0, 4), "pixels": pixels,
             "distance_to_pipeline": None if dist is None else round(dist, 5),
         })

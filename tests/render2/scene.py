@@ -92,9 +92,20 @@ class SceneObject:
     mesh: mesh.Mesh
     colour: tuple[float, float, float]
 
+    _alone: o3d.t.geometry.RaycastingScene | None = None
+
     @property
     def third_party(self) -> bool:
         return self.kind in THIRD_PARTY
+
+    def raycaster(self) -> o3d.t.geometry.RaycastingScene:
+        """A scene holding only this object (its unoccluded silhouette, for ``visible``)."""
+        if self._alone is None:
+            rc = o3d.t.geometry.RaycastingScene()
+            rc.add_triangles(o3d.core.Tensor(self.mesh.vertices.astype(np.float32)),
+                             o3d.core.Tensor(self.mesh.triangles.astype(np.uint32)))
+            self._alone = rc
+        return self._alone
 
 
 @dataclass
@@ -178,6 +189,8 @@ FLIGHTS: dict[str, dict] = {
                  "slope": (0.0, 0.0), "bumps": 0.0, "alt": 1.0, "supports": 0.0},
     "bend": {"route": [(-0.5, 0.0), (1.0, 0.0), (1.9, 0.52), (3.2, 0.52)], "pipe": True, "intruders": False,
              "baits": False, "slope": (0.01, 0.0), "bumps": 0.006, "alt": 1.05, "supports": 0.3},
+    "sharp": {"route": [(-0.5, 0.0), (1.2, 0.0), (1.45, 0.433), (1.45, 1.9)], "pipe": True, "intruders": False,
+              "baits": True, "slope": (0.02, 0.01), "bumps": 0.008, "alt": 1.0, "supports": 0.3},  # 60 + 30 deg
     "bumpy": {"route": [(-0.5, 0.05), (1.3, -0.05), (2.2, -0.57), (3.3, -0.62)], "pipe": True, "intruders": False,
               "baits": True, "slope": (0.04, -0.06), "bumps": 0.014, "alt": 1.15, "supports": 0.35},
     "intruders": {"route": [(-0.5, 0.0), (1.4, 0.0), (2.2, 0.35), (3.4, 0.35)], "pipe": True, "intruders": True,

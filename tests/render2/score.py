@@ -51,6 +51,15 @@ def onboard_scores(flights: list[Path]) -> dict[str, Any]:
     return {p: evaluate(d, lab, mission, camera) for p, (d, lab, mission, camera) in pooled.items()}
 
 
+def _run(cmd: list[str]) -> str:
+    """Run a project CLI; its stderr tail becomes the error when it fails."""
+    res = subprocess.run(cmd, capture_output=True, text=True)
+    if res.returncode != 0:
+        tail = " | ".join(res.stderr.strip().splitlines()[-3:])
+        raise RuntimeError(f"{' '.join(cmd[2:5])} ... exited {res.returncode}: {tail}")
+    return res.stdout
+
+
 def gcs_scores(flights: list[Path], workdir: Path, truth_pipeline: bool = False) -> dict[str, dict[str, Any]]:
     """``{profile: gcs evaluate --json figures}`` from the ground station's CLI."""
     workdir.mkdir(parents=True, exist_ok=True)
@@ -58,13 +67,11 @@ def gcs_scores(flights: list[Path], workdir: Path, truth_pipeline: bool = False)
     for flight in flights:
         out = workdir / f"{Path(flight).name}.gcs.jsonl"
         cmd = [sys.executable, "-m", "gcs", "detect", str(flight), "--out", str(out), "-q"]
-        subprocess.run(cmd + (["--truth-pipeline"] if truth_pipeline else []), check=True, capture_output=True)
+        _run(cmd + (["--truth-pipeline"] if truth_pipeline else []))
         by_profile.setdefault(profile_of(flight), []).extend([str(flight), str(out)])
     scores = {}
     for profile, args in by_profile.items():
-        res = subprocess.run([sys.executable, "-m", "gcs", "evaluate", *args, "--json"], check=True,
-                             capture_output=True, text=True)
-        scores[profile] = json.loads(res.stdout)
+        scores[profile] = json.loads(_run([sys.executable, "-m", "gcs", "evaluate", *args, "--json"]))
     return scores
 
 

@@ -16,6 +16,8 @@ from onboard.dataset import FlightReader, read_labels
 
 ROOT = Path(__file__).resolve().parents[2]
 PACKAGE = ROOT / "tests" / "render2"
+# The first test to ask for the scoring flights renders them (~100 frames): longer than the suite's 300 s.
+pytestmark = pytest.mark.timeout(1800)
 
 
 @pytest.fixture(scope="module")
