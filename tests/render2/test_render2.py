@@ -271,3 +271,29 @@ def test_checked_in_flight_reads_through_the_dataset_source(render2_checked_in) 
     assert frame.depth.shape == (reader.camera.depth.height, reader.camera.depth.width)
     assert frame.rgb is not None and frame.rgb.shape[:2] == (reader.camera.rgb.height, reader.camera.rgb.width)
     assert any(lab["pipeline"] for lab in labels) and any(lab["intruders"] for lab in labels)
+
+
+def test_groundtruth_poses_put_labelled_segments_on_the_route(o3d_ready) -> None:  # noqa: ANN001
+    """groundtruth.txt (camera -> world, TUM order) read by the dataset source maps every labelled
+    centre-line endpoint onto the flight's route (render2.json) to within a millimetre."""
+    checked = 0
+    for flight in _flights(o3d_ready):
+        meta = json.loads((flight / "render2.json").read_text())
+        if meta["flight"] == "nopipe":
+            continue
+        route = np.asarray(meta["route"])
+        reader = FlightReader(flight)
+        for lab in read_labels(flight)[::5]:
+            pose = reader.read_frame(int(lab["frame"])).pose
+            assert pose is not None
+            for seg in lab["segments"]:
+                world = pose.apply(np.asarray(seg["endpoints"]))[:, :2]
+                a, b = route[:-1], route[1:]
+                d = b - a
+                t = np.clip(np.einsum("pk,sk->ps", world, d) - np.einsum("sk,sk->s", a, d), 0, None)
+                t = np.minimum(t / np.einsum("sk,sk->s", d, d), 1.0)
+                closest = a[None] + t[..., None] * d[None]
+                gap = np.linalg.norm(world[:, None] - closest, axis=2).min(axis=1)
+                assert gap.max() < 0.001, (flight.name, lab["frame"], gap)
+                checked += 1
+    assert checked >= 10
