@@ -46,7 +46,7 @@ def _cache_key() -> str:
 
     h = hashlib.sha256()
     for path in sorted((ROOT / "tests" / "render2").glob("*.py")):
-        if not path.name.startswith(("test_", "conftest")):
+        if not path.name.startswith(("test_", "conftest", "score")):  # what renders, not what scores
             h.update(path.name.encode() + path.read_bytes())
     h.update(f"{o3d.__version__} {np.__version__} {cv2.__version__} {SCORING_SET} {SCORING_SEED}".encode())
     return h.hexdigest()[:16]
