@@ -13,7 +13,8 @@ import sys
 
 COMMANDS: dict[str, tuple[str, str]] = {
     "detect": ("onboard.perception.cli:detect_main", "run pipeline detection over a recorded flight"),
-    "evaluate": ("onboard.perception.cli:evaluate_main", "score detections against labels.jsonl"),
+    "evaluate": ("onboard.navigation.cli:evaluate_main",
+                 "score detections against labels.jsonl (Tables 7-2/7-3, vision state 7-5/7-6/7-7)"),
     "stream": ("onboard.link.cli:stream_main", "stream frames and detections to the ground station"),
     "fly": ("onboard.navigation.cli:fly_main", "follow the pipeline (closed loop with --sim)"),
     "fixed-wing": ("onboard.navigation.cli:fixed_wing_main", "thesis 6.5 fixed-wing navigator check"),

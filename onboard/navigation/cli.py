@@ -24,7 +24,9 @@ import time
 from pathlib import Path
 from typing import Any
 
-__all__ = ["fly_main", "fixed_wing_main"]
+import numpy as np
+
+__all__ = ["evaluate_main", "fixed_wing_main", "fly_main", "flight_state_score"]
 
 log = logging.getLogger(__name__)
 
@@ -202,9 +204,81 @@ def fly_main(argv: list[str]) -> int:
     if args.report:
         paths = loop.write(report, args.report)
         print(f"report: {paths['report']}\nframes: {paths['csv']}\nplot:   {paths['png']}")
+        if "state_csv" in paths:
+            print(f"state:  {paths['state_csv']}" + (f"\nfollow: {paths['follow_png']}" if "follow_png" in paths else
+                                                     " (no follow plot: matplotlib not installed)"))
+        if report.get("vision_state"):
+            from onboard.perception.evaluate import format_state_tables
+
+            print(format_state_tables([(f"{args.scenario} closed loop", report["vision_state"])]))
     print(json.dumps({k: v for k, v in report.items() if not isinstance(v, list) or k.endswith("events")
                       or k in ("blackouts", "ground_commands")}, indent=2))
     return 0 if report["completed"] or report.get("ended") == "rtl" else 3
+
+
+def flight_state_score(flight: Path, detections: list[Any]) -> dict[str, Any] | None:
+    """Tables 7-5/7-6/7-7 of a recorded flight (labels.jsonl + groundtruth.txt), or None without labels."""
+    from onboard.camera import load_camera
+    from onboard.dataset import read_groundtruth, read_labels, read_list
+    from onboard.navigation.state_eval import score_frames, score_to_dict, state_rows
+
+    labels = read_labels(flight)
+    if not labels:
+        return None
+    camera = load_camera(flight / "camera.json")
+    stamps = [t for t, _ in read_list(flight / "depth.txt")] if (flight / "depth.txt").is_file() else []
+    poses = None
+    if (flight / "groundtruth.txt").is_file() and stamps:
+        gt = read_groundtruth(flight / "groundtruth.txt")
+        gt_t = np.array([t for t, _ in gt])
+        poses = []
+        for t in stamps[:len(labels)]:
+            k = int(np.argmin(np.abs(gt_t - t))) if len(gt_t) else -1
+            poses.append(gt[k][1] if k >= 0 and abs(gt_t[k] - t) <= 0.02 else None)
+    rows, n = state_rows(detections, labels, camera, poses, stamps or None)
+    return score_to_dict(score_frames(rows, n))
+
+
+def evaluate_main(argv: list[str]) -> int:
+    """``python -m onboard evaluate FLIGHT DETECTIONS``: Tables 7-2/7-3 (perception), then 7-5/7-6/7-7.
+
+    The vision-only state estimate (:mod:`onboard.navigation.vision_state`) of every frame
+    is scored against labels.jsonl and groundtruth.txt (:mod:`onboard.navigation.state_eval`);
+    ``--state-json OUT`` writes those tables as JSON.
+    """
+    from onboard.perception.cli import evaluate_main as perception_evaluate
+
+    ap = argparse.ArgumentParser(add_help=False)
+    ap.add_argument("flight")
+    ap.add_argument("detections")
+    ap.add_argument("--state-json", default=None)
+    known, rest = ap.parse_known_args(argv)
+    if "-h" in argv or "--help" in argv:
+        rc = perception_evaluate(argv)
+        print("\nalso: --state-json OUT  write Tables 7-5/7-6/7-7 (vision state estimate) as JSON")
+        return rc
+    pass_on = [a for a in argv if a not in ("--state-json", known.state_json)] if known.state_json else argv
+    rc = perception_evaluate(pass_on)
+    if rc != 0:
+        return rc
+    from onboard.perception.evaluate import format_state_tables, load_detections
+
+    flight = Path(known.flight)
+    try:
+        score = flight_state_score(flight, load_detections(known.detections))
+    except (ValueError, OSError, RuntimeError) as exc:  # SourceError is a RuntimeError
+        print(f"evaluate: {exc}", file=sys.stderr)
+        return 2
+    if score is None:
+        return 0
+    print("\n" + format_state_tables([(flight.name, score)]), flush=True)
+    if known.state_json:
+        try:
+            Path(known.state_json).write_text(json.dumps(score, indent=2) + "\n")
+        except OSError as exc:
+            print(f"evaluate: {known.state_json}: {exc.strerror or exc}", file=sys.stderr)
+            return 2
+    return 0
 
 
 def fixed_wing_main(argv: list[str]) -> int:

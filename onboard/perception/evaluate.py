@@ -317,3 +317,37 @@ def format_report(ev: Evaluation, title: str = "") -> str:
     lines.append("")
     lines.append(f"time per frame: median {ev.ms_median:.2f} ms, p95 {ev.ms_p95:.2f} ms, mean {ev.ms_mean:.2f} ms")
     return "\n".join(lines)
+
+
+def format_state_tables(results: Sequence[tuple[str, dict[str, Any]]]) -> str:
+    """Tables 7-5, 7-6 and 7-7 (vision-only state estimate) as plain text, one row per flight.
+
+    ``results``: ``(label, tables)`` pairs, ``tables`` as
+    :func:`onboard.navigation.state_eval.score_to_dict` returns them (cm and degrees; each
+    quantity ``n, truth_mean, est_mean, est_std, err_mean, err_std, err_rms``).
+    """
+    def f(v: Any) -> str:
+        return "    n/a" if v is None or (isinstance(v, float) and not math.isfinite(v)) else f"{v:7.2f}"
+
+    specs = [("table_7_5_position_cm", "Table 7-5  position of the air-vehicle relative to the pipe, cm "
+              "(along = forward-follow d_ff, cross = cross-follow d_cf, height above the ground plane)",
+              ("along", "cross", "height")),
+             ("table_7_6_displacement_cm", "Table 7-6  frame-to-frame displacement, cm (estimate vs truth)",
+              ("along", "cross", "height")),
+             ("table_7_7_attitude_deg", "Table 7-7  attitude, deg (roll/pitch relative to the ground plane, yaw "
+              "relative to the pipeline; *_level: relative to level, the mean includes the ground slope)",
+              ("roll", "pitch", "yaw", "roll_level", "pitch_level"))]
+    lines: list[str] = []
+    for key, title, quantities in specs:
+        lines.append(title)
+        lines.append(f"  {'flight':<24} {'qty':<11} {'n':>5} | {'truth':>7} {'mean':>7} {'std':>7} | "
+                     f"{'err':>7} {'err std':>7} {'err rms':>7}")
+        for name, res in results:
+            for q in quantities:
+                s = res.get(key, {}).get(q)
+                if not s:
+                    continue
+                lines.append(f"  {name[:24]:<24} {q:<11} {s['n']:>5} | {f(s['truth_mean'])} {f(s['est_mean'])} "
+                             f"{f(s['est_std'])} | {f(s['err_mean'])} {f(s['err_std'])} {f(s['err_rms'])}")
+        lines.append("")
+    return "\n".join(lines).rstrip() + "\n"
