@@ -111,7 +111,16 @@ def fly_main(argv: list[str]) -> int:
                     help="inject a sensor blackout START s after take-off for DUR s (repeatable)")
     ap.add_argument("--threat", action="append", default=[], metavar="START:DUR",
                     help="inject a ground-station loiter request (threat) START s after take-off for DUR s")
-    ap.add_argument("--wind", type=float, default=0.0, help="gust acceleration sigma, m/s^2")
+    w = ap.add_argument_group("weather and lag (simulated autopilot; onboard.navigation.weather)")
+    w.add_argument("--wind", type=float, default=0.0, help="steady wind, m/s")
+    w.add_argument("--wind-from", type=float, default=270.0, help="direction the wind blows from, deg (default west)")
+    w.add_argument("--gust", type=float, default=0.0, help="Dryden turbulence sigma_u = sigma_v, m/s (MIL-F-8785C)")
+    w.add_argument("--latency", type=float, default=0.0, help="camera latency, capture -> navigator, s")
+    w.add_argument("--autopilot-lag", type=float, default=0.0,
+                   help="first-order time constant of the autopilot's velocity response, s")
+    w.add_argument("--frame-drop", type=float, default=0.0, help="probability of losing a frame, 0..1")
+    w.add_argument("--no-latency-compensation", action="store_true",
+                   help="pair each detection with the vehicle state at its delivery, not at its capture")
     ap.add_argument("--max-duration", type=float, default=150.0,
                     help="give up after this many seconds of flight (inf: no limit)")
     ap.add_argument("--end-hold", type=float, default=2.0,
@@ -146,6 +155,12 @@ def fly_main(argv: list[str]) -> int:
         ap.error(str(exc))
     if not args.sim and not args.connect:
         ap.error("give --sim (simulated closed loop) or --connect CONN (a real autopilot or SITL)")
+    for name in ("wind", "gust", "latency", "autopilot_lag"):
+        v = getattr(args, name)
+        if not math.isfinite(v) or v < 0:
+            ap.error(f"--{name.replace('_', '-')} must be a finite number >= 0")
+    if not 0.0 <= args.frame_drop < 1.0:
+        ap.error("--frame-drop must be in [0, 1)")
 
     from onboard.autopilot.client import AutopilotError
     from onboard.navigation.closed_loop import ClosedLoop, FlightConfig
@@ -158,7 +173,9 @@ def fly_main(argv: list[str]) -> int:
                        resolution=args.resolution, seed=args.seed, fps=args.fps, altitude=args.altitude,
                        cross_follow=args.cross_follow, speed=args.speed, rate_of_turn=args.rate_of_turn,
                        frame=args.frame, blackouts=blackouts, threats=threats, max_duration=args.max_duration,
-                       end_hold=args.end_hold, wind=args.wind, connection=args.connect, signing_key=args.signing_key,
+                       end_hold=args.end_hold, wind=args.wind, wind_from=args.wind_from, gust=args.gust,
+                       latency=args.latency, response_tau=args.autopilot_lag, frame_drop=args.frame_drop,
+                       latency_compensation=not args.no_latency_compensation, connection=args.connect, signing_key=args.signing_key,
                        sim_log=args.sim_log, ground=ground)
     frames = None
     camera = None
@@ -211,8 +228,8 @@ def fly_main(argv: list[str]) -> int:
             from onboard.perception.evaluate import format_state_tables
 
             print(format_state_tables([(f"{args.scenario} closed loop", report["vision_state"])]))
-    print(json.dumps({k: v for k, v in report.items() if not isinstance(v, list) or k.endswith("events")
-                      or k in ("blackouts", "ground_commands")}, indent=2))
+    print(json.dumps({k: v for k, v in report.items() if k != "vision_state" and (not isinstance(v, list) or k.endswith("events")
+                      or k in ("blackouts", "ground_commands"))}, indent=2))
     return 0 if report["completed"] or report.get("ended") == "rtl" else 3
 
 

@@ -63,7 +63,8 @@ from onboard.camera import CameraModel
 from onboard.geometry import Pose, rotation_rpy
 from onboard.navigation.course import offset_course
 from onboard.navigation.navigator import LoiterReason, NavCommand, Navigator, NavigatorConfig, NavState, VehicleState
-from onboard.navigation.report import corner_tads, course_errors, draw_course_plot
+from onboard.navigation.report import corner_tads, course_errors, draw_course_plot, write_follow_plot
+from onboard.navigation.state_eval import FrameState, frame_state, score_frames, score_to_dict
 from onboard.perception.types import PipelineDetection
 from onboard.sources.base import Frame
 
@@ -172,7 +173,13 @@ class FlightConfig:
     threats: list[tuple[float, float]] = field(default_factory=list)  # GCS loiter requests (start, duration)
     max_duration: float = 150.0
     end_hold: float = 2.0
-    wind: float = 0.0
+    wind: float = 0.0  # steady wind, m/s (from wind_from deg)
+    wind_from: float = 270.0  # deg; 270 = from the west, a crosswind on the first (north) leg
+    gust: float = 0.0  # Dryden turbulence sigma_u, m/s
+    latency: float = 0.0  # camera latency, capture -> navigator, s (processing included when longer)
+    response_tau: float = 0.0  # first-order lag of the autopilot's velocity response, s
+    frame_drop: float = 0.0  # probability that a frame is lost
+    latency_compensation: bool = True  # navigator gets the capture-time vehicle state (else the delivery-time one)
     connection: str | None = None  # an external autopilot instead of the simulated one
     signing_key: str | None = None
     sim_log: str | None = None  # where the simulated autopilot's output goes
@@ -190,6 +197,8 @@ class _FrameResult:
     visible: bool | None
     render_ms: float
     blackout: bool
+    truth: dict[str, Any] | None = None
+    ready_t: float = 0.0  # delivery time to the navigator (capture + latency)
 
 
 def _free_udp_port() -> int:
@@ -263,6 +272,9 @@ class ClosedLoop:
         self._sim_out: Any = None
         self.client: AutopilotClient | None = None
         self.rows: list[dict[str, Any]] = []
+        self.state_rows: list[FrameState] = []  # vision state estimate vs truth, per frame (Tables 7-5..7-7)
+        self.dropped_frames = 0
+        self._pending: list[_FrameResult] = []  # perception results waiting out the camera latency
         self.track: list[tuple[float, float, float, str, str]] = []  # t, n, e, nav state, mode
         self.mode_changes: list[dict[str, Any]] = []
         self.worker_error: str | None = None
@@ -294,7 +306,9 @@ class ClosedLoop:
         port = _free_udp_port()
         start, yaw = ds[0], math.degrees(ds[1])
         cmd = [sys.executable, "-m", "onboard.sim.autopilot", "--listen", f"udpin:127.0.0.1:{port}",
-               "--start", f"{start[0]:.4f},{start[1]:.4f}", "--yaw", f"{yaw:.3f}", "--wind", str(self.cfg.wind),
+               "--start", f"{start[0]:.4f},{start[1]:.4f}", "--yaw", f"{yaw:.3f}", "--wind-speed", str(self.cfg.wind),
+               "--wind-from", str(self.cfg.wind_from), "--gust", str(self.cfg.gust),
+               "--gust-altitude", str(self.altitude), "--response-tau", str(self.cfg.response_tau),
                "--seed", str(self.cfg.seed), "--comp-timeout", str(self.cfg.comp_timeout),
                "--duration", str(self.cfg.max_duration + 120)]
         if self.cfg.signing_key:
@@ -363,6 +377,7 @@ class ClosedLoop:
     def _perception_worker(self) -> None:
         period = 1.0 / max(self.cfg.fps, 0.1)
         index = 0
+        drops = np.random.default_rng(self.cfg.seed + 104729)
         source = iter(self.frames) if self.frames is not None else None
         try:
             while not self.stop.is_set():
@@ -373,7 +388,8 @@ class ClosedLoop:
                     time.sleep(0.01)
                     continue
                 ft = self.flight_t0 or 0.0
-                blackout = _in_windows(self.now() - ft, self.cfg.blackouts) if self.flight_t0 else False
+                t_capture = self.now()
+                blackout = _in_windows(t_capture - ft, self.cfg.blackouts) if self.flight_t0 else False
                 t_r = time.perf_counter()
                 if source is not None:
                     frame = next(source, None)
@@ -388,8 +404,11 @@ class ClosedLoop:
                 valid = float(np.count_nonzero(frame.depth)) / max(frame.depth.size, 1)
                 det = self.detect(frame)
                 visible = None if frame.truth is None else bool(frame.truth.get("pipeline", False))
-                self.results.put(_FrameResult(self.now(), index, vehicle, det, valid >= 0.05, visible, render_ms,
-                                              blackout))
+                if self.cfg.frame_drop > 0 and drops.random() < self.cfg.frame_drop:
+                    self.dropped_frames += 1
+                else:
+                    self.results.put(_FrameResult(t_capture, index, vehicle, det, valid >= 0.05, visible, render_ms,
+                                                  blackout, frame.truth, max(self.now(), t_capture + self.cfg.latency)))
                 if self.link is not None:
                     self._stream(frame, det, vehicle)
                 index += 1
@@ -423,6 +442,10 @@ class ClosedLoop:
     def _record(self, r: _FrameResult, cmd: NavCommand | None) -> None:
         p = r.vehicle.position
         assert p is not None
+        if r.truth is not None and not r.blackout:
+            fs = frame_state(r.detection, r.truth, self.camera, r.t, (r.vehicle.roll, r.vehicle.pitch))
+            if fs is not None:
+                self.state_rows.append(fs)
         self.rows.append({
             "t": round(r.t, 3), "frame": r.index, "north": round(float(p[0]), 4), "east": round(float(p[1]), 4),
             "down": round(float(p[2]), 4), "yaw_deg": round(math.degrees(r.vehicle.yaw), 2),
@@ -524,12 +547,11 @@ class ClosedLoop:
                 self.latest = vehicle
             self._threat_windows(self.now() - self.flight_t0)
             done = [(p, *self._ground_command(p.cmd)) for p in self.bridge.take()]
-            while True:
-                try:
-                    r = self.results.get_nowait()
-                except queue.Empty:
-                    break
-                self.navigator.observe(r.t, r.detection, r.vehicle, r.sensor_ok)
+            for r in self._delivered():
+                if cfg.latency_compensation:
+                    self.navigator.observe(self.now(), r.detection, r.vehicle, r.sensor_ok, captured_t=r.t)
+                else:  # the naive pairing: the detection with the state at delivery
+                    self.navigator.observe(self.now(), r.detection, vehicle, r.sensor_ok)
                 self._record(r, last_cmd)
             cmd = self.navigator.step(self.now(), vehicle)
             last_cmd = cmd
@@ -556,6 +578,18 @@ class ClosedLoop:
                     return True
             time.sleep(max(0.0, period - (time.monotonic() - tick)))
         return False
+
+    def _delivered(self) -> list[_FrameResult]:
+        """Perception results whose latency has elapsed, oldest first (the rest stay pending)."""
+        while True:
+            try:
+                self._pending.append(self.results.get_nowait())
+            except queue.Empty:
+                break
+        now = self.now()
+        ready = [r for r in self._pending if r.ready_t <= now]
+        self._pending = [r for r in self._pending if r.ready_t > now]
+        return ready
 
     def _threat_windows(self, ft: float) -> None:
         """Injected ground loiter requests (``--threat``): set and cleared on the window edges only,
@@ -674,11 +708,18 @@ class ClosedLoop:
         out["blackouts"] = [self._blackout_response(s, d) for s, d in self.cfg.blackouts]
         ms = [r["detect_ms"] for r in rows]
         out["detect_ms_median"] = round(float(np.median(ms)), 2) if ms else None
+        out["weather"] = {"wind_mps": self.cfg.wind, "wind_from_deg": self.cfg.wind_from, "gust_mps": self.cfg.gust,
+                          "latency_s": self.cfg.latency, "response_tau_s": self.cfg.response_tau,
+                          "frame_drop": self.cfg.frame_drop, "dropped_frames": self.dropped_frames,
+                          "latency_compensation": self.cfg.latency_compensation}
         fr = [r["t"] for r in rows]
         out["perception_hz"] = round((len(fr) - 1) / (fr[-1] - fr[0]), 2) if len(fr) > 1 else None
         if self.worker_error:
             out["perception_error"] = self.worker_error
         out["ended"] = self.ended or ("completed" if completed else "error")
+        srows = [r for r in self.state_rows if r.t >= ft0]
+        if srows:
+            out["vision_state"] = score_to_dict(score_frames(srows, len(rows)))
         if self.offset_changes:
             out["offset_changes"] = list(self.offset_changes)
         if self.cfg.ground is not None:
@@ -741,6 +782,7 @@ class ClosedLoop:
         p.parent.mkdir(parents=True, exist_ok=True)
         csv_path, png_path, track_path = p.with_suffix(".csv"), p.with_suffix(".png"), p.with_name(p.stem + "_track.csv")
         report = {**report, "frames_csv": csv_path.name, "track_csv": track_path.name, "plot_png": png_path.name}
+        paths: dict[str, str] = {}
         p.write_text(json.dumps(report, indent=2) + "\n")
         if self.rows:
             with csv_path.open("w", newline="") as f:
@@ -752,6 +794,8 @@ class ClosedLoop:
             w2.writerow(["t", "north", "east", "state", "mode"])
             ft0 = self.flight_t0 or 0.0
             w2.writerows([(round(t - ft0, 3), round(n, 4), round(e, 4), s, m) for t, n, e, s, m in self.track])
+        if self.state_rows:
+            paths.update(self._write_follow(p))
         if self.route is not None:
             loiters = []
             for ev in report.get("loiter_events", []):
@@ -762,5 +806,27 @@ class ClosedLoop:
             draw_course_plot(png_path, self.route, self.nav_config.cross_follow,
                              np.array([(n, e) for _, n, e, _, _ in self.track]) if self.track else np.zeros((0, 2)),
                              loiters, title=f"{self.cfg.scenario}: flown course")
-        return {"report": str(p), "csv": str(csv_path), "track": str(track_path), "png": str(png_path)}
+        return {"report": str(p), "csv": str(csv_path), "track": str(track_path), "png": str(png_path), **paths}
+
+    def _write_follow(self, p: Path) -> dict[str, str]:
+        """Figure 7-16 data: per-frame vision estimate and truth of d_ff, d_cf, height, attitude (CSV + PNG)."""
+        ft0 = self.flight_t0 or 0.0
+        rows = [r for r in self.state_rows if r.t >= ft0]
+        path = p.with_name(p.stem + "_state.csv")
+        keys = ("along", "cross", "height", "roll", "pitch", "yaw")
+        with path.open("w", newline="") as f:
+            w = csv.writer(f)
+            w.writerow(["t", "frame", *[f"{k}_est" for k in keys], *[f"{k}_truth" for k in keys]])
+            for r in rows:
+                w.writerow([round(r.t - ft0, 3), r.frame, *[round(getattr(r.est, k), 5) for k in keys],
+                            *[round(getattr(r.truth, k), 5) for k in keys]])
+        out = {"state_csv": str(path)}
+        t = np.array([r.t - ft0 for r in rows])
+        est = np.array([(r.est.along, r.est.cross) for r in rows]).reshape(-1, 2)
+        tru = np.array([(r.truth.along, r.truth.cross) for r in rows]).reshape(-1, 2)
+        png = p.with_name(p.stem + "_follow.png")
+        if write_follow_plot(png, t, est, tru, self.nav_config.cross_follow,
+                             title=f"{self.cfg.scenario}: forward/cross-follow distances (Figure 7-16)"):
+            out["follow_png"] = str(png)
+        return out
 

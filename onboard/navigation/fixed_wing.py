@@ -67,15 +67,24 @@ class FixedWingParams:
         return G * math.tan(self.max_bank) / self.speed
 
 
+#: JSBSim J3Cub: 25 m/s (49 kt, cruise of the Cub well above its ~17 m/s stall) at 100 m, bank limit 30 deg.
+JSBSIM_PARAMS = FixedWingParams(speed=25.0, altitude=100.0, max_bank=math.radians(30.0))
+
+
 def fly_fixed_wing(route: np.ndarray = ROUTE_AJ, anticipate: bool = True, params: FixedWingParams | None = None,
-                   loiter_time: float = 120.0, average_turn_fraction: float = 0.7) -> dict[str, Any]:
+                   loiter_time: float = 120.0, average_turn_fraction: float = 0.7,
+                   dynamics: str = "kinematic") -> dict[str, Any]:
     """Fly ``route`` (N, 2) from its first waypoint on its first course; returns samples and metrics.
 
     The navigator's rate of turn (Eq. 6-5) is ``average_turn_fraction`` of the rate at the
     bank limit (the thesis's look-up of the average rate, which is below the maximum because
-    of the roll-in and roll-out).
+    of the roll-in and roll-out). ``dynamics``: ``"kinematic"`` (this module's coordinated-turn
+    model) or ``"jsbsim"`` (the J3Cub of :class:`onboard.navigation.jsbsim_plant.J3CubPlant`,
+    default parameters :data:`JSBSIM_PARAMS`).
     """
-    p = params or FixedWingParams()
+    if dynamics not in ("kinematic", "jsbsim"):
+        raise ValueError(f"dynamics must be kinematic or jsbsim, got {dynamics!r}")
+    p = params or (JSBSIM_PARAMS if dynamics == "jsbsim" else FixedWingParams())
     route = np.asarray(route, dtype=np.float64)
     rate = average_turn_fraction * p.max_turn_rate
     cfg = NavigatorConfig(speed=p.speed, cross_follow=0.0, rate_of_turn=rate, anticipate=anticipate,
@@ -86,11 +95,17 @@ def fly_fixed_wing(route: np.ndarray = ROUTE_AJ, anticipate: bool = True, params
     pos = route[0].astype(np.float64).copy()
     psi = math.atan2(d0[1], d0[0])
     phi = 0.0
+    plant = None
+    if dynamics == "jsbsim":
+        from onboard.navigation.jsbsim_plant import J3CubPlant
+
+        plant = J3CubPlant(pos, psi, p.altitude, p.speed, p.max_bank)
     psi_d = psi
     psi_d_prev: float | None = None
     rate_ff = 0.0
     t = 0.0
     samples: list[tuple[float, float, float, float, float, str]] = []
+    heights: list[float] = []
     loiter_t: float | None = None
     t_max = 3.0 * float(np.linalg.norm(np.diff(route, axis=0), axis=1).sum()) / p.speed + loiter_time
     while t < t_max:
@@ -110,12 +125,17 @@ def fly_fixed_wing(route: np.ndarray = ROUTE_AJ, anticipate: bool = True, params
         rate_d = float(wrap_angle(psi_d - psi_d_prev)) / p.dt if psi_d_prev is not None else 0.0
         rate_ff = 0.8 * rate_ff + 0.2 * float(np.clip(rate_d, -p.max_turn_rate, p.max_turn_rate))
         psi_d_prev = psi_d
-        phi_ff = math.atan(p.speed * rate_ff / G)
-        phi_d = float(np.clip(phi_ff + p.heading_gain * wrap_angle(psi_d - psi), -p.max_bank, p.max_bank))
-        phi += float(np.clip((phi_d - phi) / p.roll_tau, -p.max_roll_rate, p.max_roll_rate)) * p.dt
-        phi = float(np.clip(phi, -p.max_bank, p.max_bank))
-        psi = float(wrap_angle(psi + G * math.tan(phi) / p.speed * p.dt))
-        pos += p.speed * p.dt * np.array([math.cos(psi), math.sin(psi)])
+        if plant is not None:
+            st = plant.step(p.dt, psi_d, rate_ff)
+            pos, psi, phi = np.array([st["north"], st["east"]]), st["psi"], st["phi"]
+            heights.append(st["height"])
+        else:
+            phi_ff = math.atan(p.speed * rate_ff / G)
+            phi_d = float(np.clip(phi_ff + p.heading_gain * wrap_angle(psi_d - psi), -p.max_bank, p.max_bank))
+            phi += float(np.clip((phi_d - phi) / p.roll_tau, -p.max_roll_rate, p.max_roll_rate)) * p.dt
+            phi = float(np.clip(phi, -p.max_bank, p.max_bank))
+            psi = float(wrap_angle(psi + G * math.tan(phi) / p.speed * p.dt))
+            pos += p.speed * p.dt * np.array([math.cos(psi), math.sin(psi)])
         samples.append((t, pos[0], pos[1], psi, phi, cmd.state.value))
         t += p.dt
     arr = np.array([s[:5] for s in samples])
@@ -131,6 +151,9 @@ def fly_fixed_wing(route: np.ndarray = ROUTE_AJ, anticipate: bool = True, params
         "per_turn_max_m": [round(float(v), 2) for v in _per_turn_peaks(arr[on_route, 1:3], xr, route)],
         "max_bank_deg": round(math.degrees(float(np.abs(arr[:, 4]).max())), 1),
         "rate_of_turn_dps": round(math.degrees(rate), 1),
+        "dynamics": dynamics, "speed_mps": p.speed, "altitude_m": p.altitude,
+        "max_bank_limit_deg": round(math.degrees(p.max_bank), 1),
+        "height_range_m": [round(min(heights), 1), round(max(heights), 1)] if heights else None,
         "track": arr,
         "on_route": on_route,
     }
@@ -156,10 +179,11 @@ def _per_turn_peaks(points: np.ndarray, xt: np.ndarray, route: np.ndarray) -> li
     return peaks
 
 
-def compare(params: FixedWingParams | None = None) -> dict[str, Any]:
+def compare(params: FixedWingParams | None = None, dynamics: str = "kinematic", loiter_time: float = 120.0
+            ) -> dict[str, Any]:
     """Both runs and the peak cross-track ratio (no anticipation / TAD)."""
-    tad = fly_fixed_wing(anticipate=True, params=params)
-    arr = fly_fixed_wing(anticipate=False, params=params)
+    tad = fly_fixed_wing(anticipate=True, params=params, dynamics=dynamics, loiter_time=loiter_time)
+    arr = fly_fixed_wing(anticipate=False, params=params, dynamics=dynamics, loiter_time=loiter_time)
     return {"tad": tad, "arrival": arr,
             "peak_ratio": round(arr["cross_track_max_m"] / max(tad["cross_track_max_m"], 1e-9), 2)}
 
@@ -186,8 +210,14 @@ def _plot(path: Path, res: dict[str, Any]) -> None:
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(prog="python -m onboard.navigation.fixed_wing", description=__doc__.split("\n")[0])
     ap.add_argument("--out", default=None, help="directory for fixed_wing.json and fixed_wing.png")
+    ap.add_argument("--dynamics", choices=("kinematic", "jsbsim"), default="kinematic",
+                    help="kinematic coordinated-turn model (default) or JSBSim's J3Cub (needs jsbsim, in the dev extra)")
     args = ap.parse_args(argv)
-    res = compare()
+    try:
+        res = compare(dynamics=args.dynamics)
+    except RuntimeError as exc:
+        print(f"fixed-wing: {exc}", file=sys.stderr)
+        return 2
     summary = {k: ({kk: vv for kk, vv in v.items() if kk not in ("track", "on_route")} if isinstance(v, dict) else v)
                for k, v in res.items()}
     print(json.dumps(summary, indent=2))

@@ -38,11 +38,15 @@ class LockstepResult:
 def lockstep_flight(feed: Any, detect: Callable[[Frame], PipelineDetection], config: NavigatorConfig,
                     start_along: float = 0.15, control_dt: float = 0.05, frame_every: int = 2,
                     max_time: float = 120.0, end_hold: float = 1.0, blackouts: list[tuple[float, float]] | None = None,
-                    params: VehicleParams | None = None) -> LockstepResult:
+                    params: VehicleParams | None = None, latency: float = 0.0, frame_drop: float = 0.0,
+                    latency_compensation: bool = True, seed: int = 0) -> LockstepResult:
     """Fly ``feed.route`` from a hover at the start of the desired course; returns the samples.
 
     ``frame_every`` control steps per perception frame (2 at 0.05 s = 10 Hz). Blackouts
-    ``(start, duration)`` zero the depth images.
+    ``(start, duration)`` zero the depth images. Weather and autopilot lag are in ``params``
+    (wind_speed, gust, response_tau); ``latency`` (s) delays each detection from its capture
+    to the navigator, ``frame_drop`` loses frames at random (``seed``), and without
+    ``latency_compensation`` a detection is paired with the vehicle state at its delivery.
     """
     route = np.asarray(feed.route, dtype=np.float64)
     course = offset_course(route, config.cross_follow)
@@ -58,6 +62,8 @@ def lockstep_flight(feed: Any, detect: Callable[[Frame], PipelineDetection], con
     completed = False
     k = 0
     t = 0.0
+    rng = np.random.default_rng(seed + 104729)
+    pending: list[tuple[float, VehicleState, PipelineDetection, bool]] = []
     while t < max_time:
         roll, pitch = veh.roll_pitch
         vs = VehicleState(t=t, yaw=veh.yaw, position=veh.position.copy(), velocity=veh.velocity.copy(), roll=roll,
@@ -69,10 +75,19 @@ def lockstep_flight(feed: Any, detect: Callable[[Frame], PipelineDetection], con
                 frame.depth = np.zeros_like(frame.depth)
             det = detect(frame)
             ok = np.count_nonzero(frame.depth) >= 0.05 * frame.depth.size
-            nav.observe(t, det, vs, ok)
+            dropped = frame_drop > 0 and rng.random() < frame_drop
+            if not dropped:
+                pending.append((t, vs, det, bool(ok)))
             rows.append({"t": t, "frame": k // frame_every, "detected": det.pipeline, "segments": det.segments,
                          "visible": None if frame.truth is None else frame.truth.get("pipeline"),
-                         "state": nav.state.value, "blackout": blackout, "position": vs.position, "vehicle": vs})
+                         "state": nav.state.value, "blackout": blackout, "position": vs.position, "vehicle": vs,
+                         "detection": det, "truth": frame.truth, "dropped": dropped})
+        while pending and pending[0][0] + latency <= t + 1e-9:
+            tc, vc, det_c, ok_c = pending.pop(0)
+            if latency_compensation:
+                nav.observe(t, det_c, vc, ok_c, captured_t=tc)
+            else:
+                nav.observe(t, det_c, vs, ok_c)
         cmd = nav.step(t, vs)
         if cmd.kind == "loiter":
             if hold is None:

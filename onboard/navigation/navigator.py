@@ -191,6 +191,7 @@ class Navigator:
         self.body_chain: Chain | None = None
         self.body_end_evidence = 0
         self.body_offset = np.zeros(2)
+        self.body_offset_t: float | None = None  # time the body offset refers to
         self.last_step_t: float | None = None
         self.events: list[tuple[float, str, str]] = []  # (t, state, reason)
 
@@ -203,11 +204,20 @@ class Navigator:
             self.holds.discard(reason)
 
     def observe(self, t: float, detection: PipelineDetection | None, vehicle: VehicleState,
-                sensor_ok: bool = True) -> None:
-        """One perception result at time ``t`` (s) with the vehicle state of that frame.
+                sensor_ok: bool = True, captured_t: float | None = None) -> None:
+        """One perception result delivered at time ``t`` (s) with the vehicle state of the frame's capture.
 
         ``sensor_ok`` False means the depth image itself was unusable (blackout); a valid
         image without a pipeline is ``detection.pipeline == False``.
+
+        Latency compensation: ``vehicle`` must be the state at the capture time ``captured_t``
+        (the frame's timestamp matched to telemetry), not at delivery. In world mode the
+        segments are then placed where they were seen, and the latency costs nothing but
+        staleness of a static map. In body mode the course is vehicle-centred, so it is moved
+        back by the distance flown since the capture, ``velocity * (t - captured_t)`` -- the
+        pipe's position predicted forward by the measured latency. The thesis (6.3, 2 fps
+        detection) ignores the latency; at 0.1 m/s, 100 ms is 1 cm along-track, and at the
+        0.5 rad/s rate of turn 3 deg of heading, which is why world mode must use the capture pose.
         """
         self.last_frame_t = t
         if not sensor_ok:
@@ -239,6 +249,9 @@ class Navigator:
             self.route.update(segs, heading)
         else:
             self._observe_body(segs, heading)
+            late = 0.0 if captured_t is None else max(0.0, t - captured_t)
+            self.body_offset = late * np.asarray(vehicle.velocity[:2], dtype=np.float64)
+            self.body_offset_t = t
 
     def _agl_from_plane(self, plane: np.ndarray) -> float:
         """Height of the body origin above the ground plane (camera frame plane ``n.p + D = 0``)."""
@@ -285,7 +298,9 @@ class Navigator:
         dt = 0.0 if self.last_step_t is None else float(np.clip(t - self.last_step_t, 0.0, 0.5))
         self.last_step_t = t
         if c.frame == "body":
-            self.body_offset = self.body_offset + dt * np.asarray(vehicle.velocity[:2], dtype=np.float64)
+            since = dt if self.body_offset_t is None else float(np.clip(t - self.body_offset_t, 0.0, 0.5))
+            self.body_offset = self.body_offset + since * np.asarray(vehicle.velocity[:2], dtype=np.float64)
+            self.body_offset_t = t
         if self.agl is not None:
             self.agl -= dt * float(vehicle.velocity[2])  # dead-reckon between plane fits
         vz = self._climb()
@@ -410,6 +425,14 @@ class Navigator:
         chi_d = heading_demand(chi_c, e, c.lookahead)
         self.chi_cmd = chi_c
         v = np.array([speed * math.cos(chi_d), speed * math.sin(chi_d), vz])
+        if speed < c.speed:
+            # slowing down at the end: keep the full cross-track authority (-V sin(atan(e / L)))
+            # -- scaled by the along speed, a steady crosswind would hold the vehicle off the course
+            # short of the end, where neither the arrival nor the along-track test ever fires
+            u = np.array([math.cos(chi_c), math.sin(chi_c)])
+            n = np.array([-math.sin(chi_c), math.cos(chi_c)])
+            delta = math.atan2(e, c.lookahead)
+            v[:2] = speed * math.cos(delta) * u - c.speed * math.sin(delta) * n
         if speed < 1e-3:
             # stopped at the end of the known route: close the cross-track error sideways
             n = np.array([-math.sin(chi_c), math.cos(chi_c)])

@@ -17,7 +17,7 @@ import numpy as np
 
 from onboard.navigation.course import course_angle_change, offset_course, turn_anticipation_distance
 
-__all__ = ["corner_tads", "course_errors", "draw_course_plot"]
+__all__ = ["corner_tads", "course_errors", "draw_course_plot", "write_follow_plot"]
 
 
 def corner_tads(course: np.ndarray, speed: float, rate_of_turn: float) -> np.ndarray:
@@ -129,3 +129,37 @@ def draw_course_plot(path: str | Path, route: np.ndarray, cross_follow: float, t
     Path(path).parent.mkdir(parents=True, exist_ok=True)
     if not cv2.imwrite(str(path), img):
         raise OSError(f"{path}: cannot write PNG")
+
+
+def write_follow_plot(path: str | Path, t: np.ndarray, est: np.ndarray, truth: np.ndarray, desired_cf: float,
+                      title: str = "") -> bool:
+    """Figure 7-16: forward-follow ``d_ff`` and cross-follow ``d_cf`` distances over time (PNG).
+
+    ``est`` / ``truth`` ``(M, 2)`` columns (d_ff, d_cf) in metres, NaN where no pipe segment was
+    scored; ``t`` seconds. Drawn with matplotlib when it is importable (the dev extras), else
+    nothing is written and False returned -- the aircraft does not need it.
+    """
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:
+        return False
+    fig, axes = plt.subplots(2, 1, figsize=(9, 5.5), sharex=True)
+    for ax, k, name in ((axes[0], 0, "forward-follow $d_{ff}$"), (axes[1], 1, "cross-follow $d_{cf}$")):
+        ax.plot(t, 100 * truth[:, k], color="0.6", lw=2.5, label="truth (labels)")
+        ax.plot(t, 100 * est[:, k], ".", ms=3, color="tab:blue", label="estimated (vision)")
+        if k == 1:
+            ax.axhline(100 * desired_cf, color="tab:green", ls="--", lw=1, label=f"desired {100 * desired_cf:g} cm")
+        ax.set_ylabel(f"{name}, cm")
+        ax.grid(alpha=0.3)
+        ax.legend(loc="upper right", fontsize=8)
+    axes[1].set_xlabel("time since take-off, s")
+    if title:
+        axes[0].set_title(title)
+    fig.tight_layout()
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(str(path), dpi=110)
+    plt.close(fig)
+    return True

@@ -104,6 +104,12 @@ class VehicleParams:
     rtl_alt: float = 1.5  # m above home
     wind_sigma: float = 0.0  # gust acceleration standard deviation, m/s^2
     wind_tau: float = 2.0  # s, gust correlation time
+    wind_speed: float = 0.0  # steady wind, m/s (onboard.navigation.weather.Wind)
+    wind_from_deg: float = 270.0  # where it blows from, deg (0 = north, 90 = east)
+    gust: float = 0.0  # Dryden turbulence intensity sigma_u = sigma_v, m/s (MIL-F-8785C low altitude)
+    gust_altitude: float = 1.0  # m, sets the Dryden scale lengths
+    drag_rate: float = 0.5  # 1/s: wind -> acceleration (linear rotor drag over mass); the thrust tilts against it
+    response_tau: float = 0.0  # s, first-order lag of the autopilot's response to a new velocity target
     seed: int = 0
 
 
@@ -118,9 +124,17 @@ class VehicleModel:
     yaw_rate: float = 0.0
     accel: np.ndarray = field(default_factory=lambda: np.zeros(3))
     gust: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    wind: np.ndarray = field(default_factory=lambda: np.zeros(3))  # current wind vector, NED m/s
+    target: np.ndarray | None = None  # the lagged velocity target (response_tau)
 
     def __post_init__(self) -> None:
         self._rng = np.random.default_rng(self.params.seed)
+        self._wind = None
+        p = self.params
+        if p.wind_speed > 0 or p.gust > 0:
+            from onboard.navigation.weather import Wind
+
+            self._wind = Wind(p.wind_speed, p.wind_from_deg, p.gust, p.gust_altitude, p.seed + 7919)
 
     @property
     def on_ground(self) -> bool:
@@ -128,10 +142,11 @@ class VehicleModel:
 
     @property
     def roll_pitch(self) -> tuple[float, float]:
-        """Tilt that produces the current horizontal acceleration (thrust tilt), radians."""
+        """Thrust tilt: the horizontal acceleration minus what the wind's drag supplies, radians."""
         c, s = math.cos(self.yaw), math.sin(self.yaw)
-        a_fwd = c * self.accel[0] + s * self.accel[1]
-        a_right = -s * self.accel[0] + c * self.accel[1]
+        a = self.accel - self.params.drag_rate * self.wind
+        a_fwd = c * a[0] + s * a[1]
+        a_right = -s * a[0] + c * a[1]
         return math.atan2(a_right, 9.80665), -math.atan2(a_fwd, 9.80665)
 
     def step(self, dt: float, velocity_target: np.ndarray, yaw_target: float | None = None,
@@ -142,6 +157,10 @@ class VehicleModel:
             velocity_target = np.zeros(3)
             yaw_target, yaw_rate_target = None, 0.0
         vt = np.asarray(velocity_target, dtype=np.float64).copy()
+        if p.response_tau > 0:  # first-order response lag of the autopilot to a new target
+            prev = self.velocity.copy() if self.target is None else self.target
+            self.target = prev + (vt - prev) * min(dt / p.response_tau, 1.0)
+            vt = self.target.copy()
         h = float(np.hypot(vt[0], vt[1]))
         if h > p.max_speed:
             vt[:2] *= p.max_speed / h
@@ -158,6 +177,13 @@ class VehicleModel:
         else:
             self.gust = np.zeros(3)
         self.accel = a + self.gust
+        if self._wind is not None and armed and not self.on_ground:
+            # the autopilot flies ground velocity and compensates its own still-air drag, so the
+            # disturbance is the wind's drag: drag_rate * wind (m/s^2), uncompensated by feed-forward
+            self.wind = self._wind.step(dt, float(np.hypot(self.velocity[0], self.velocity[1])))
+            self.accel = self.accel + p.drag_rate * self.wind
+        else:
+            self.wind = np.zeros(3)
         self.velocity = self.velocity + self.accel * dt
         self.position = self.position + self.velocity * dt
         if self.position[2] >= 0.0:  # on the ground: no sinking, no sliding unless climbing
@@ -737,7 +763,13 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--origin", default="52.0737,-0.6266,110", help="LAT,LON,ALT of the local NED origin")
     ap.add_argument("--start", default="0,0", help="N,E start (home) position on the ground, m")
     ap.add_argument("--yaw", type=float, default=0.0, help="initial heading, degrees")
-    ap.add_argument("--wind", type=float, default=0.0, help="gust acceleration sigma, m/s^2")
+    ap.add_argument("--wind", type=float, default=0.0, help="random acceleration sigma (Ornstein-Uhlenbeck), m/s^2")
+    ap.add_argument("--wind-speed", type=float, default=0.0, help="steady wind, m/s")
+    ap.add_argument("--wind-from", type=float, default=270.0, help="steady wind from this direction, deg (90 = east)")
+    ap.add_argument("--gust", type=float, default=0.0, help="Dryden turbulence sigma_u, m/s (MIL-F-8785C)")
+    ap.add_argument("--gust-altitude", type=float, default=1.0, help="altitude for the Dryden scale lengths, m")
+    ap.add_argument("--drag-rate", type=float, default=0.5, help="wind drag, (m/s^2) per (m/s)")
+    ap.add_argument("--response-tau", type=float, default=0.0, help="first-order lag of the velocity response, s")
     ap.add_argument("--max-speed", type=float, default=2.0)
     ap.add_argument("--guid-timeout", type=float, default=3.0)
     ap.add_argument("--comp-timeout", type=float, default=3.0,
@@ -759,7 +791,10 @@ def main(argv: list[str] | None = None) -> int:
             key = load_signing_key(args.signing_key)
         sim = SimAutopilot(listen=args.listen or ([] if args.out else ["udpin:127.0.0.1:14550"]), out=args.out,
                            sysid=args.sysid, origin=origin, start=start, start_yaw=math.radians(args.yaw),  # type: ignore[arg-type]
-                           params=VehicleParams(max_speed=args.max_speed, wind_sigma=args.wind, seed=args.seed),
+                           params=VehicleParams(max_speed=args.max_speed, wind_sigma=args.wind, wind_speed=args.wind_speed,
+                                                wind_from_deg=args.wind_from, gust=args.gust,
+                                                gust_altitude=args.gust_altitude, drag_rate=args.drag_rate,
+                                                response_tau=args.response_tau, seed=args.seed),
                            guid_timeout=args.guid_timeout, comp_timeout=args.comp_timeout, signing_key=key,
                            rate_hz=args.rate)
     except (ValueError, OSError, argparse.ArgumentTypeError) as exc:

@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import math
+import os
 
 import numpy as np
+import pytest
 
 from onboard.navigation.course import wrap_angle
 from onboard.navigation.fixed_wing import ROUTE_AJ, FixedWingParams, fly_fixed_wing
@@ -28,3 +30,19 @@ def test_tad_halves_the_peak_cross_track_error_and_loiters_at_j() -> None:
     assert np.linalg.norm(loiter[0, 1:3] - ROUTE_AJ[-1]) < 20.0
     turned = float(np.sum(wrap_angle(np.diff(loiter[:, 3]))))
     assert 0.8 * 5 * 20 <= math.degrees(turned) <= 1.2 * 5 * 20
+
+
+def test_jsbsim_j3cub_anticipation_beats_arrival_switching() -> None:
+    """Thesis 6.5 on flight dynamics nobody here wrote: JSBSim's J3Cub, 25 m/s, 100 m, bank <= 30 deg,
+    one 90 deg and one 60 deg turn; anticipation's peak cross-track error at least 3x smaller."""
+    if not os.environ.get("PIPEWATCH_REQUIRE_SYSTEM_DEPS"):  # make test installs it (dev extra): no skip there
+        pytest.importorskip("jsbsim")
+    route = np.array([[0.0, 0.0], [700.0, 0.0], [700.0, 700.0], [700.0 + 600 * math.cos(math.radians(30)), 1000.0]])
+    p = FixedWingParams(speed=25.0, altitude=100.0, max_bank=math.radians(30.0), dt=0.1)
+    tad = fly_fixed_wing(route, anticipate=True, params=p, loiter_time=2.0, dynamics="jsbsim")
+    arr = fly_fixed_wing(route, anticipate=False, params=p, loiter_time=2.0, dynamics="jsbsim")
+    assert tad["reached_J"] and arr["reached_J"]
+    assert tad["cross_track_max_m"] * 3 <= arr["cross_track_max_m"], (tad["cross_track_max_m"], arr["cross_track_max_m"])
+    assert max(tad["max_bank_deg"], arr["max_bank_deg"]) <= 30.0 + 3.0  # the autopilot's bank limit, small overshoot
+    lo, hi = tad["height_range_m"]
+    assert 90.0 <= lo and hi <= 110.0  # altitude hold through the turns
