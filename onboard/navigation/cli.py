@@ -119,6 +119,8 @@ def fly_main(argv: list[str]) -> int:
     w.add_argument("--autopilot-lag", type=float, default=0.0,
                    help="first-order time constant of the autopilot's velocity response, s")
     w.add_argument("--frame-drop", type=float, default=0.0, help="probability of losing a frame, 0..1")
+    ap.add_argument("--dynamics", choices=("kinematic", "jsbsim"), default="kinematic",
+                    help="the simulated autopilot's plant: point-mass model or JSBSim's F450 quadrotor (needs jsbsim)")
     w.add_argument("--no-latency-compensation", action="store_true",
                    help="pair each detection with the vehicle state at its delivery, not at its capture")
     ap.add_argument("--max-duration", type=float, default=150.0,
@@ -175,7 +177,8 @@ def fly_main(argv: list[str]) -> int:
                        frame=args.frame, blackouts=blackouts, threats=threats, max_duration=args.max_duration,
                        end_hold=args.end_hold, wind=args.wind, wind_from=args.wind_from, gust=args.gust,
                        latency=args.latency, response_tau=args.autopilot_lag, frame_drop=args.frame_drop,
-                       latency_compensation=not args.no_latency_compensation, connection=args.connect, signing_key=args.signing_key,
+                       latency_compensation=not args.no_latency_compensation, dynamics=args.dynamics,
+                       connection=args.connect, signing_key=args.signing_key,
                        sim_log=args.sim_log, ground=ground)
     frames = None
     camera = None

@@ -180,6 +180,7 @@ class FlightConfig:
     response_tau: float = 0.0  # first-order lag of the autopilot's velocity response, s
     frame_drop: float = 0.0  # probability that a frame is lost
     latency_compensation: bool = True  # navigator gets the capture-time vehicle state (else the delivery-time one)
+    dynamics: str = "kinematic"  # simulated autopilot's plant: "kinematic" point mass or "jsbsim" (F450)
     connection: str | None = None  # an external autopilot instead of the simulated one
     signing_key: str | None = None
     sim_log: str | None = None  # where the simulated autopilot's output goes
@@ -309,6 +310,7 @@ class ClosedLoop:
                "--start", f"{start[0]:.4f},{start[1]:.4f}", "--yaw", f"{yaw:.3f}", "--wind-speed", str(self.cfg.wind),
                "--wind-from", str(self.cfg.wind_from), "--gust", str(self.cfg.gust),
                "--gust-altitude", str(self.altitude), "--response-tau", str(self.cfg.response_tau),
+               "--dynamics", self.cfg.dynamics,
                "--seed", str(self.cfg.seed), "--comp-timeout", str(self.cfg.comp_timeout),
                "--duration", str(self.cfg.max_duration + 120)]
         if self.cfg.signing_key:
@@ -708,6 +710,7 @@ class ClosedLoop:
         out["blackouts"] = [self._blackout_response(s, d) for s, d in self.cfg.blackouts]
         ms = [r["detect_ms"] for r in rows]
         out["detect_ms_median"] = round(float(np.median(ms)), 2) if ms else None
+        out["dynamics"] = self.cfg.dynamics
         out["weather"] = {"wind_mps": self.cfg.wind, "wind_from_deg": self.cfg.wind_from, "gust_mps": self.cfg.gust,
                           "latency_s": self.cfg.latency, "response_tau_s": self.cfg.response_tau,
                           "frame_drop": self.cfg.frame_drop, "dropped_frames": self.dropped_frames,

@@ -134,3 +134,153 @@ class J3CubPlant:
             if not f.run():
                 raise RuntimeError("JSBSim J3Cub: the simulation stopped")
         return self.state
+
+
+class F450Plant:
+    """JSBSim's F450 behind the simulated ArduCopter: the :class:`onboard.sim.autopilot.VehicleModel` interface.
+
+    Set ``position`` (NED, m; z = 0 on the ground) and ``yaw`` before the first :meth:`step`;
+    the model is initialised there. Our controller, run every JSBSim step (1/240 s):
+
+    - velocity (NED) PI -> horizontal acceleration demand, limited by ``params.max_accel``;
+      vertical velocity PI -> collective (hover thrust feed-forward ``hover`` / (cos roll cos pitch));
+    - acceleration -> roll/pitch demand in the heading frame (``pitch = -atan(a_fwd / g)``,
+      ``roll = atan(a_right / g)``), tilt limited to 25 deg;
+    - attitude P (6 rad/s) -> body-rate demand -> rate P (differential motor command, from the
+      measured authority ~390 rad/s^2 per unit) -> the four ESCs through an X mixer
+      (``fcs/cmd??_ext_nd``; F450's own rate SCAS stays disengaged);
+    - yaw P (3 /s, limited by ``params.max_yaw_rate``) -> yaw rate -> differential torque.
+
+    Wind: ``params.wind_speed``/``gust`` (:class:`onboard.navigation.weather.Wind`) are set as
+    JSBSim's atmosphere wind, so the airframe's own drag model feels them.
+    """
+
+    MOTORS = ("FR", "AL", "FL", "AR")
+    GEAR_HEIGHT = 0.1524  # m, F450's gear contacts below the CG (Gear.xml)
+    MIX = np.array([[-1, 1, 1], [1, -1, 1], [1, 1, -1], [-1, -1, -1]], dtype=np.float64)  # roll, pitch, yaw
+
+    def __init__(self, params: Any = None, dt: float = 1.0 / 240.0) -> None:
+        from onboard.sim.autopilot import VehicleParams
+
+        self.params = params or VehicleParams()
+        self.dt = dt
+        self.fdm: Any = None
+        self._pos0 = np.zeros(3)
+        self._yaw0 = 0.0
+        self.offset = np.zeros(3)
+        self.hover = 0.42  # ESC command that holds the weight, refined by the vertical integrator
+        self._vi = np.zeros(3)
+        self.yaw_rate = 0.0
+        self._wind = None
+        p = self.params
+        if p.wind_speed > 0 or p.gust > 0:
+            from onboard.navigation.weather import Wind
+
+            self._wind = Wind(p.wind_speed, p.wind_from_deg, p.gust, p.gust_altitude, p.seed + 7919)
+
+    # --------------------------------------------------------------- state
+    @property
+    def position(self) -> np.ndarray:
+        if self.fdm is None:
+            return self._pos0.copy()
+        return self.geo.position() + self.offset
+
+    @position.setter
+    def position(self, value: np.ndarray) -> None:
+        if self.fdm is not None:
+            raise RuntimeError("F450Plant: the position is set before the first step only")
+        self._pos0 = np.asarray(value, dtype=np.float64).copy()
+
+    @property
+    def yaw(self) -> float:
+        return self._yaw0 if self.fdm is None else _wrap(self.fdm["attitude/psi-rad"])
+
+    @yaw.setter
+    def yaw(self, value: float) -> None:
+        if self.fdm is not None:
+            raise RuntimeError("F450Plant: the yaw is set before the first step only")
+        self._yaw0 = float(value)
+
+    @property
+    def velocity(self) -> np.ndarray:
+        return np.zeros(3) if self.fdm is None else self.geo.velocity()
+
+    @property
+    def roll_pitch(self) -> tuple[float, float]:
+        if self.fdm is None:
+            return 0.0, 0.0
+        return float(self.fdm["attitude/phi-rad"]), float(self.fdm["attitude/theta-rad"])
+
+    @property
+    def on_ground(self) -> bool:
+        return self.position[2] >= -0.02 and self.velocity[2] >= -1e-3
+
+    def _init(self) -> None:
+        f = self.fdm = load_fdm("F450", self.dt)
+        agl = max(-float(self._pos0[2]), 0.0)
+        on_ground = agl < 0.05
+        f["ic/h-agl-ft"] = (self.GEAR_HEIGHT + 0.005 if on_ground else agl) / FT
+        f["ic/vt-fps"] = 0.0
+        f["ic/psi-true-deg"] = math.degrees(self._yaw0)
+        f["ic/lat-geod-deg"], f["ic/long-gc-deg"] = 52.0737, -0.6266
+        if not f.run_ic():
+            raise RuntimeError("JSBSim F450: initial conditions rejected")
+        f["propulsion/set-running"] = -1
+        f["fcs/throttle-cmd-norm"] = 0.0
+        self.geo = _Geo(f)
+        self.offset = np.array([self._pos0[0], self._pos0[1], 0.0])
+        self.geo.h0 = f["position/h-sl-ft"] * FT - agl  # the ground below the start
+        if on_ground:  # settle on the landing gear, and call the resting CG height z = 0
+            for _ in range(round(1.0 / self.dt)):
+                f.run()
+            self.geo.h0 = f["position/h-sl-ft"] * FT
+            self.offset = np.array([self._pos0[0], self._pos0[1], 0.0]) - np.append(self.geo.position()[:2], 0.0)
+
+    # ------------------------------------------------------------- control
+    def step(self, dt: float, velocity_target: np.ndarray, yaw_target: float | None = None,
+             yaw_rate_target: float | None = None, armed: bool = True) -> None:
+        """Advance ``dt`` s towards a NED velocity target (m/s) and a yaw (rad) or yaw-rate target."""
+        if self.fdm is None:
+            self._init()
+        f, p = self.fdm, self.params
+        vt = np.asarray(velocity_target, dtype=np.float64).copy()
+        h = float(np.hypot(vt[0], vt[1]))
+        if h > p.max_speed:
+            vt[:2] *= p.max_speed / h
+        vt[2] = float(np.clip(vt[2], -p.max_climb, p.max_climb))
+        for _ in range(max(1, round(dt / self.dt))):
+            if self._wind is not None and not self.on_ground:
+                w = self._wind.step(self.dt, float(np.hypot(*self.velocity[:2])))
+                f["atmosphere/wind-north-fps"], f["atmosphere/wind-east-fps"] = w[0] / FT, w[1] / FT
+                f["atmosphere/wind-down-fps"] = w[2] / FT
+            cmd = self._control(vt, yaw_target, yaw_rate_target) if armed else np.zeros(4)
+            for m, c in zip(self.MOTORS, cmd, strict=True):
+                f[f"fcs/cmd{m}_ext_nd"] = float(c)
+            if not f.run():
+                raise RuntimeError("JSBSim F450: the simulation stopped")
+
+    def _control(self, vt: np.ndarray, yaw_target: float | None, yaw_rate_target: float | None) -> np.ndarray:
+        """The four ESC commands (0..1) for one JSBSim step (see the class docstring)."""
+        f, p, dt = self.fdm, self.params, self.dt
+        v = self.velocity
+        err = vt - v
+        self._vi = np.clip(self._vi + err * dt, -1.0, 1.0)
+        a = 3.0 * err + 1.0 * self._vi  # m/s^2, NED
+        ah = float(np.hypot(a[0], a[1]))
+        if ah > p.max_accel:
+            a[:2] *= p.max_accel / ah
+        psi = float(f["attitude/psi-rad"])
+        c, s = math.cos(psi), math.sin(psi)
+        a_fwd, a_right = c * a[0] + s * a[1], -s * a[0] + c * a[1]
+        tilt = math.radians(25.0)
+        pitch_d = float(np.clip(-math.atan2(a_fwd, G), -tilt, tilt))
+        roll_d = float(np.clip(math.atan2(a_right * math.cos(pitch_d), G), -tilt, tilt))
+        phi, theta = float(f["attitude/phi-rad"]), float(f["attitude/theta-rad"])
+        rates = np.array([f["velocities/p-rad_sec"], f["velocities/q-rad_sec"], f["velocities/r-rad_sec"]])
+        if yaw_rate_target is None:
+            yaw_rate_target = 3.0 * _wrap((yaw_target if yaw_target is not None else psi) - psi)
+        self.yaw_rate = float(np.clip(yaw_rate_target, -p.max_yaw_rate, p.max_yaw_rate))
+        rate_d = np.array([6.0 * (roll_d - phi), 6.0 * (pitch_d - theta), self.yaw_rate])
+        torque = np.array([0.05, 0.05, 0.08]) * (rate_d - rates)
+        collective = self.hover * (1.0 - a[2] / G) / max(math.cos(phi) * math.cos(theta), 0.5)
+        return np.clip(collective + self.MIX @ torque, 0.0, 1.0)

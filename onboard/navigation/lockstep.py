@@ -39,7 +39,7 @@ def lockstep_flight(feed: Any, detect: Callable[[Frame], PipelineDetection], con
                     start_along: float = 0.15, control_dt: float = 0.05, frame_every: int = 2,
                     max_time: float = 120.0, end_hold: float = 1.0, blackouts: list[tuple[float, float]] | None = None,
                     params: VehicleParams | None = None, latency: float = 0.0, frame_drop: float = 0.0,
-                    latency_compensation: bool = True, seed: int = 0) -> LockstepResult:
+                    latency_compensation: bool = True, seed: int = 0, dynamics: str = "kinematic") -> LockstepResult:
     """Fly ``feed.route`` from a hover at the start of the desired course; returns the samples.
 
     ``frame_every`` control steps per perception frame (2 at 0.05 s = 10 Hz). Blackouts
@@ -47,11 +47,18 @@ def lockstep_flight(feed: Any, detect: Callable[[Frame], PipelineDetection], con
     (wind_speed, gust, response_tau); ``latency`` (s) delays each detection from its capture
     to the navigator, ``frame_drop`` loses frames at random (``seed``), and without
     ``latency_compensation`` a detection is paired with the vehicle state at its delivery.
+    ``dynamics="jsbsim"`` flies JSBSim's F450 (:class:`~onboard.navigation.jsbsim_plant.F450Plant`)
+    instead of the point-mass model.
     """
     route = np.asarray(feed.route, dtype=np.float64)
     course = offset_course(route, config.cross_follow)
     u = (course[1] - course[0]) / np.linalg.norm(course[1] - course[0])
-    veh = VehicleModel(params or VehicleParams())
+    if dynamics == "jsbsim":
+        from onboard.navigation.jsbsim_plant import F450Plant
+
+        veh: Any = F450Plant(params or VehicleParams())
+    else:
+        veh = VehicleModel(params or VehicleParams())
     p0 = course[0] + start_along * u
     veh.position = np.array([p0[0], p0[1], -config.altitude])
     veh.yaw = math.atan2(u[1], u[0])

@@ -4,7 +4,7 @@ Per frame, :func:`~onboard.navigation.vision_state.vision_state` is computed twi
 same construction: from the **detection** (estimate) and from the **label** (truth: the
 simulator's exact ground plane and visible centre-line segments of ``labels.jsonl``). The
 truth segment is the label segment matched to the detection's chosen segment (direction
-within 20 deg, nearest in lateral offset, within ``match_distance``); a frame whose
+within 20 deg, the detected ends nearest to it, within ``match_distance``); a frame whose
 detection has no plane is not scored, one without a matched pipe segment is scored for
 height, roll and pitch only. The level attitude (``groundtruth.txt`` camera pose composed
 with camera_to_body, or the closed loop's true vehicle state) is a second reference for roll
@@ -34,7 +34,7 @@ import numpy as np
 
 from onboard.camera import CameraModel
 from onboard.geometry import Pose
-from onboard.navigation.vision_state import VisionState, euler_zyx, plane_in_body, vision_state
+from onboard.navigation.vision_state import VisionState, euler_zyx, vision_state
 from onboard.perception.types import PipelineDetection
 
 __all__ = ["FrameState", "StateScore", "body_attitude", "score_frames", "score_to_dict", "state_rows"]
@@ -86,27 +86,29 @@ def _stats(est: np.ndarray, truth: np.ndarray) -> list[float]:
             float(np.sqrt(np.mean(err ** 2)))]
 
 
-def _match_truth(est: VisionState, label_segs: list[np.ndarray], label_plane: np.ndarray, camera: CameraModel,
-                 match_distance: float) -> int | None:
-    """Index of the label segment that is the estimate's pipe segment, or None."""
+def _match_truth(est: VisionState, det_ends: np.ndarray, label_segs: list[np.ndarray], match_distance: float
+                 ) -> int | None:
+    """Index of the label segment that the estimate's pipe segment is, or None.
+
+    Gate: direction within 20 deg; score: the mean distance of the detected segment's two
+    ends (depth camera frame, m) from the label segment, at most ``match_distance`` -- a
+    detection that ends short of the truth still lies on it, one of the other leg of a bend
+    does not.
+    """
     if est.direction_body is None or not label_segs:
         return None
-    c2b = camera.camera_to_body
-    n_b, d_b = plane_in_body(label_plane, c2b)
+    d = det_ends[1] - det_ends[0]
+    d = d / max(float(np.linalg.norm(d)), 1e-12)
     best, best_d = None, match_distance
     for j, s in enumerate(label_segs):
-        e = s @ c2b.R.T + c2b.t
-        e = e - (e @ n_b + d_b)[:, None] * n_b[None, :]
-        ab = e[1] - e[0]
-        L = float(np.linalg.norm(ab))
-        if L < 1e-6 or abs(float(ab @ est.direction_body)) / L < math.cos(math.radians(20.0)):
+        ab = s[1] - s[0]
+        L2 = float(ab @ ab)
+        if L2 < 1e-12 or abs(float(ab @ d)) / math.sqrt(L2) < math.cos(math.radians(20.0)):
             continue
-        u = ab / L
-        foot = -d_b * n_b
-        w = foot - e[0]
-        lateral = float(np.linalg.norm(w - (w @ u) * u))
-        if abs(lateral - abs(est.cross)) < best_d:
-            best, best_d = j, abs(lateral - abs(est.cross))
+        u = np.clip(((det_ends - s[0]) @ ab) / L2, 0.0, 1.0)
+        dist = float(np.linalg.norm(s[0] + u[:, None] * ab - det_ends, axis=1).mean())
+        if dist < best_d:
+            best, best_d = j, dist
     return best
 
 
@@ -129,7 +131,8 @@ def frame_state(det: PipelineDetection, label: dict[str, Any], camera: CameraMod
     if est is None:
         return None
     tsegs = [np.asarray(s["endpoints"], dtype=np.float64).reshape(2, 3) for s in label.get("segments", [])]
-    j = _match_truth(est, tsegs, tplane, camera, match_distance) if est.segment is not None else None
+    j = _match_truth(est, np.asarray(segs[est.segment], dtype=np.float64).reshape(2, 3), tsegs, match_distance) \
+        if est.segment is not None else None
     if j is None:
         truth = vision_state(tplane, [], c2b)
         est = VisionState(est.height, est.roll, est.pitch)  # pipe-relative fields not scored

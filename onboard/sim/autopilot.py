@@ -218,10 +218,17 @@ class SimAutopilot:
                  origin: tuple[float, float, float] = (52.0737, -0.6266, 110.0),
                  start: tuple[float, float] = (0.0, 0.0), start_yaw: float = 0.0,
                  params: VehicleParams | None = None, guid_timeout: float = 3.0, comp_timeout: float = 3.0,
-                 signing_key: bytes | None = None, rate_hz: float = 100.0) -> None:
+                 signing_key: bytes | None = None, rate_hz: float = 100.0, dynamics: str = "kinematic") -> None:
         self.sysid = sysid
         self.origin = origin
-        self.vehicle = VehicleModel(params or VehicleParams())
+        if dynamics == "jsbsim":  # JSBSim's F450 multirotor behind the same MAVLink vehicle (lazy import)
+            from onboard.navigation.jsbsim_plant import F450Plant
+
+            self.vehicle: Any = F450Plant(params or VehicleParams())
+        elif dynamics == "kinematic":
+            self.vehicle = VehicleModel(params or VehicleParams())
+        else:
+            raise ValueError(f"dynamics must be kinematic or jsbsim, got {dynamics!r}")
         self.vehicle.position = np.array([start[0], start[1], 0.0])
         self.vehicle.yaw = float(start_yaw)
         self.home = self.vehicle.position.copy()
@@ -770,6 +777,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--gust-altitude", type=float, default=1.0, help="altitude for the Dryden scale lengths, m")
     ap.add_argument("--drag-rate", type=float, default=0.5, help="wind drag, (m/s^2) per (m/s)")
     ap.add_argument("--response-tau", type=float, default=0.0, help="first-order lag of the velocity response, s")
+    ap.add_argument("--dynamics", choices=("kinematic", "jsbsim"), default="kinematic",
+                    help="vehicle dynamics: the point-mass model or JSBSim's F450 (needs jsbsim)")
     ap.add_argument("--max-speed", type=float, default=2.0)
     ap.add_argument("--guid-timeout", type=float, default=3.0)
     ap.add_argument("--comp-timeout", type=float, default=3.0,
@@ -796,8 +805,8 @@ def main(argv: list[str] | None = None) -> int:
                                                 gust_altitude=args.gust_altitude, drag_rate=args.drag_rate,
                                                 response_tau=args.response_tau, seed=args.seed),
                            guid_timeout=args.guid_timeout, comp_timeout=args.comp_timeout, signing_key=key,
-                           rate_hz=args.rate)
-    except (ValueError, OSError, argparse.ArgumentTypeError) as exc:
+                           rate_hz=args.rate, dynamics=args.dynamics)
+    except (ValueError, OSError, RuntimeError, argparse.ArgumentTypeError) as exc:
         print(f"onboard.sim.autopilot: {exc}", file=sys.stderr)
         return 2
     sim.run(args.duration)

@@ -45,4 +45,4 @@ def test_jsbsim_j3cub_anticipation_beats_arrival_switching() -> None:
     assert tad["cross_track_max_m"] * 3 <= arr["cross_track_max_m"], (tad["cross_track_max_m"], arr["cross_track_max_m"])
     assert max(tad["max_bank_deg"], arr["max_bank_deg"]) <= 30.0 + 3.0  # the autopilot's bank limit, small overshoot
     lo, hi = tad["height_range_m"]
-    assert 90.0 <= lo and hi <= 110.0  # altitude hold through the turns
+    assert lo >= 90.0 and hi <= 110.0  # altitude hold through the turns
