@@ -268,15 +268,14 @@ def evaluate_main(argv: list[str]) -> int:
     """
     from onboard.perception.cli import evaluate_main as perception_evaluate
 
-    ap = argparse.ArgumentParser(add_help=False)
+    if "-h" in argv or "--help" in argv:
+        print("also: --state-json OUT  write Tables 7-5/7-6/7-7 (vision state estimate) as JSON\n")
+        return perception_evaluate(argv)
+    ap = argparse.ArgumentParser(prog="python -m onboard evaluate", add_help=False)
     ap.add_argument("flight")
     ap.add_argument("detections")
     ap.add_argument("--state-json", default=None)
-    known, rest = ap.parse_known_args(argv)
-    if "-h" in argv or "--help" in argv:
-        rc = perception_evaluate(argv)
-        print("\nalso: --state-json OUT  write Tables 7-5/7-6/7-7 (vision state estimate) as JSON")
-        return rc
+    known, _ = ap.parse_known_args(argv)
     pass_on = [a for a in argv if a not in ("--state-json", known.state_json)] if known.state_json else argv
     rc = perception_evaluate(pass_on)
     if rc != 0:

@@ -173,10 +173,11 @@ class F450Plant:
         self.yaw_rate = 0.0
         self._wind = None
         p = self.params
-        if p.wind_speed > 0 or p.gust > 0:
+        if p.wind_speed > 0 or p.gust > 0 or p.gust_pulses:
             from onboard.navigation.weather import Wind
 
-            self._wind = Wind(p.wind_speed, p.wind_from_deg, p.gust, p.gust_altitude, p.seed + 7919)
+            self._wind = Wind(p.wind_speed, p.wind_from_deg, p.gust, p.gust_altitude, p.seed + 7919,
+                              pulses=tuple(p.gust_pulses))
 
     # --------------------------------------------------------------- state
     @property

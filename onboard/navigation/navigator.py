@@ -33,6 +33,7 @@ import enum
 import logging
 import math
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -192,6 +193,8 @@ class Navigator:
         self.body_end_evidence = 0
         self.body_offset = np.zeros(2)
         self.body_offset_t: float | None = None  # time the body offset refers to
+        self.backing = False  # flying back to the start of a turn whose bend was seen too late
+        self.back_ups = 0  # how many times it did
         self.last_step_t: float | None = None
         self.events: list[tuple[float, str, str]] = []  # (t, state, reason)
 
@@ -347,11 +350,15 @@ class Navigator:
         diag = dict(leg=ep.segment, wp_c=ep.wp_c, wp_t=ep.wp_t, wp_f=ep.wp_f, d_chi=d_chi, tad=tad,
                     proximity=prox, cross_track=e)
 
-        if self.state is NavState.FOLLOWING and not ep.single:
+        if self.state is NavState.FOLLOWING and not ep.single and self._next_leg_usable(chain, ep):
             # Eq. 6-6 proximity <= TAD, or (guard) the along-track position has reached the
             # turn point: a vehicle displaced sideways by more than the TAD would otherwise
             # never satisfy the proximity test and fly on past the corner.
             passed = s >= leg_len - (tad if c.anticipate else 0.0)
+            turn_at = leg_len - (tad if c.anticipate else 0.0)
+            back = self._back_to_turn(ep.wp_c, ep.wp_t, pos, chi_c, d_chi, s - turn_at, turn_at, vz, diag)
+            if back is not None:
+                return back
             if prox <= tad or passed:
                 self.chi_cmd = chi_c if self.chi_cmd is None else self.chi_cmd
                 self.chi_target = course_angle(ep.wp_t, ep.wp_f)
@@ -376,6 +383,52 @@ class Navigator:
         if ep.single and end_confirmed and (prox <= c.arrive_distance or s >= leg_len):
             return self._loiter(t, LoiterReason.END_OF_PIPELINE.value)
         return self._follow(ep.wp_c, ep.wp_t, chi_c, e, s, leg_len, ep.single, vz, diag)
+
+    @staticmethod
+    def _next_leg_usable(chain: np.ndarray, ep: Any) -> bool:
+        """False while the next course leg runs against its pipe segment (a short first glimpse of it).
+
+        The course's next leg goes from the corner intersection to the offset of the next
+        segment's far end; while less of that segment is known than the intersection cuts
+        off (``R tan(d_chi / 2)``), the leg points backwards and a turn onto it would turn
+        the wrong way round. Wait for the map to grow (the camera sees more every frame).
+        """
+        k = int(ep.segment)
+        if k + 2 >= len(chain):
+            return True
+        pipe_next = np.asarray(chain[k + 2], dtype=np.float64) - chain[k + 1]
+        course_next = np.asarray(ep.wp_f, dtype=np.float64) - ep.wp_t
+        return float(pipe_next @ course_next) > 0.0
+
+    def _back_to_turn(self, wp_c: np.ndarray, wp_t: np.ndarray, pos: np.ndarray, chi_c: float, d_chi: float,
+                      late: float, turn_at: float, vz: float, diag: dict) -> NavCommand | None:
+        """A bend towards the course side seen too late: fly back to the turn's start first, or None.
+
+        The camera sees a bend only ``F`` (the forward half-footprint, ~0.39 m at the rig's
+        1 m) ahead, but the offset course's TAD arc starts ``(R + r) tan(d_chi / 2)`` before the
+        pipe's corner (Eq. 6-5 plus the offset intersection), so a sharp bend towards the
+        offset side (right turns for a right offset) can appear after the arc should have
+        begun. Starting the same arc ``late`` metres further along puts the vehicle ``late *
+        sin(d_chi)`` towards the next pipe leg; beyond ``R - turn_clearance`` it would fly
+        over the pipe. Then the multirotor flies back along the leg (heading kept, the camera
+        on the pipe) to the arc's start ``turn_at`` (m along the leg from ``wp_c``) and turns
+        there. Not in the thesis, whose 6.3 law assumes the bend is seen in time.
+        """
+        c = self.config
+        inside = d_chi * c.cross_follow > 0
+        limit = max(abs(c.cross_follow) - c.turn_clearance, 0.0) / max(abs(math.sin(d_chi)), 1e-3)
+        start = c.arrive_distance if self.backing else max(limit, c.arrive_distance)  # once started: all the way
+        backing = bool(inside and late > start)
+        self.back_ups += int(backing and not self.backing)
+        self.backing = backing
+        if not backing:
+            return None
+        u = (np.asarray(wp_t, dtype=np.float64) - wp_c) / max(float(np.linalg.norm(wp_t - wp_c)), 1e-9)
+        to = np.asarray(wp_c, dtype=np.float64) + turn_at * u - pos
+        dist = float(np.linalg.norm(to))
+        speed = min(c.speed, c.stop_gain * dist)
+        v = np.array([*(speed * to / max(dist, 1e-9)), vz])
+        return NavCommand("velocity", self.state, velocity=v, yaw=chi_c, course=math.atan2(to[1], to[0]), **diag)
 
     def _leg_index(self, n_points: int) -> int:
         """Index of the active leg in the route polyline (follows its map segment if the route grew backwards)."""

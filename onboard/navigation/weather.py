@@ -115,6 +115,8 @@ class Wind:
     altitude: float = 1.0
     seed: int = 0
     gust_model: DrydenGust | None = None
+    pulses: tuple[tuple[float, float, float, float], ...] = ()  # discrete gusts (t0 s, length s, north, east m/s)
+    t: float = 0.0  # time since the wind started, s
 
     def __post_init__(self) -> None:
         if self.speed < 0 or self.gust < 0 or not (math.isfinite(self.speed) and math.isfinite(self.gust)):
@@ -129,8 +131,17 @@ class Wind:
         return -self.speed * np.array([math.cos(a), math.sin(a), 0.0])
 
     def step(self, dt: float, vehicle_speed: float = 0.0) -> np.ndarray:
-        """Wind vector (NED, m/s) after ``dt`` s."""
+        """Wind vector (NED, m/s) after ``dt`` s.
+
+        ``pulses`` add MIL-F-8785C "1 - cosine" discrete gusts in time: ``A / 2 (1 - cos(2 pi
+        (t - t0) / length))`` for ``t0 <= t <= t0 + length``, peak ``A = (north, east)``.
+        """
+        self.t += dt
         w = self.mean
         if self.gust_model is not None:
             w = w + self.gust_model.step(dt, self.speed + vehicle_speed)
+        for t0, length, gn, ge in self.pulses:
+            if t0 <= self.t <= t0 + length:
+                k = 0.5 * (1.0 - math.cos(2.0 * math.pi * (self.t - t0) / length))
+                w = w + k * np.array([gn, ge, 0.0])
         return w

@@ -110,6 +110,7 @@ class VehicleParams:
     gust_altitude: float = 1.0  # m, sets the Dryden scale lengths
     drag_rate: float = 0.5  # 1/s: wind -> acceleration (linear rotor drag over mass); the thrust tilts against it
     response_tau: float = 0.0  # s, first-order lag of the autopilot's response to a new velocity target
+    gust_pulses: tuple[tuple[float, float, float, float], ...] = ()  # 1-cos gusts (t0, length s, north, east m/s)
     seed: int = 0
 
 
@@ -131,10 +132,11 @@ class VehicleModel:
         self._rng = np.random.default_rng(self.params.seed)
         self._wind = None
         p = self.params
-        if p.wind_speed > 0 or p.gust > 0:
+        if p.wind_speed > 0 or p.gust > 0 or p.gust_pulses:
             from onboard.navigation.weather import Wind
 
-            self._wind = Wind(p.wind_speed, p.wind_from_deg, p.gust, p.gust_altitude, p.seed + 7919)
+            self._wind = Wind(p.wind_speed, p.wind_from_deg, p.gust, p.gust_altitude, p.seed + 7919,
+                              pulses=tuple(p.gust_pulses))
 
     @property
     def on_ground(self) -> bool:

@@ -37,7 +37,7 @@ def test_jsbsim_j3cub_anticipation_beats_arrival_switching() -> None:
     one 90 deg and one 60 deg turn; anticipation's peak cross-track error at least 3x smaller."""
     if not os.environ.get("PIPEWATCH_REQUIRE_SYSTEM_DEPS"):  # make test installs it (dev extra): no skip there
         pytest.importorskip("jsbsim")
-    route = np.array([[0.0, 0.0], [700.0, 0.0], [700.0, 700.0], [700.0 + 600 * math.cos(math.radians(30)), 1000.0]])
+    route = np.array([[0.0, 0.0], [500.0, 0.0], [500.0, 500.0], [500.0 + 400 * math.cos(math.radians(30)), 700.0]])
     p = FixedWingParams(speed=25.0, altitude=100.0, max_bank=math.radians(30.0), dt=0.1)
     tad = fly_fixed_wing(route, anticipate=True, params=p, loiter_time=2.0, dynamics="jsbsim")
     arr = fly_fixed_wing(route, anticipate=False, params=p, loiter_time=2.0, dynamics="jsbsim")

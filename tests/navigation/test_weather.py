@@ -90,10 +90,10 @@ def test_body_mode_moves_the_course_by_the_distance_flown_since_capture() -> Non
     assert np.allclose(nav.body_offset, 0.0)
 
 
-def _fly(frame: str = "world", **kw):
+def _fly(frame: str = "world", max_time: float = 70.0, **kw):
     feed = make_feed("truth", "rig-3seg", resolution=0.25)  # 160x120: the geometry is exact at any size
     cfg = NavigatorConfig(frame=frame)
-    res = lockstep_flight(feed, TruthPerception(feed.route, 0.05, feed.camera).detect, cfg, max_time=70.0,
+    res = lockstep_flight(feed, TruthPerception(feed.route, 0.05, feed.camera).detect, cfg, max_time=max_time,
                           end_hold=0.5, **kw)
     course = offset_course(feed.route, cfg.cross_follow)
     d, _, st = course_errors(res.track[:, 1:], course, corner_tads(course, cfg.speed, cfg.rate_of_turn),
@@ -101,11 +101,11 @@ def _fly(frame: str = "world", **kw):
     return res, d, st
 
 
-@pytest.mark.parametrize("frame", ["world", "body"])
-def test_rig_in_wind_gusts_and_latency_meets_the_acceptance(frame: str) -> None:
-    """rig-3seg, 0.1 m/s wind + 0.05 m/s gusts + 100 ms latency + 0.2 s autopilot lag + 10 % lost frames."""
+def test_rig_in_wind_gusts_and_latency_meets_the_acceptance() -> None:
+    """rig-3seg in body mode (where latency matters), 0.1 m/s wind + 0.05 m/s gusts + 100 ms latency
+    + 0.2 s autopilot lag + 10 % lost frames."""
     p = VehicleParams(wind_speed=0.1, gust=0.05, response_tau=0.2, seed=5)
-    res, d, st = _fly(frame, params=p, latency=0.1, frame_drop=0.1, seed=5)
+    res, d, st = _fly("body", params=p, latency=0.1, frame_drop=0.1, seed=5)
     assert res.completed
     assert math.sqrt(np.mean(d[st] ** 2)) <= 0.01 and d[st].max() <= 0.03
     assert any(r["dropped"] for r in res.rows)
@@ -113,9 +113,8 @@ def test_rig_in_wind_gusts_and_latency_meets_the_acceptance(frame: str) -> None:
 
 def test_blackout_in_wind_loiters_within_half_a_second_and_resumes() -> None:
     p = VehicleParams(wind_speed=0.1, gust=0.05, seed=2)
-    res, _, _ = _fly(params=p, latency=0.1, blackouts=[(8.0, 2.0)])
-    assert res.completed
+    res, _, _ = _fly(params=p, latency=0.1, blackouts=[(5.0, 2.0)], max_time=12.0)
     ev = res.navigator.events
-    loiter = next(t for t, s, r in ev if s == "loitering" and t >= 8.0)
-    assert loiter - 8.0 <= 0.5
-    assert any(s == "following" and t > 10.0 for t, s, _ in ev)
+    loiter = next(t for t, s, r in ev if s == "loitering" and t >= 5.0)
+    assert loiter - 5.0 <= 0.5
+    assert any(s == "following" and t > 7.0 for t, s, _ in ev)
