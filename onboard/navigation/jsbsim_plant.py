@@ -172,12 +172,10 @@ class F450Plant:
         self._vi = np.zeros(3)
         self.yaw_rate = 0.0
         self._wind = None
-        p = self.params
-        if p.wind_speed > 0 or p.gust > 0 or p.gust_pulses:
-            from onboard.navigation.weather import Wind
+        if self.params.has_wind:  # the weather module only when needed (it imports the navigation package)
+            from onboard.navigation.weather import vehicle_wind
 
-            self._wind = Wind(p.wind_speed, p.wind_from_deg, p.gust, p.gust_altitude, p.seed + 7919,
-                              pulses=tuple(p.gust_pulses))
+            self._wind = vehicle_wind(self.params)
 
     # --------------------------------------------------------------- state
     @property

@@ -30,10 +30,11 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
-__all__ = ["DrydenGust", "Wind", "dryden_psd", "low_altitude_scales"]
+__all__ = ["DrydenGust", "Wind", "dryden_psd", "low_altitude_scales", "vehicle_wind"]
 
 FT = 0.3048
 
@@ -145,3 +146,11 @@ class Wind:
                 k = 0.5 * (1.0 - math.cos(2.0 * math.pi * (self.t - t0) / length))
                 w = w + k * np.array([gn, ge, 0.0])
         return w
+
+
+def vehicle_wind(params: Any) -> Wind | None:
+    """The wind of a :class:`onboard.sim.autopilot.VehicleParams` (speed, direction, gusts, 1-cos pulses), or None in calm air."""
+    p = params
+    if not p.has_wind:
+        return None
+    return Wind(p.wind_speed, p.wind_from_deg, p.gust, p.gust_altitude, p.seed + 7919, pulses=tuple(p.gust_pulses))

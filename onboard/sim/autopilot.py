@@ -113,6 +113,10 @@ class VehicleParams:
     gust_pulses: tuple[tuple[float, float, float, float], ...] = ()  # 1-cos gusts (t0, length s, north, east m/s)
     seed: int = 0
 
+    @property
+    def has_wind(self) -> bool:
+        return self.wind_speed > 0 or self.gust > 0 or bool(self.gust_pulses)
+
 
 @dataclass
 class VehicleModel:
@@ -131,12 +135,10 @@ class VehicleModel:
     def __post_init__(self) -> None:
         self._rng = np.random.default_rng(self.params.seed)
         self._wind = None
-        p = self.params
-        if p.wind_speed > 0 or p.gust > 0 or p.gust_pulses:
-            from onboard.navigation.weather import Wind
+        if self.params.has_wind:  # the weather module only when needed (it imports the navigation package)
+            from onboard.navigation.weather import vehicle_wind
 
-            self._wind = Wind(p.wind_speed, p.wind_from_deg, p.gust, p.gust_altitude, p.seed + 7919,
-                              pulses=tuple(p.gust_pulses))
+            self._wind = vehicle_wind(self.params)
 
     @property
     def on_ground(self) -> bool:
