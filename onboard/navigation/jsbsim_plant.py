@@ -157,6 +157,7 @@ class F450Plant:
 
     MOTORS = ("FR", "AL", "FL", "AR")
     GEAR_HEIGHT = 0.1524  # m, F450's gear contacts below the CG (Gear.xml)
+    IDLE = 0.1  # ESC command while armed on the ground (spinning, well below the ~0.42 hover)
     MIX = np.array([[-1, 1, 1], [1, -1, 1], [1, 1, -1], [-1, -1, -1]], dtype=np.float64)  # roll, pitch, yaw
 
     def __init__(self, params: Any = None, dt: float = 1.0 / 240.0) -> None:
@@ -212,7 +213,7 @@ class F450Plant:
 
     @property
     def on_ground(self) -> bool:
-        return self.position[2] >= -0.02 and self.velocity[2] >= -1e-3
+        return self.position[2] >= -0.02 and self.velocity[2] >= -0.02
 
     def _init(self) -> None:
         f = self.fdm = load_fdm("F450", self.dt)
@@ -252,7 +253,11 @@ class F450Plant:
                 w = self._wind.step(self.dt, float(np.hypot(*self.velocity[:2])))
                 f["atmosphere/wind-north-fps"], f["atmosphere/wind-east-fps"] = w[0] / FT, w[1] / FT
                 f["atmosphere/wind-down-fps"] = w[2] / FT
-            cmd = self._control(vt, yaw_target, yaw_rate_target) if armed else np.zeros(4)
+            if not armed or (vt[2] >= 0.0 and self.on_ground):  # armed on the gear: idle until told to climb
+                cmd = np.full(4, 0.0 if not armed else self.IDLE)
+                self._vi[:] = 0.0
+            else:
+                cmd = self._control(vt, yaw_target, yaw_rate_target)
             for m, c in zip(self.MOTORS, cmd, strict=True):
                 f[f"fcs/cmd{m}_ext_nd"] = float(c)
             if not f.run():

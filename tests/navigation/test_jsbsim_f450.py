@@ -27,6 +27,9 @@ def test_f450_takes_off_from_its_gear_and_holds_a_velocity() -> None:
     for _ in range(50):  # disarmed on the ground: stays put
         v.step(0.02, np.zeros(3), None, 0.0, armed=False)
     assert v.on_ground and np.allclose(v.position, [1.0, 2.0, 0.0], atol=1e-3)
+    for _ in range(50):  # armed, no climb asked (between arming and the take-off command): still on the gear
+        v.step(0.02, np.zeros(3), 0.3)
+    assert v.on_ground
     for _ in range(150):  # climb at 0.5 m/s for 3 s, then hold 0.1 m/s east
         v.step(0.02, np.array([0.0, 0.0, -0.5]), 0.3)
     assert -1.7 < v.position[2] < -1.1 and not v.on_ground
