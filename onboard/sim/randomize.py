@@ -64,7 +64,7 @@ __all__ = ["FlightFactors", "Randomization", "SceneFactors", "SensorFactors", "d
 log = logging.getLogger(__name__)
 
 #: Bump when a change to the generator changes what a seed renders (invalidates bench caches).
-GENERATOR_VERSION = 2
+GENERATOR_VERSION = 3
 
 #: Depth modes of real sensors (Kinect / Xtion QVGA / VGA, RealSense D4xx, Kinect v2 ToF, 720p).
 RESOLUTIONS: tuple[tuple[int, int], ...] = ((320, 240), (424, 240), (480, 270), (512, 424), (640, 360), (640, 480),
@@ -181,7 +181,8 @@ def draw_noise(rng: np.random.Generator, kind: str, width_px: int) -> NoiseModel
 
     Structured light: projector 6.5-8 cm (Kinect / Xtion 7.5 cm), disparity noise 0.04-0.1 px,
     1/8 px steps. Active stereo: baseline 5-9.5 cm (D435 5 cm, D415 5.5, D455 9.5), sub-pixel
-    0.05-0.1 px, 1/32 px steps, fattening 0-2 px. ToF: 1-3 mm at 1 m, emitter 1-2.5 cm off the
+    0.05-0.1 px, 1/32 px steps, fattening 0-2 px. ToF: 0.8-2.5 mm at 1 m on albedo 0.5 (Kinect v2
+    and Azure Kinect centre figures; more on dark ground and in the corners), emitter 1-2.5 cm off the
     lens, flying pixels on 30-90 % of the edge pixels, multipath 0.5-3 mm. The side of the
     shadow (sign of the baseline) is drawn. Hole sizes scale with the image width.
     """
@@ -202,7 +203,7 @@ def draw_noise(rng: np.random.Generator, kind: str, width_px: int) -> NoiseModel
                           disparity_step_px=1.0 / 32.0, correlation_px=_u(rng, 0.5, 1.5, 3),
                           fattening_px=int(rng.integers(0, 3)), speckle_fraction=_u(rng, 0.0, 0.004, 5),
                           speckle_size_px=int(rng.integers(2, 5)), speckle_rel=_u(rng, 0.02, 0.08, 4), **common)
-    return NoiseModel(kind="tof", baseline_m=side * _u(rng, 0.01, 0.025), tof_sigma_1m_m=_u(rng, 0.001, 0.003, 6),
+    return NoiseModel(kind="tof", baseline_m=side * _u(rng, 0.01, 0.025), tof_sigma_1m_m=_u(rng, 0.0008, 0.0025, 6),
                       tof_vignetting=_u(rng, 0.3, 1.0, 3), flying_fraction=_u(rng, 0.3, 0.9, 3),
                       multipath_bias_m=_u(rng, 0.0005, 0.003, 6), multipath_height_m=_u(rng, 0.02, 0.05),
                       multipath_radius_m=_u(rng, 0.03, 0.08), **common)

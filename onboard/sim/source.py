@@ -102,10 +102,11 @@ class Simulator:
         return Frame(index=index, timestamp=float(timestamp), depth=raw, rgb=rres.bgr, pose=pose, truth=truth, meta=meta)
 
     def _albedo(self, dres: RenderResult) -> np.ndarray:
-        """Per-pixel albedo in [0, 1] of the depth pass (primitive colour; ground 0.3), for noise models."""
-        if getattr(self, "_albedo_lut", None) is None:
+        """Per-pixel albedo in [0, 1] of the depth pass, for noise models: a primitive's mean colour;
+        the ground 0.4 (near-infrared reflectance of soil ~0.3, of vegetation ~0.5)."""
+        if self._albedo_lut is None:
             cols = [float(np.mean(p.colour)) for p in self.world.prims]
-            self._albedo_lut = np.array([0.0, 0.3, *cols], np.float32)
+            self._albedo_lut = np.array([0.0, 0.4, *cols], np.float32)
         return self._albedo_lut[dres.prim + 1]
 
     def render_vehicle(self, state: VehicleState, index: int = 0, labels: bool = True) -> Frame:
