@@ -143,7 +143,8 @@ class OpenAuth:
 
 
 class TokenAuth:
-    """Static bearer tokens: ``Authorization: Bearer T``, cookie ``gcs_token`` or ``?token=T``.
+    """Static bearer tokens: ``Authorization: Bearer T`` (or ``?token=T`` on the event stream only,
+    for that request; never a cookie scripts could read).
 
     Tokens come from a file of ``token role [name]`` lines (``#`` comments). Without a file,
     one admin token is created in ``DATA_DIR/api-token`` (mode 0600) on first start.
@@ -184,7 +185,8 @@ class TokenAuth:
         auth = request.headers.get("authorization", "")
         if auth.lower().startswith("bearer "):
             token = auth[7:].strip()
-        token = token or request.cookies.get("gcs_token") or request.query_params.get("token")
+        if not token and request.url.path in (f"{API}/events", f"{API}/ws"):
+            token = request.query_params.get("token")
         if not token:
             return None
         for known, principal in self.tokens.items():
@@ -369,9 +371,8 @@ def build_router() -> APIRouter:
             rel = getattr(a, column)
         if not rel:
             raise Problem(404, f"alert {alert_id} has no snapshot")
-        data_dir = Path(request.app.state.settings.data_dir).resolve()
-        path = (data_dir / rel).resolve()
-        if not path.is_relative_to(data_dir) or not path.is_file():
+        path = snapshot_file(request.app.state.settings, rel)
+        if path is None:
             raise Problem(404, f"alert {alert_id}: snapshot file missing")
         return FileResponse(path, media_type="image/jpeg", headers={"Cache-Control": "no-cache"})
 
@@ -503,7 +504,7 @@ def build_router() -> APIRouter:
     @r.get("/flights", tags=["flights"], summary="Flights, newest first")
     def list_flights(request: Request, _: Viewer, vehicle: Annotated[str | None, Query(max_length=64)] = None,
                      limit: Annotated[int, Query(ge=1, le=1000)] = 100,
-                     offset: Annotated[int, Query(ge=0)] = 0) -> dict[str, Any]:
+                     offset: Annotated[int, Query(ge=0, le=10_000_000)] = 0) -> dict[str, Any]:
         with _session(request) as s:
             stmt = select(Flight)
             if vehicle is not None:
@@ -532,8 +533,7 @@ def build_router() -> APIRouter:
             -> StreamingResponse:
         bus: EventBus = request.app.state.bus
         prefixes = [t.strip() for t in types.split(",") if t.strip()] if types else None
-        last = request.headers.get("last-event-id")
-        after = int(last) if last and last.isdigit() else None
+        after = last_event_id(request.headers.get("last-event-id"))
         sub = bus.subscribe(prefixes, loop=asyncio.get_running_loop(), after_id=after)
         stopping: threading.Event = request.app.state.stopping
 
@@ -585,6 +585,31 @@ def build_router() -> APIRouter:
     r.add_api_route("/metrics", metrics, methods=["GET"], tags=["ops"], summary="Prometheus metrics",
                     response_class=Response)
     return r
+
+
+def snapshot_file(settings: GCSSettings, rel: str) -> Path | None:
+    """The file an alert row's ``snapshot_path`` / ``thumbnail_path`` names, only when it is a
+    regular file inside ``DATA_DIR/snapshots`` once every symlink is resolved (a row pointing at
+    ``api-token``, ``../x`` or a symlink out of the directory is refused: None)."""
+    root = Path(settings.snapshot_dir).resolve()
+    try:
+        path = (Path(settings.data_dir) / rel).resolve()
+    except (OSError, ValueError, RuntimeError):
+        return None
+    if not path.is_relative_to(root) or path == root or not path.is_file():
+        return None
+    return path
+
+
+def last_event_id(value: str | None) -> int | None:
+    """``Last-Event-ID`` as an event id: ASCII digits, at most 19 (a signed 64-bit id); 400 otherwise
+    (a Unicode digit such as "²" or a 5,000-digit number is refused, not a 500)."""
+    if value is None or value.strip() == "":
+        return None
+    v = value.strip()
+    if not (v.isascii() and v.isdigit() and len(v) <= 19) or int(v) > MAX_ID:
+        raise Problem(400, "Last-Event-ID: expected an event id (decimal, at most 19 digits)")
+    return int(v)
 
 
 def _send_command(rx: Any, vehicle_id: str, cmd: str, params: dict[str, Any], on_ack: Callable[[Any], None]) -> Any:
@@ -677,9 +702,9 @@ def create_app(settings: GCSSettings | None = None, *, receiver_factory: Receive
             log.info("ground station stopped")
 
     app = FastAPI(title="Pipeline surveillance ground station", version="1.0", lifespan=lifespan,
-                  openapi_url=f"{API}/openapi.json", docs_url=f"{API}/docs", redoc_url=None,
+                  openapi_url=f"{API}/openapi.json", docs_url=None, redoc_url=None,
                   description="Third-party interference alerts, vehicles and flights (docs/api.md).")
-    settings.data_dir.mkdir(parents=True, exist_ok=True)
+    private_data_dir(settings)
     engine = station.engine if station is not None else make_engine(
         settings.db_url, settings.db.busy_timeout_ms, settings.db.sqlite_synchronous)
     upgrade(engine)
@@ -717,7 +742,41 @@ def create_app(settings: GCSSettings | None = None, *, receiver_factory: Receive
             except RuntimeError as exc:
                 log.error("dashboard not served: %s", exc)
     install_retention(app, settings, keyring)
+    _install_http_guards(app, settings)
     return app
+
+
+def _install_http_guards(app: FastAPI, settings: GCSSettings) -> None:
+    """The API reference page (vendored Swagger UI, :func:`gcs.web.mount_api_docs`), then the
+    outermost middlewares: security headers on every response and the body limit (before
+    anything reads a body; :mod:`gcs.auth.guards`)."""
+    from gcs.auth.guards import BodyLimit, SecurityHeaders
+
+    try:
+        from gcs.web import mount_api_docs
+    except ImportError as exc:
+        log.info("API reference page not served (%s)", exc)
+    else:
+        mount_api_docs(app, f"{API}/docs", f"{API}/openapi.json")
+    app.add_middleware(SecurityHeaders)
+    app.add_middleware(BodyLimit, max_bytes=settings.max_body_bytes, metrics=app.state.metrics)
+
+
+def private_data_dir(settings: GCSSettings) -> None:
+    """``DATA_DIR`` and ``DATA_DIR/snapshots`` mode 0700, the SQLite database (and its -wal/-shm)
+    0600, whatever the umask: snapshots, tokens, keys and the database are nobody else's to read.
+    The database file is created 0600 before SQLite opens it (SQLite gives -wal/-shm the mode
+    of the database file)."""
+    for d in (Path(settings.data_dir), Path(settings.snapshot_dir)):
+        d.mkdir(parents=True, exist_ok=True, mode=0o700)
+        os.chmod(d, 0o700)
+    if settings.database_url:
+        return
+    db = Path(settings.data_dir) / "gcs.db"
+    os.close(os.open(db, os.O_WRONLY | os.O_CREAT, 0o600))
+    for f in (db, db.with_name("gcs.db-wal"), db.with_name("gcs.db-shm"), db.with_name("gcs.db-journal")):
+        with contextlib.suppress(FileNotFoundError):
+            os.chmod(f, 0o600)
 
 
 def _fallbacks(settings: GCSSettings) -> tuple[Any, Any]:
@@ -762,6 +821,7 @@ def serve_main(argv: list[str] | None = None) -> int:
     except ValueError as exc:
         print(f"gcs serve: {exc}", file=sys.stderr)
         return 2
+    os.umask(0o077)  # every file the server writes (journals, snapshots, keys) is its own only
     try:
         app = create_app(settings)
     except Exception as exc:  # noqa: BLE001 - one clear line for a bad database URL / migration
@@ -769,7 +829,8 @@ def serve_main(argv: list[str] | None = None) -> int:
         return 1
     host, port = settings.http_address
     config = uvicorn.Config(app, host=host, port=port, log_level=args.log_level, lifespan="on",
-                            timeout_graceful_shutdown=5, access_log=False)
+                            timeout_graceful_shutdown=5, access_log=False, proxy_headers=True,
+                            forwarded_allow_ips=settings.trusted_proxies)
     server = _Server(config)
     try:
         server.run()

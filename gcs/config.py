@@ -117,6 +117,14 @@ class GCSSettings(BaseSettings):
     udp: str = Field("127.0.0.1:14600", description="UDP ingest listen HOST:PORT")
     data_dir: Path = Field(Path("var"), description="database, snapshots, journal, tokens")
     database_url: str | None = Field(None, description="SQLAlchemy URL; default sqlite:///DATA_DIR/gcs.db")
+    database_password_file: Path | None = Field(
+        None, description="file holding the database password (a Compose/Docker secret, e.g. "
+        "/run/secrets/postgres_password): put into database_url, so that no password is in the environment")
+    max_body_bytes: int = Field(65536, ge=1024, le=64 * 1024 * 1024, description="largest HTTP request body, "
+                                "bytes (413 beyond, before anything reads it); the API's largest is a few kB")
+    trusted_proxies: str = Field("127.0.0.1", description="addresses (comma-separated IPs or networks, '*' = any) "
+                                 "whose X-Forwarded-For/-Proto are believed: the TLS reverse proxy's "
+                                 "(login limits are per client address, cookies Secure over https)")
     key_file: Path | None = Field(None, description="pre-shared vehicle key(s) for the link")
     insecure_link: bool = Field(False, description="accept unauthenticated datagrams (lab use)")
     open: bool = Field(False, description="no operator authentication (lab use)")
@@ -157,10 +165,18 @@ class GCSSettings(BaseSettings):
 
     @property
     def db_url(self) -> str:
-        """The SQLAlchemy URL actually used."""
-        if self.database_url:
+        """The SQLAlchemy URL actually used (with the password of ``database_password_file``)."""
+        if not self.database_url:
+            return f"sqlite:///{(self.data_dir / 'gcs.db').resolve()}"
+        if self.database_password_file is None:
             return self.database_url
-        return f"sqlite:///{(self.data_dir / 'gcs.db').resolve()}"
+        from sqlalchemy.engine import make_url
+
+        try:
+            password = Path(self.database_password_file).read_text().strip()
+        except OSError as exc:
+            raise ValueError(f"{self.database_password_file}: cannot read the database password ({exc})") from exc
+        return make_url(self.database_url).set(password=password).render_as_string(hide_password=False)
 
     @property
     def snapshot_dir(self) -> Path:

@@ -11,6 +11,8 @@ What may go, and what never does:
   deleted. Older than ``closed_alert_days`` (off by default): the alert row itself is deleted,
   with its observations, status changes and files;
 - link statistics rows older than ``link_stats_days`` are deleted;
+- audit trail rows (``audit_log``) older than ``audit_days`` (default 400 days: a year of
+  accountability plus a margin) are deleted, so the trail cannot grow without bound;
 - disk budget: when the files under ``DATA_DIR/snapshots`` exceed ``max_snapshot_mb``, the
   snapshots of closed alerts are deleted oldest first until the total is under the budget. If
   the unresolved alerts alone exceed it, nothing of theirs is deleted: a warning is logged and
@@ -39,7 +41,7 @@ from pydantic import BaseModel, Field
 from sqlalchemy import Engine, and_, delete, or_, select, update
 from sqlalchemy.orm import Session
 
-from gcs.db.models import Alert, AlertObservation, AlertStatusChange, LinkStat
+from gcs.db.models import Alert, AlertObservation, AlertStatusChange, AuditEntry, LinkStat
 from gcs.metrics import Registry
 
 __all__ = ["RetentionJob", "RetentionReport", "RetentionSettings", "run_retention"]
@@ -61,6 +63,7 @@ class RetentionSettings(BaseModel):
     observation_days: float | None = Field(30.0, gt=0, description="closed alerts' sampled observations kept this long")
     link_stats_days: float | None = Field(30.0, gt=0, description="link statistics rows kept this long")
     closed_alert_days: float | None = Field(None, gt=0, description="closed alerts themselves deleted after (None = never)")
+    audit_days: float | None = Field(400.0, gt=0, description="audit trail rows kept this long (None = forever)")
     max_snapshot_mb: float | None = Field(None, gt=0, description="disk budget of DATA_DIR/snapshots, MB (None = none)")
     orphan_grace_s: float = Field(86400.0, ge=0, description="unreferenced snapshot files older than this are deleted")
     batch: int = Field(500, ge=1, le=100000, description="rows per transaction")
@@ -76,6 +79,7 @@ class RetentionReport:
     snapshot_bytes_freed: int = 0
     observations_deleted: int = 0
     link_stats_deleted: int = 0
+    audit_deleted: int = 0
     alerts_deleted: int = 0
     orphans_deleted: int = 0
     snapshot_bytes: int = 0
@@ -188,6 +192,8 @@ class RetentionJob:
                 steps.append(("observations", lambda: self._observations(now - s.observation_days * DAY, rep)))
             if s.link_stats_days is not None:
                 steps.append(("link_stats", lambda: self._link_stats(now - s.link_stats_days * DAY, rep)))
+            if s.audit_days is not None:
+                steps.append(("audit", lambda: self._audit(now - s.audit_days * DAY, rep)))
             steps.append(("orphans", lambda: self._orphans(now, rep)))
             steps.append(("budget", lambda: self._budget(rep)))
             steps.append(("optimize", self._optimize))
@@ -201,7 +207,8 @@ class RetentionJob:
             self.last = rep
             self.m_runs.inc(outcome="error" if rep.errors else "ok")
             for kind, n in (("snapshot", rep.snapshots_deleted), ("observation", rep.observations_deleted),
-                            ("link_stat", rep.link_stats_deleted), ("alert", rep.alerts_deleted),
+                            ("link_stat", rep.link_stats_deleted), ("audit_row", rep.audit_deleted),
+                            ("alert", rep.alerts_deleted),
                             ("orphan_file", rep.orphans_deleted)):
                 if n:
                     self.m_deleted.inc(n, kind=kind)
@@ -212,12 +219,12 @@ class RetentionJob:
             self.m_protected.set(float(rep.protected_bytes))
             self.m_over.set(1.0 if rep.over_budget else 0.0)
             self.m_last.set(now)
-            if any((rep.snapshots_deleted, rep.observations_deleted, rep.link_stats_deleted, rep.alerts_deleted,
-                    rep.orphans_deleted)):
-                log.info("retention: %d snapshots (%.1f MB), %d observations, %d link stats, %d alerts, "
-                         "%d orphan files deleted in %.2f s", rep.snapshots_deleted, rep.snapshot_bytes_freed / 1e6,
-                         rep.observations_deleted, rep.link_stats_deleted, rep.alerts_deleted, rep.orphans_deleted,
-                         rep.seconds)
+            if any((rep.snapshots_deleted, rep.observations_deleted, rep.link_stats_deleted, rep.audit_deleted,
+                    rep.alerts_deleted, rep.orphans_deleted)):
+                log.info("retention: %d snapshots (%.1f MB), %d observations, %d link stats, %d audit rows, "
+                         "%d alerts, %d orphan files deleted in %.2f s", rep.snapshots_deleted,
+                         rep.snapshot_bytes_freed / 1e6, rep.observations_deleted, rep.link_stats_deleted,
+                         rep.audit_deleted, rep.alerts_deleted, rep.orphans_deleted, rep.seconds)
             return rep
 
     # --------------------------------------------------------------- steps
@@ -277,6 +284,16 @@ class RetentionJob:
                     return
                 s.execute(delete(LinkStat).where(LinkStat.id.in_(ids)))
             rep.link_stats_deleted += len(ids)
+
+    def _audit(self, cutoff: float, rep: RetentionReport) -> None:
+        while True:
+            with Session(self.engine) as s, s.begin():
+                ids = list(s.execute(select(AuditEntry.id).where(AuditEntry.at < cutoff)
+                                     .limit(self.settings.batch)).scalars())
+                if not ids:
+                    return
+                s.execute(delete(AuditEntry).where(AuditEntry.id.in_(ids)))
+            rep.audit_deleted += len(ids)
 
     def _delete_alerts(self, cutoff: float, rep: RetentionReport) -> None:
         while True:

@@ -6,19 +6,27 @@ Credentials, in order:
 
 1. ``Authorization: Bearer gcs_<id>_<secret>`` — an API token (:meth:`AuthStore.token_principal`);
    also a token from the static tokens file (``GCS_API_TOKENS_FILE``: ``token role [name]``);
-2. the session cookie (``gcs_session``: HttpOnly, SameSite=Strict) set by ``POST /api/v1/auth/login``;
-3. the cookie ``gcs_token`` or ``?token=`` (GET of the event stream only) carrying an API token,
-   for clients that cannot set headers (``EventSource``).
+2. the session cookie (``gcs_session``: HttpOnly, SameSite=Strict, Secure over https) set by a
+   login — the only cookie that is a credential (no credential is ever in a cookie scripts can
+   read: the former ``gcs_token`` cookie is ignored, and deleted at the next login);
+3. ``?token=`` on ``GET /api/v1/events`` and ``/api/v1/ws`` only, for clients that cannot set
+   headers: it authenticates that one request and is never stored by the server or the dashboard.
 
 :class:`AuthGate` (pure ASGI middleware) authenticates each request once, stores the principal
 in ``scope["state"]["principal"]`` (``request.state.principal``), refuses anonymous requests
 (401 problem+json; a browser asking for a page is redirected to ``/login``), refuses tokens
-without the route's scope (403, :func:`gcs.auth.policy.scope_for`), and refuses cookie-
-authenticated state changes whose ``Origin`` is another site (403; SameSite=Strict already
-stops browsers from sending the cookie cross-site: this is the second lock).
+without the route's scope (403, :func:`gcs.auth.policy.scope_for`), and refuses cross-site
+requests (:func:`cross_site`: ``Sec-Fetch-Site`` or ``Origin`` naming another site) that carry the
+session cookie and change state, open the WebSocket, or log in (login CSRF) — 403 before the
+body is read. Bearer headers are exempt: a browser never adds one cross-site without CORS,
+which this server does not grant. SameSite=Strict already keeps browsers from sending the
+cookie cross-site: this is the second lock.
 
-:class:`AuditMiddleware` writes one ``audit_log`` row for every POST/PUT/PATCH/DELETE (who,
-what, which path, the status) after it completed — including refused ones.
+:class:`AuditMiddleware` writes one ``audit_log`` row for every POST/PUT/PATCH/DELETE of an
+authenticated caller (who, what, which path, the status) after it completed — refused ones too.
+Requests refused for want of any credential are only counted
+(``gcs_http_anonymous_refused_total{method,status}``): an anonymous flood costs the database
+nothing.
 """
 
 from __future__ import annotations
@@ -49,6 +57,10 @@ PUBLIC_PATHS: frozenset[tuple[str, str]] = frozenset({
 })
 
 UNSAFE = frozenset({"POST", "PUT", "PATCH", "DELETE"})
+#: the log-in endpoints: refused cross-site (login CSRF) although anonymous
+LOGIN_PATHS: frozenset[tuple[str, str]] = frozenset({("POST", "/login"), ("POST", "/api/v1/auth/login")})
+#: where ``?token=`` is read (EventSource and WebSocket clients cannot set headers)
+QUERY_TOKEN_PATHS = frozenset({"/api/v1/events", "/api/v1/ws"})
 
 
 def load_static_tokens(path: str | Path) -> dict[str, AuthPrincipal]:
@@ -88,10 +100,8 @@ class AccountAuth:
         auth = conn.headers.get("authorization", "")
         if auth[:7].lower() == "bearer ":
             token = auth[7:].strip() or None
-        if token is None:
-            token = conn.cookies.get("gcs_token") or None
-        if token is None and conn.url.path in ("/api/v1/events", "/api/v1/ws"):
-            token = conn.query_params.get("token") or None
+        if token is None and conn.url.path in QUERY_TOKEN_PATHS:
+            token = conn.query_params.get("token") or None  # this request only; never persisted
         return token, conn.cookies.get(self.cookie_name) or None
 
     def authenticate_credentials(self, token: str | None, cookie: str | None) -> AuthPrincipal | None:
@@ -133,13 +143,24 @@ async def _send_problem(send: Send, status: int, detail: str, path: str, headers
     await send({"type": "http.response.body", "body": body})
 
 
-def _same_origin(conn: HTTPConnection) -> bool:
+def cross_site(conn: HTTPConnection) -> bool:
+    """True when a browser says the request comes from another origin.
+
+    ``Sec-Fetch-Site`` (sent by every current browser) other than ``same-origin`` / ``none``
+    (typed URL, bookmark), or an ``Origin`` whose host:port is not the ``Host`` the request was
+    sent to (``null`` — sandboxed frames, some redirects — counts as foreign). Neither header:
+    not a browser-initiated cross-site request (curl, scripts, old browsers' same-origin GETs).
+    """
+    site = conn.headers.get("sec-fetch-site")
+    if site is not None and site.lower() not in ("same-origin", "none"):
+        return True
     origin = conn.headers.get("origin")
-    if origin is None or origin == "null":
-        site = conn.headers.get("sec-fetch-site")
-        return site in (None, "same-origin", "none") and origin != "null"
+    if origin is None:
+        return False
+    if origin.strip().lower() == "null":
+        return True
     host = conn.headers.get("host", "")
-    return urlsplit(origin).netloc.lower() == host.lower()
+    return urlsplit(origin.strip()).netloc.lower() != host.lower()
 
 
 class AuthGate:
@@ -157,6 +178,9 @@ class AuthGate:
         path = scope.get("path", "")
         method = scope.get("method", "GET") if scope["type"] == "http" else "GET"
         state = scope.setdefault("state", {})
+        if (method, path) in LOGIN_PATHS and cross_site(conn):
+            await _send_problem(send, 403, "cross-site login refused (Origin / Sec-Fetch-Site)", path)
+            return
         if (method, path) in PUBLIC_PATHS:
             await self.app(scope, receive, send)
             return
@@ -187,8 +211,12 @@ class AuthGate:
                 return
             await _send_problem(send, 403, f"token lacks the {need!r} scope for {method} {path}", path)
             return
-        if principal.kind == "session" and token is None and method in UNSAFE and not _same_origin(conn):
-            await _send_problem(send, 403, "cross-site request refused (Origin does not match Host)", path)
+        by_cookie = token is None and cookie is not None
+        if by_cookie and (method in UNSAFE or scope["type"] == "websocket") and cross_site(conn):
+            if scope["type"] == "websocket":
+                await send({"type": "websocket.close", "code": 4403, "reason": "cross-site WebSocket refused"})
+                return
+            await _send_problem(send, 403, "cross-site request refused (Origin / Sec-Fetch-Site)", path)
             return
         await self.app(scope, receive, send)
 
@@ -196,10 +224,14 @@ class AuthGate:
 class AuditMiddleware:
     """ASGI middleware: one audit row per state-changing HTTP request (module doc)."""
 
-    def __init__(self, app: ASGIApp, store: AuthStore, open_mode: bool = False):
+    def __init__(self, app: ASGIApp, store: AuthStore, open_mode: bool = False, metrics: Any = None):
         self.app = app
         self.store = store
         self.open_mode = open_mode
+        self.m_refused = metrics.counter(
+            "gcs_http_anonymous_refused_total",
+            "state-changing requests refused without any valid credential (counted, not audited)") \
+            if metrics is not None else None
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http" or scope.get("method") not in UNSAFE:
@@ -216,12 +248,15 @@ class AuditMiddleware:
             await self.app(scope, receive, send_wrapper)
         finally:
             state = scope.get("state") or {}
-            if not state.get("audited"):
-                p: Any = state.get("principal")
+            p: Any = state.get("principal")
+            if p is None and not self.open_mode and not state.get("audited"):
+                if self.m_refused is not None:
+                    self.m_refused.inc(method=scope["method"], status=str(status["code"]))
+            elif not state.get("audited"):
                 actor = getattr(p, "name", None) or ("anonymous" if not self.open_mode else "open")
                 kind = getattr(p, "kind", None) or ("open" if self.open_mode else "anonymous")
                 client = scope.get("client")
                 q = scope.get("query_string", b"").decode("latin-1")
                 await anyio.to_thread.run_sync(lambda: self.store.audit(
                     actor, f"http.{scope['method']}", kind=kind, target=scope.get("path"), status=status["code"],
-                    client=client[0] if client else None, details={"query": q} if q else None))
+                    client=client[0] if client else None, details={"query": q[:512]} if q else None))

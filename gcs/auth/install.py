@@ -163,7 +163,8 @@ def install_auth(app: FastAPI, settings: Any, keyring: LiveKeyring | None = None
             bootstrap_admin(store, data_dir)
         log.info("operator authentication on: %d account(s), %d static token(s)", store.count_operators(),
                  len(static))
-    app.add_middleware(AuditMiddleware, store=store, open_mode=open_mode)
+    app.add_middleware(AuditMiddleware, store=store, open_mode=open_mode,
+                       metrics=getattr(app.state, "metrics", None))
     app.include_router(build_auth_router())
     return store
 

@@ -37,20 +37,24 @@ SCOPES: dict[str, str] = {
     "events:read": "the live event stream (SSE / WebSocket)",
     "metrics:read": "Prometheus metrics",
     "tokens:manage": "list, create and revoke API tokens",
+    "dashboard": "the operators' dashboard page and its static assets (/, /ui/*)",
+    "docs": "the OpenAPI document and the API reference page",
     "admin": "operator accounts, vehicle keys, retention, audit trail",
 }
 
 #: the scopes a token of each role may hold
 ROLE_SCOPES: dict[str, frozenset[str]] = {
     "viewer": frozenset({"alerts:read", "alerts:export", "vehicles:read", "flights:read", "events:read",
-                         "metrics:read", "tokens:manage"}),
+                         "metrics:read", "tokens:manage", "dashboard", "docs"}),
     "operator": frozenset({"alerts:read", "alerts:export", "alerts:write", "vehicles:read", "vehicles:command",
-                           "flights:read", "events:read", "metrics:read", "tokens:manage"}),
+                           "flights:read", "events:read", "metrics:read", "tokens:manage", "dashboard", "docs"}),
     "admin": frozenset(SCOPES),
 }
 
 _API = "/api/v1"
 # (method regex, path regex, scope); first match wins. Paths are relative to the server root.
+# Every route has a rule naming what it shows (the dashboard's live frames and 3D view status are
+# vehicle data like /vehicles/{id}/frame.jpg); None only for "who am I / log in / log out".
 _RULES: list[tuple[re.Pattern[str], re.Pattern[str], str | None]] = [
     (re.compile(m), re.compile(p), s) for m, p, s in [
         (r".*", rf"^{_API}/auth/(login|logout|me)$", None),
@@ -64,8 +68,11 @@ _RULES: list[tuple[re.Pattern[str], re.Pattern[str], str | None]] = [
         (r"^(GET|HEAD)$", rf"^{_API}/flights(/.*)?$", "flights:read"),
         (r".*", rf"^{_API}/(events|ws)$", "events:read"),
         (r".*", rf"^({_API})?/metrics$", "metrics:read"),
-        (r"^(GET|HEAD)$", rf"^{_API}/(openapi\.json|docs.*)$", None),
-        (r"^(GET|HEAD)$", r"^/(ui/.*|login|favicon\.ico)?$", None),
+        (r"^(GET|HEAD)$", rf"^{_API}/(openapi\.json|docs(/.*)?)$", "docs"),
+        (r"^(GET|HEAD)$", r"^/ui/live/[^/]+/[^/]+$", "vehicles:read"),
+        (r"^(GET|HEAD)$", r"^/ui/viz3d\.json$", "vehicles:read"),
+        (r"^(GET|HEAD)$", r"^/(ui/.*|favicon\.ico)?$", "dashboard"),
+        (r"^(GET|HEAD)$", r"^/login(\.css)?$", None),
     ]
 ]
 

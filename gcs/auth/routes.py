@@ -17,6 +17,7 @@ from __future__ import annotations
 import html
 import logging
 import math
+from dataclasses import dataclass
 from typing import Annotated, Any, Literal
 from urllib.parse import parse_qs
 
@@ -28,7 +29,7 @@ from pydantic import BaseModel, Field
 from gcs.auth.deps import current_principal, require, require_scope
 from gcs.auth.passwords import PasswordPolicyError
 from gcs.auth.policy import ROLES, SCOPES
-from gcs.auth.ratelimit import LoginLimiter
+from gcs.auth.ratelimit import DEVICE_COOKIE, LoginLimiter
 from gcs.auth.store import AuthError, AuthStore
 
 __all__ = ["build_auth_router"]
@@ -146,39 +147,85 @@ def _login_page(error: str | None = None, nxt: str = "/", status: int = 200) -> 
         "Content-Security-Policy": "default-src 'none'; style-src 'self'; form-action 'self'; frame-ancestors 'none'"})
 
 
+@dataclass
+class LoginResult:
+    """Outcome of one login attempt (:func:`_do_login`)."""
+
+    status: int
+    detail: str
+    info: dict[str, Any] | None = None
+    secret: str | None = None
+    wait: float = 0.0
+    device: str | None = None
+
+    def headers(self) -> dict[str, str]:
+        return {"Retry-After": str(max(1, math.ceil(self.wait)))} if self.status in (429, 503) else {}
+
+
+def _do_login(request: Request, username: str, password: str) -> LoginResult:
+    """Rate limit (counted before the check, :class:`LoginLimiter`), hash slot, password, session.
+
+    Audit: successful logins and wrong passwords of existing accounts are audit rows; unknown
+    names, lockouts and "busy" are only counted (``gcs_login_attempts_total{outcome}``), so that
+    no anonymous caller can fill the audit table.
+    """
+    store = _store(request)
+    limiter: LoginLimiter = request.app.state.login_limiter
+    name = username.strip().lower()[:64]
+    device = limiter.device_id(request.cookies.get(DEVICE_COOKIE), name)
+    ticket, wait = limiter.begin(name, _client(request), device)
+    if ticket is None:
+        return _login_outcome(request, name, LoginResult(
+            429, f"too many failed logins; retry in {math.ceil(wait)} s", wait=wait), "rate-limited")
+    if not limiter.hash_slots.acquire(blocking=False):
+        limiter.cancel(ticket)
+        return _login_outcome(request, name, LoginResult(503, "login busy; retry in a second", wait=1.0), "busy")
+    try:
+        user = store.verify_login(username, password)
+    finally:
+        limiter.hash_slots.release()
+    if user is None:
+        outcome = "refused" if store.get_user(name) is not None else "unknown-user"
+        return _login_outcome(request, name, LoginResult(401, "wrong user name or password"), outcome)
+    limiter.succeeded(ticket)
+    previous = request.cookies.get(store.settings.cookie_name)
+    if previous:
+        store.revoke_session(previous)  # a login replaces whatever identity the browser had
+    secret, info = store.create_session(user["username"], _client(request), request.headers.get("user-agent"))
+    res = LoginResult(200, "ok", info, secret, device=limiter.device_cookie(name))
+    return _login_outcome(request, name, res, "ok")
+
+
+def _login_outcome(request: Request, name: str, res: LoginResult, outcome: str) -> LoginResult:
+    metrics = getattr(request.app.state, "metrics", None)
+    if metrics is not None:
+        metrics.counter("gcs_login_attempts_total", "login attempts by outcome").inc(outcome=outcome)
+    if outcome in ("ok", "refused"):
+        from gcs.auth.store import AuthPrincipal
+
+        who = AuthPrincipal(name or "?", frozenset(), "anonymous")
+        _audit(request, "auth.login", name, res.status, {"outcome": outcome}, actor=who)
+    return res
+
+
+def _start_session_cookies(request: Request, response: Response, res: LoginResult) -> None:
+    """The new session cookie and device cookie (HttpOnly, SameSite=Strict, Secure over https);
+    the legacy script-readable ``gcs_token`` cookie of older dashboards is deleted."""
+    s = request.app.state.auth_store.settings
+    secure = _cookie_secure(request, s.cookie_secure)
+    response.set_cookie(s.cookie_name, res.secret or "", max_age=int(s.session_max_s), httponly=True,
+                        samesite="strict", secure=secure, path="/")
+    if res.device:
+        response.set_cookie(DEVICE_COOKIE, res.device, max_age=int(s.login_device_days * 86400), httponly=True,
+                            samesite="strict", secure=secure, path="/")
+    if "gcs_token" in request.cookies:
+        response.delete_cookie("gcs_token", path="/")
+
+
 def build_auth_router() -> APIRouter:
     r = APIRouter()
 
     # ------------------------------------------------------------- login
-    def _do_login(request: Request, username: str, password: str) -> tuple[int, str, dict[str, Any] | None,
-                                                                             str | None]:
-        """(status, detail, session info, cookie value)."""
-        store = _store(request)
-        limiter: LoginLimiter = request.app.state.login_limiter
-        keys = [f"user:{username.strip().lower()[:64]}", f"client:{_client(request)}"]
-        wait = limiter.retry_after(keys)
-        if wait > 0:
-            return 429, f"too many failed logins; retry in {math.ceil(wait)} s", None, None
-        user = store.verify_login(username, password)
-        if user is None:
-            limiter.failure(keys)
-            return 401, "wrong user name or password", None, None
-        limiter.success(keys)
-        secret, info = store.create_session(user["username"], _client(request), request.headers.get("user-agent"))
-        return 200, "ok", info, secret
-
-    def _login_audit(request: Request, username: str, status: int) -> None:
-        outcome = {200: "ok", 401: "refused", 429: "rate-limited"}.get(status, str(status))
-        from gcs.auth.store import AuthPrincipal
-
-        who = AuthPrincipal(username.strip().lower()[:64] or "?", frozenset(), "anonymous")
-        _audit(request, "auth.login", username[:64], status, {"outcome": outcome}, actor=who)
-
-    def _set_cookie(request: Request, response: Response, secret: str) -> None:
-        s = request.app.state.auth_store.settings
-        response.set_cookie(s.cookie_name, secret, max_age=int(s.session_max_s), httponly=True, samesite="strict",
-                            secure=_cookie_secure(request, s.cookie_secure), path="/")
-
     @r.get("/login", include_in_schema=False)
     def login_form(next: str | None = None) -> HTMLResponse:  # noqa: A002 - the query parameter's name
         return _login_page(nxt=_safe_next(next))
@@ -198,25 +245,23 @@ def build_auth_router() -> APIRouter:
         nxt = _safe_next(form.get("next"))
         if not username or not password:
             return _login_page("user name and password are required", nxt, 422)
-        status, detail, _info, secret = await anyio.to_thread.run_sync(_do_login, request, username, password)
-        await anyio.to_thread.run_sync(_login_audit, request, username, status)
-        if secret is None:
-            return _login_page(detail, nxt, status)
+        res = await anyio.to_thread.run_sync(_do_login, request, username, password)
+        if res.secret is None:
+            page = _login_page(res.detail, nxt, res.status)
+            page.headers.update(res.headers())
+            return page
         resp = RedirectResponse(nxt, status_code=303)
-        _set_cookie(request, resp, secret)
+        _start_session_cookies(request, resp, res)
         return resp
 
     @r.post(f"{API}/auth/login", tags=["auth"], summary="Log in: sets the session cookie")
     async def login(request: Request, body: LoginBody) -> JSONResponse:
-        status, detail, info, secret = await anyio.to_thread.run_sync(_do_login, request, body.username,
-                                                                      body.password)
-        await anyio.to_thread.run_sync(_login_audit, request, body.username, status)
-        if secret is None:
-            headers = {"Retry-After": request.app.state.login_limiter.retry_after_header(
-                [f"user:{body.username.strip().lower()[:64]}", f"client:{_client(request)}"])} if status == 429 else None
-            raise HTTPException(status, detail, headers=headers)
+        res = await anyio.to_thread.run_sync(_do_login, request, body.username, body.password)
+        if res.secret is None:
+            raise HTTPException(res.status, res.detail, headers=res.headers() or None)
+        info = res.info or {}
         resp = JSONResponse({"username": info["username"], "role": info["role"], "expires_at": info["expires_at"]})
-        _set_cookie(request, resp, secret)
+        _start_session_cookies(request, resp, res)
         return resp
 
     @r.post(f"{API}/auth/logout", tags=["auth"], summary="End the session")
@@ -273,7 +318,9 @@ def build_auth_router() -> APIRouter:
                 raise HTTPException(403, "a token cannot issue scopes it does not hold")
         try:
             secret, info = store.create_token(body.name, owner=owner, role=body.role, scopes=scopes,
-                                              expires_days=body.expires_days, by=who.name)
+                                              expires_days=body.expires_days, by=who.name,
+                                              parent=getattr(who, "token_id", None)
+                                              if getattr(who, "kind", None) == "token" else None)
         except (AuthError, PasswordPolicyError) as exc:
             _audit(request, "token.create", body.name, 422, {"error": str(exc)})
             raise HTTPException(422, str(exc)) from exc

@@ -18,6 +18,7 @@ import hashlib
 import json
 import logging
 import os
+import re
 import secrets
 import threading
 import time
@@ -40,6 +41,7 @@ __all__ = ["AuthError", "AuthPrincipal", "AuthStore", "TOKEN_PREFIX", "digest"]
 log = logging.getLogger(__name__)
 
 TOKEN_PREFIX = "gcs_"
+_PARENT = re.compile(r"^token:([0-9a-f]{16})(?:\s|$)")
 
 
 class AuthError(ValueError):
@@ -295,12 +297,18 @@ class AuthStore:
 
     def create_token(self, name: str, *, owner: str | None, role: str | None = None,
                      scopes: Iterable[str] | None = None, expires_days: float | None = None,
-                     by: str = "system") -> tuple[str, dict[str, Any]]:
+                     by: str = "system", parent: str | None = None) -> tuple[str, dict[str, Any]]:
         """A new token ``(secret string shown once, info)``.
 
         ``owner``: the operator it acts for (its role caps the token's); None = a service
         token (``role`` required). ``scopes``: default every scope the role allows; asking
         for one the role does not allow is refused.
+
+        ``parent``: the ``token_id`` of the API token that asks for this one (a child token). A
+        child never outranks nor outlives its parent: its role is at most the parent's, its scopes
+        a subset of the parent's (default: the parent's), its expiry at most the parent's; it is
+        refused while the parent is revoked or expired, and revoking the parent revokes it. The
+        link is kept in ``created_by`` as ``token:<parent id> <who>`` (no schema change).
         """
         name = str(name).strip()[:128]
         if not name:
@@ -326,6 +334,15 @@ class AuthStore:
                 raise AuthError("a service token (no owner) needs a role")
             check_role(role)
             allowed = scopes_for_role(role)
+            expires_at = now + days * 86400.0
+            if parent is not None:
+                p = self._live_parent(s, parent, now)
+                if role_rank(role) > role_rank(p.role):
+                    raise AuthError(f"a {p.role} token cannot issue a {role} token")
+                allowed = allowed & frozenset(p.scopes or [])
+                if p.expires_at is not None:
+                    expires_at = min(expires_at, p.expires_at)
+                by = f"token:{parent} {by}"
             want = set(allowed if scopes is None else scopes)
             bad = sorted(want - allowed)
             if bad:
@@ -334,10 +351,38 @@ class AuthStore:
             if not want:
                 raise AuthError("a token needs at least one scope")
             row = ApiToken(token_id=token_id, secret_hash=digest(secret), name=name, operator_id=operator_id,
-                           role=role, scopes=sorted(want), created_at=now, created_by=by,
-                           expires_at=now + days * 86400.0)
+                           role=role, scopes=sorted(want), created_at=now, created_by=by[:128],
+                           expires_at=expires_at)
             s.add(row)
         return f"{TOKEN_PREFIX}{token_id}_{secret}", self.token_to_dict(row, owner and normalise_username(owner))
+
+    def _live_parent(self, s: Session, token_id: str, now: float) -> ApiToken:
+        p = s.execute(select(ApiToken).where(ApiToken.token_id == token_id)).scalar()
+        if p is None or p.revoked_at is not None or (p.expires_at is not None and now >= p.expires_at) \
+                or not self._ancestors_alive(s, p, now):
+            raise AuthError("the issuing token is no longer valid")
+        return p
+
+    @staticmethod
+    def parent_id(t: ApiToken) -> str | None:
+        """The ``token_id`` of the token that issued ``t`` (``created_by = "token:<id> ..."``), or None."""
+        m = _PARENT.match(t.created_by or "")
+        return m.group(1) if m else None
+
+    def _ancestors_alive(self, s: Session, t: ApiToken, now: float) -> bool:
+        """Every token up the chain of issuers exists, is unrevoked and unexpired (depth <= 16)."""
+        seen = {t.token_id}
+        pid = self.parent_id(t)
+        for _ in range(16):
+            if pid is None:
+                return True
+            p = s.execute(select(ApiToken).where(ApiToken.token_id == pid)).scalar()
+            if p is None or p.revoked_at is not None or (p.expires_at is not None and now >= p.expires_at) \
+                    or p.token_id in seen:
+                return False
+            seen.add(p.token_id)
+            pid = self.parent_id(p)
+        return False
 
     def token_principal(self, token: str) -> AuthPrincipal | None:
         """The principal of a valid, unexpired, unrevoked API token, else None."""
@@ -362,6 +407,8 @@ class AuthStore:
             if t.revoked_at is not None or (t.expires_at is not None and now >= t.expires_at):
                 return None
             if t.operator_id is not None and (op is None or op.disabled):
+                return None
+            if not self._ancestors_alive(s, t, now):
                 return None
             role = t.role if op is None or role_rank(t.role) <= role_rank(op.role) else op.role
             name = f"{op.username}/token:{t.name}" if op is not None else f"token:{t.name}"
@@ -390,14 +437,24 @@ class AuthStore:
             return self.token_to_dict(*row) if row else None
 
     def revoke_token(self, token_id: str, by: str = "system") -> bool:
-        """Revoke (idempotent); False when no such token."""
+        """Revoke (idempotent) the token and every token it issued, down the chain; False when no
+        such token."""
+        now = _now()
         with self._session() as s, s.begin():
             t = s.execute(select(ApiToken).where(ApiToken.token_id == token_id)).scalar()
             if t is None:
                 return False
-            if t.revoked_at is None:
-                t.revoked_at = _now()
-                t.revoked_by = by
+            todo, done = [t], set()
+            while todo and len(done) < 100000:
+                cur = todo.pop()
+                if cur.token_id in done:
+                    continue
+                done.add(cur.token_id)
+                if cur.revoked_at is None:
+                    cur.revoked_at = now
+                    cur.revoked_by = by if cur is t else f"{by} (parent {token_id})"[:128]
+                todo.extend(s.execute(select(ApiToken).where(
+                    ApiToken.created_by.like(f"token:{cur.token_id}%"))).scalars())
         self.clear_cache()
         return True
 

@@ -296,7 +296,24 @@ def _csv_row(a: Alert) -> list[Any]:
             a.lat, a.lon, a.alt, a.north, a.east, a.down, a.cam_x, a.cam_y, a.cam_z]
 
 
+#: first characters a spreadsheet reads as the start of a formula (OWASP "CSV Injection")
+_FORMULA_START = ("=", "+", "-", "@", "\t", "\r")
+
+
+def csv_cell(value: Any) -> Any:
+    """A value made safe for spreadsheets: text starting with ``= + - @``, tab or CR gets a leading
+    ``'`` (OWASP), so ``=HYPERLINK(...)`` in a note is shown, not evaluated. Numbers (a negative
+    north, say) are numbers, not text, and stay as they are; None is an empty cell."""
+    if value is None:
+        return ""
+    if isinstance(value, str) and value.startswith(_FORMULA_START):
+        return "'" + value
+    return value
+
+
 def export_csv(alerts: Iterator[Alert]) -> Iterator[str]:
+    """CSV (RFC 4180, CRLF) of :data:`CSV_COLUMNS`, streamed 200 rows at a time; text cells pass
+    through :func:`csv_cell`."""
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\r\n")
     w.writerow(CSV_COLUMNS)
@@ -305,7 +322,7 @@ def export_csv(alerts: Iterator[Alert]) -> Iterator[str]:
         if i % 200 == 0:
             buf.seek(0)
             buf.truncate()
-        w.writerow(["" if v is None else v for v in _csv_row(a)])
+        w.writerow([csv_cell(v) for v in _csv_row(a)])
         if i % 200 == 199:
             yield buf.getvalue()
             buf.seek(0)

@@ -36,12 +36,58 @@ from fastapi import FastAPI, HTTPException, Request
 from fastapi.responses import FileResponse, JSONResponse, Response
 from fastapi.staticfiles import StaticFiles
 
-__all__ = ["STATIC_DIR", "mount_dashboard"]
+__all__ = ["STATIC_DIR", "SWAGGER_DIR", "mount_api_docs", "mount_dashboard"]
 
 log = logging.getLogger(__name__)
 
 STATIC_DIR = Path(__file__).resolve().parent / "static"
 DEFAULT_VIZ3D = "127.0.0.1:8081"
+#: Swagger UI, vendored from the npm package swagger-ui-dist (version and licence in that directory)
+SWAGGER_DIR = STATIC_DIR / "vendor" / "swagger-ui"
+_DOCS_FILES = {"swagger-ui.css": "text/css", "swagger-ui-bundle.js": "text/javascript",
+               "favicon-32x32.png": "image/png", "LICENSE": "text/plain", "NOTICE": "text/plain"}
+DOCS_CSP = ("default-src 'none'; script-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data:; "
+            "connect-src 'self'; base-uri 'none'; form-action 'none'; frame-ancestors 'none'")
+
+
+def mount_api_docs(app: FastAPI, path: str, openapi_url: str) -> bool:
+    """The interactive API reference at ``path`` (Swagger UI from this package — no CDN), its files
+    at ``path/FILE`` and its start script ``path/init.js`` (no inline script: the page's CSP
+    allows scripts from this origin only). Returns False (reference off, logged) when the
+    vendored files are missing.
+
+    ``style-src 'unsafe-inline'``: Swagger UI sets style attributes from its React components;
+    scripts stay ``'self'`` only.
+    """
+    if not (SWAGGER_DIR / "swagger-ui-bundle.js").is_file():
+        log.warning("%s missing: the API reference page is off (the OpenAPI document is still at %s)",
+                    SWAGGER_DIR, openapi_url)
+        return False
+    page = f"""<!doctype html><html lang="en"><head><meta charset="utf-8">
+<title>Ground station API reference</title><meta name="viewport" content="width=device-width,initial-scale=1">
+<link rel="icon" type="image/png" href="{path}/favicon-32x32.png"><link rel="stylesheet" href="{path}/swagger-ui.css">
+</head><body><div id="swagger-ui" data-openapi="{openapi_url}"></div>
+<script src="{path}/swagger-ui-bundle.js"></script><script src="{path}/init.js"></script></body></html>"""
+    init = ("window.ui = SwaggerUIBundle({url: document.getElementById('swagger-ui').dataset.openapi, "
+            "dom_id: '#swagger-ui', deepLinking: true, validatorUrl: null, "
+            "presets: [SwaggerUIBundle.presets.apis], layout: 'BaseLayout'});\n")
+    headers = {"Cache-Control": "no-cache", "Content-Security-Policy": DOCS_CSP}
+
+    @app.get(path, include_in_schema=False)
+    async def api_docs() -> Response:
+        return Response(page, media_type="text/html; charset=utf-8", headers=headers)
+
+    @app.get(f"{path}/init.js", include_in_schema=False)
+    async def api_docs_init() -> Response:
+        return Response(init, media_type="text/javascript", headers={"Cache-Control": "no-cache"})
+
+    @app.get(f"{path}/{{name}}", include_in_schema=False)
+    async def api_docs_file(name: str) -> FileResponse:
+        if name not in _DOCS_FILES:
+            raise HTTPException(404, "no such file")
+        return FileResponse(SWAGGER_DIR / name, media_type=_DOCS_FILES[name], headers={"Cache-Control": "max-age=3600"})
+
+    return True
 
 
 def _viz3d_address(app: FastAPI, viz3d: str | None) -> tuple[str, int] | None:
@@ -72,7 +118,8 @@ def _csp(request: Request, viz3d_port: int | None) -> str:
         if viz3d_port else "'none'"
     return (
         "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' blob: data:; "
-        f"connect-src 'self'; frame-src {frame_src}; object-src 'none'; base-uri 'self'; form-action 'self'"
+        f"connect-src 'self'; frame-src {frame_src}; object-src 'none'; base-uri 'self'; form-action 'self'; "
+        "frame-ancestors 'none'"
     )
 
 

@@ -115,7 +115,12 @@ def test_wrong_password_and_rate_limit(app: Any) -> None:
     assert c.post("/api/v1/auth/login", json={"username": "otto", "password": PASSWORDS["otto"]}).status_code == 200
     audit = login(app, "ada").get("/api/v1/admin/audit", params={"action": "auth.login", "limit": 50}).json()
     outcomes = [e["details"]["outcome"] for e in audit["items"] if e["actor"] == "otto"]
-    assert outcomes.count("refused") >= 5 and "rate-limited" in outcomes
+    # wrong passwords of a real account are audit rows; lockouts and unknown names only metrics
+    # (an anonymous caller must not be able to fill the audit table: issue 15 row 9)
+    assert outcomes.count("refused") >= 5 and "rate-limited" not in outcomes
+    assert not any(e["actor"] == "nobody" for e in audit["items"])
+    m = app.state.metrics.get("gcs_login_attempts_total")
+    assert m.value(outcome="rate-limited") >= 1 and m.value(outcome="unknown-user") >= 1
 
 
 def test_form_login_redirects_to_a_local_next_only(app: Any) -> None:

@@ -2,26 +2,21 @@
 
 export const API = '/api/v1';
 
-const TOKEN_COOKIE = 'gcs_token';
+// Credentials: the session cookie the login sets (HttpOnly: this script never sees it; the
+// browser sends it with every same-origin request). Nothing here reads, stores or forwards a
+// token: a ?token= in the page's address is dropped, never kept (docs/security.md).
 
-/** Token from ?token= (moved into the cookie the server reads) or the cookie itself. */
-export function initToken() {
+/** Remove a ?token= from the address bar (and so from history and bookmarks); it is never used. */
+export function dropUrlToken() {
   const url = new URL(location.href);
-  const t = url.searchParams.get('token');
-  if (t) {
-    setToken(t);
-    url.searchParams.delete('token');
-    history.replaceState(null, '', url.pathname + url.search + url.hash);
-  }
+  if (!url.searchParams.has('token')) return;
+  url.searchParams.delete('token');
+  history.replaceState(null, '', url.pathname + url.search + url.hash);
 }
 
-export function getToken() {
-  const m = document.cookie.match(new RegExp('(?:^|; )' + TOKEN_COOKIE + '=([^;]*)'));
-  return m ? decodeURIComponent(m[1]) : '';
-}
-
-export function setToken(token) {
-  document.cookie = `${TOKEN_COOKIE}=${encodeURIComponent(token)}; path=/; SameSite=Strict`;
+/** Where the login form sends the browser back to: this page. */
+export function loginUrl() {
+  return `/login?next=${encodeURIComponent(location.pathname + location.search + location.hash)}`;
 }
 
 export class ApiError extends Error {
@@ -38,8 +33,6 @@ export function setUnauthorizedHandler(fn) { onUnauthorized = fn; }
 /** JSON request against /api/v1; throws ApiError carrying the RFC 7807 problem. */
 export async function api(path, { method = 'GET', body, signal } = {}) {
   const headers = { Accept: 'application/json' };
-  const token = getToken();
-  if (token) headers.Authorization = `Bearer ${token}`;
   if (body !== undefined) headers['Content-Type'] = 'application/json';
   const res = await fetch(API + path, {
     method, headers, signal, credentials: 'same-origin',
@@ -56,8 +49,6 @@ export async function api(path, { method = 'GET', body, signal } = {}) {
  * /api/v1 unless it starts with /ui/. */
 export async function apiBlob(path, { signal } = {}) {
   const headers = {};
-  const token = getToken();
-  if (token) headers.Authorization = `Bearer ${token}`;
   const url = path.startsWith('/ui/') ? path : API + path;
   const res = await fetch(url, { headers, signal, cache: 'no-store', credentials: 'same-origin' });
   if (res.status === 404 || res.status === 204) return null;
@@ -115,8 +106,6 @@ export class EventStream {
 
   open() {
     const q = new URLSearchParams({ types: 'alert,frame,telemetry,link,vehicle,command' });
-    const token = getToken();
-    if (token) q.set('token', token);
     this.es = new EventSource(`${API}/events?${q}`);
     this.es.onopen = () => this.setState('live');
     this.es.onerror = () => this.setState(this.es.readyState === EventSource.CLOSED ? 'down' : 'reconnecting');

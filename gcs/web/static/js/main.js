@@ -1,13 +1,13 @@
 // Dashboard entry point: wires the REST API and the event stream to the panels.
 
 import { AlertsPanel } from './alerts.js';
-import { EventStream, api, initToken, setToken, setUnauthorizedHandler } from './api.js';
+import { EventStream, api, dropUrlToken, loginUrl, setUnauthorizedHandler } from './api.js';
 import { LiveView } from './live.js';
 import { CourseMap } from './map.js';
 import { $, el, setText } from './util.js';
 import { VehiclePanel } from './vehicle.js';
 
-initToken();
+dropUrlToken();
 
 const live = new LiveView();
 const vehicle = new VehiclePanel();
@@ -20,17 +20,31 @@ let current = null;
 window.gcs = { live, vehicle, alerts, map, stream, vehicles };  // for the console and the tests
 
 // -------------------------------------------------------------------- auth
-let authShown = false;
+// Not logged in (or the session ended): the server's login form, which comes back here.
+let leaving = false;
 setUnauthorizedHandler(() => {
-  if (authShown) return;
-  authShown = true;
-  const dlg = $('#auth-dialog');
-  if (!dlg.open) dlg.showModal();
+  if (leaving) return;
+  leaving = true;
+  location.assign(loginUrl());
 });
-$('#auth-form').addEventListener('submit', () => {
-  setToken($('#auth-token').value.trim());
-  authShown = false;
-  location.reload();
+
+/** Who is logged in (GET /auth/me), shown in the top bar with a logout button. */
+async function showUser() {
+  try {
+    const me = await api('/auth/me');
+    const open = me.kind === 'open';
+    setText('user-name', open ? 'no login (--open)' : me.name);
+    setText('user-role', open ? '' : me.role);
+    $('#user-box').dataset.kind = me.kind;
+    $('#logout').hidden = open;
+  } catch (err) {
+    console.warn('who am I failed', err);
+  }
+}
+$('#logout').addEventListener('click', async () => {
+  try { await api('/auth/logout', { method: 'POST' }); } catch (err) { console.warn('logout failed', err); }
+  leaving = true;
+  location.assign('/login');
 });
 
 // ---------------------------------------------------------------- vehicles
@@ -183,3 +197,4 @@ setInterval(loadVehicles, 5000);
 stream.connect();
 loadVehicles().then(() => { if (!current) alerts.reload(); });
 setup3d();
+showUser();
