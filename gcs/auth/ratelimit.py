@@ -26,6 +26,7 @@ without hashing, and is not counted as a failure. The state is per process.
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import hmac
 import math
@@ -126,10 +127,8 @@ class LoginLimiter:
         for k in keys:
             q = self._fail.get(k)
             if q is not None:
-                try:
+                with contextlib.suppress(ValueError):
                     q.remove(ticket.at)
-                except ValueError:
-                    pass
                 if not q:
                     self._fail.pop(k, None)
 
