@@ -72,7 +72,7 @@ _RULES: list[tuple[re.Pattern[str], re.Pattern[str], str | None]] = [
         (r"^(GET|HEAD)$", r"^/ui/live/[^/]+/[^/]+$", "vehicles:read"),
         (r"^(GET|HEAD)$", r"^/ui/viz3d\.json$", "vehicles:read"),
         (r"^(GET|HEAD)$", r"^/(ui/.*|favicon\.ico)?$", "dashboard"),
-        (r"^(GET|HEAD)$", r"^/login(\.css)?$", None),
+        (r".*", r"^/login(\.css)?$", None),
     ]
 ]
 
