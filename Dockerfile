@@ -1,6 +1,9 @@
 # The ground station (and, with another command, the simulated aircraft) as one image.
 #   docker build -t pipewatch .            # needs a Docker engine
 #   docker compose up                      # see docker-compose.yml and docs/deploy.md
+# The HTTP port 8000 is plain HTTP: publish it only behind a TLS reverse proxy (the compose file's
+# Caddy). Secrets (database password, vehicle keys) come as files (compose secrets, volumes), not
+# environment variables: GCS_DATABASE_PASSWORD_FILE, --key-file.
 FROM python:3.11-slim-bookworm
 
 ENV PYTHONUNBUFFERED=1 PYTHONDONTWRITEBYTECODE=1 PIP_NO_CACHE_DIR=1 PIP_DISABLE_PIP_VERSION_CHECK=1
@@ -17,7 +20,7 @@ COPY migrations ./migrations
 # editable: gcs.db.engine finds migrations/ next to the gcs package
 RUN pip install -c constraints.txt -e ".[gcs]" \
  && useradd --system --create-home --home-dir /var/lib/gcs --shell /usr/sbin/nologin gcs \
- && mkdir -p /var/lib/gcs /keys && chown gcs:gcs /var/lib/gcs /keys
+ && mkdir -p /var/lib/gcs /keys && chown gcs:gcs /var/lib/gcs /keys && chmod 0700 /var/lib/gcs /keys
 
 USER gcs
 VOLUME ["/var/lib/gcs"]

@@ -1,12 +1,18 @@
-# Ground station + PostgreSQL + one simulated aircraft (docs/deploy.md).
+# Ground station + PostgreSQL + one simulated aircraft behind a TLS reverse proxy (docs/deploy.md).
 #
-#   echo "POSTGRES_PASSWORD=$(openssl rand -hex 24)" > .env
+#   mkdir -p secrets && (umask 077; openssl rand -hex 24 > secrets/postgres_password)
 #   docker compose up -d && docker compose logs -f gcs
 #   docker compose exec gcs cat /var/lib/gcs/initial-admin-password   # first login: user admin
+#   open https://localhost/  (Caddy's local CA: trust it, see docs/deploy.md)
 #
+# Only the proxy (Caddy, HTTPS on 443; 80 redirects to it) and the link (UDP 14600, every
+# datagram authenticated) are published. The ground station's HTTP port is reachable inside the
+# compose network only, from the proxy. The database password is a compose secret (a file mounted
+# at /run/secrets/postgres_password), never an environment variable.
 # Volumes: pgdata (database), gcsdata (snapshots, write journal, issued vehicle keys), keys (the
-# pre-shared link key shared by the ground station and the simulated aircraft).
-# The 3D view (viser) has no authentication of its own, so it is off here; see docs/deploy.md.
+# pre-shared link key shared by the ground station and the simulated aircraft), caddydata (the
+# proxy's local CA and certificates). The 3D view (viser) has no authentication of its own, so it
+# is off here; see docs/deploy.md.
 
 x-image: &image
   image: pipewatch:latest
@@ -19,9 +25,13 @@ services:
     environment:
       POSTGRES_DB: gcs
       POSTGRES_USER: gcs
-      POSTGRES_PASSWORD: ${POSTGRES_PASSWORD:?put POSTGRES_PASSWORD=... in .env}
+      POSTGRES_PASSWORD_FILE: /run/secrets/postgres_password
+    secrets:
+      - postgres_password
     volumes:
       - pgdata:/var/lib/postgresql/data
+    networks:
+      - backend
     healthcheck:
       test: ["CMD-SHELL", "pg_isready -U gcs -d gcs"]
       interval: 5s
@@ -41,6 +51,7 @@ services:
         chown -R gcs:gcs /keys && chmod 600 /keys/uav1.key
     volumes:
       - keys:/keys
+    network_mode: none
     restart: "no"
 
   gcs:
@@ -48,16 +59,25 @@ services:
     command: ["gcs", "serve", "--http", "0.0.0.0:8000", "--udp", "0.0.0.0:14600",
               "--data-dir", "/var/lib/gcs", "--key-file", "/keys"]
     environment:
-      GCS_DATABASE_URL: postgresql+psycopg://gcs:${POSTGRES_PASSWORD:?put POSTGRES_PASSWORD=... in .env}@postgres:5432/gcs
+      GCS_DATABASE_URL: postgresql+psycopg://gcs@postgres:5432/gcs
+      GCS_DATABASE_PASSWORD_FILE: /run/secrets/postgres_password
       GCS_VIZ3D: "off"
       GCS_RETENTION__SNAPSHOT_DAYS: "30"
       GCS_RETENTION__MAX_SNAPSHOT_MB: "20000"
+      # behind the TLS proxy: its X-Forwarded-For/-Proto are believed (and only its), cookies Secure
+      GCS_TRUSTED_PROXIES: 172.30.80.10
+      GCS_AUTH__COOKIE_SECURE: always
+    secrets:
+      - postgres_password
+    expose:
+      - "8000"
     ports:
-      - "8000:8000/tcp"
       - "14600:14600/udp"
     volumes:
       - gcsdata:/var/lib/gcs
       - keys:/keys:ro
+    networks:
+      - backend
     depends_on:
       postgres:
         condition: service_healthy
@@ -72,6 +92,32 @@ services:
     stop_grace_period: 30s
     restart: unless-stopped
 
+  proxy:
+    # TLS in front of the ground station: Caddy (Docker Hub "caddy"; Debian package "caddy"),
+    # certificates from its own local CA (the Caddyfile equivalent is "tls internal", docs/deploy.md).
+    # Set GCS_HOSTNAME to the name operators use (default localhost).
+    image: caddy:2
+    command: ["caddy", "reverse-proxy", "--from", "https://${GCS_HOSTNAME:-localhost}", "--to", "gcs:8000",
+              "--internal-certs"]
+    ports:
+      - "443:443/tcp"
+      - "80:80/tcp"
+    volumes:
+      - caddydata:/data
+    networks:
+      backend:
+        ipv4_address: 172.30.80.10
+    depends_on:
+      gcs:
+        condition: service_healthy
+    healthcheck:
+      test: ["CMD", "wget", "-q", "--spider", "--no-check-certificate", "https://127.0.0.1/healthz"]
+      interval: 10s
+      timeout: 4s
+      retries: 3
+      start_period: 20s
+    restart: unless-stopped
+
   aircraft:
     # the simulated autopilot + the onboard agent flying the thesis scenario with intruders
     <<: *image
@@ -79,6 +125,8 @@ services:
               "--key-file", "/keys/uav1.key", "--max-duration", "600"]
     volumes:
       - keys:/keys:ro
+    networks:
+      - backend
     depends_on:
       gcs:
         condition: service_healthy
@@ -93,3 +141,14 @@ volumes:
   pgdata:
   gcsdata:
   keys:
+  caddydata:
+
+secrets:
+  postgres_password:
+    file: ./secrets/postgres_password
+
+networks:
+  backend:
+    ipam:
+      config:
+        - subnet: 172.30.80.0/24

@@ -29,9 +29,9 @@ def _compose_cmd() -> list[str] | None:
 def test_compose_structure() -> None:
     doc = yaml.safe_load(COMPOSE.read_text())
     svc = doc["services"]
-    assert {"postgres", "gcs", "aircraft"} <= set(svc)
-    assert set(doc["volumes"]) >= {"pgdata", "gcsdata", "keys"}
-    for name in ("postgres", "gcs", "aircraft"):
+    assert {"postgres", "gcs", "aircraft", "proxy"} <= set(svc)
+    assert set(doc["volumes"]) >= {"pgdata", "gcsdata", "keys", "caddydata"}
+    for name in ("postgres", "gcs", "aircraft", "proxy"):
         assert svc[name].get("healthcheck", {}).get("test"), name
     assert "pg_isready" in " ".join(svc["postgres"]["healthcheck"]["test"])
     assert "/healthz" in " ".join(svc["gcs"]["healthcheck"]["test"])
@@ -43,8 +43,34 @@ def test_compose_structure() -> None:
     assert env["GCS_DATABASE_URL"].startswith("postgresql+psycopg://")
     assert env["GCS_VIZ3D"] == "off"  # viser has no auth: never published
     assert "--open" not in svc["gcs"]["command"]  # authentication on
-    assert "14600:14600/udp" in svc["gcs"]["ports"]
     assert "--gcs" in svc["aircraft"]["command"] and "--key-file" in svc["aircraft"]["command"]
+
+
+def test_compose_puts_tls_in_front_and_keeps_secrets_out_of_the_environment() -> None:
+    """Issue 15 row 20: HTTP only through the TLS proxy, the GCS port not published, the database
+    password a compose secret (a file), in no environment variable."""
+    doc = yaml.safe_load(COMPOSE.read_text())
+    svc = doc["services"]
+    gcs, proxy = svc["gcs"], svc["proxy"]
+    assert gcs["ports"] == ["14600:14600/udp"]  # the link only; HTTP 8000 is not published
+    assert "8000" in [str(p) for p in gcs.get("expose", [])]
+    assert proxy["image"].split(":")[0] == "caddy"
+    cmd = " ".join(proxy["command"])
+    assert "reverse-proxy" in cmd and "--to gcs:8000" in cmd and "--internal-certs" in cmd
+    assert "443:443/tcp" in proxy["ports"]
+    assert doc["secrets"]["postgres_password"]["file"].startswith("./secrets/")
+    for name in ("postgres", "gcs"):
+        assert "postgres_password" in svc[name]["secrets"], name
+    assert svc["postgres"]["environment"]["POSTGRES_PASSWORD_FILE"] == "/run/secrets/postgres_password"
+    assert gcs["environment"]["GCS_DATABASE_PASSWORD_FILE"] == "/run/secrets/postgres_password"
+    text = COMPOSE.read_text()
+    assert "POSTGRES_PASSWORD:" not in text and "${POSTGRES_PASSWORD" not in text
+    for name, s in svc.items():
+        for k, v in (s.get("environment") or {}).items():
+            assert "PASSWORD" not in k or k.endswith("_FILE"), (name, k)
+            assert "@" not in str(v) or str(v).split("://", 1)[-1].split("@", 1)[0].count(":") == 0, (name, k)
+    assert gcs["environment"]["GCS_TRUSTED_PROXIES"] == proxy["networks"]["backend"]["ipv4_address"]
+    assert gcs["environment"]["GCS_AUTH__COOKIE_SECURE"] == "always"
 
 
 def test_compose_config_validates(tmp_path: Path, system_dep) -> None:
@@ -52,15 +78,13 @@ def test_compose_config_validates(tmp_path: Path, system_dep) -> None:
     if cmd is None:  # skipped by a bare pytest without a client; make test installs one and fails here
         system_dep(Path("/usr/bin/docker-compose"), "Debian's docker-compose (no daemon needed): make system-deps")
         cmd = ["/usr/bin/docker-compose"]
-    env = {**os.environ, "POSTGRES_PASSWORD": "validation-only"}
+    env = {k: v for k, v in os.environ.items() if not k.startswith(("POSTGRES_", "GCS_"))}
     r = subprocess.run([*cmd, "-f", str(COMPOSE), "config", "-q"], capture_output=True, text=True, env=env,
                        cwd=ROOT, timeout=60)
     assert r.returncode == 0, r.stderr
-    # without the database password it refuses to start (no default password)
-    env.pop("POSTGRES_PASSWORD")
-    r = subprocess.run([*cmd, "-f", str(COMPOSE), "config", "-q"], capture_output=True, text=True, env=env,
-                       cwd=tmp_path, timeout=60)
-    assert r.returncode != 0 and "POSTGRES_PASSWORD" in (r.stderr + r.stdout)
+    r = subprocess.run([*cmd, "-f", str(COMPOSE), "config"], capture_output=True, text=True, env=env,
+                       cwd=ROOT, timeout=60)
+    assert r.returncode == 0 and "https://localhost" in r.stdout, r.stderr
 
 
 def test_dockerfile_and_systemd_unit() -> None:

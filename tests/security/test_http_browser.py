@@ -96,22 +96,22 @@ def test_row5_a_url_token_is_dropped_and_the_login_decides_who_acts(browser: Any
     try:
         page.goto(f"{station['base']}/?token={station['vera_token']}")
         _login_form(page, "otto")
+        page.wait_for_function("() => document.getElementById('conn-status').textContent.includes('live')",
+                               timeout=15_000)  # the scripts ran; the event stream runs on the session cookie
+        # e53d273: "gcs_token=<the attacker's token>", read and sent as the Bearer of every call
+        assert page.evaluate("() => document.cookie") == ""  # nothing a script (or an XSS) could read
+        assert "token=" not in page.url
         page.wait_for_function("() => (document.getElementById('user-name') || {}).textContent === 'otto'",
                                timeout=15_000)
-        assert "token=" not in page.url
-        assert page.evaluate("() => document.cookie") == ""  # nothing a script (or an XSS) could read
         me = page.evaluate("async () => (await (await fetch('/api/v1/auth/me')).json())")
         assert me["name"] == "otto" and me["kind"] == "session", me
         assert page.locator("#user-role").inner_text() == "operator"
-        page.wait_for_function("() => document.getElementById('conn-status').textContent.includes('live')",
-                               timeout=15_000)  # the event stream runs on the session cookie alone
         cookies = {c["name"]: c for c in ctx.cookies()}
         assert cookies["gcs_session"]["httpOnly"] and cookies["gcs_session"]["sameSite"] == "Strict"
         assert "gcs_token" not in cookies
         page.click("#logout")
         page.wait_for_url("**/login**", timeout=15_000)
-        status = page.evaluate("async () => (await fetch('/api/v1/alerts')).status")
-        assert status == 401
+        assert ctx.request.get(f"{station['base']}/api/v1/alerts").status == 401  # the session ended
         assert log["errors"] == [] or all("401" in e for e in log["errors"]), log["errors"]
     finally:
         ctx.close()

@@ -42,8 +42,8 @@ async function showUser() {
   }
 }
 $('#logout').addEventListener('click', async () => {
+  leaving = true;  // requests refused from now on must not race the redirect below
   try { await api('/auth/logout', { method: 'POST' }); } catch (err) { console.warn('logout failed', err); }
-  leaving = true;
   location.assign('/login');
 });
 
