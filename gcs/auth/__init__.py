@@ -7,7 +7,9 @@
   :class:`AuditMiddleware` ASGI middlewares;
 - :mod:`gcs.auth.deps`: FastAPI dependencies :func:`require` and :func:`require_scope`;
 - :mod:`gcs.auth.routes`: login / logout / me, tokens, admin (users, audit, vehicle keys, retention);
-- :mod:`gcs.auth.ratelimit`: :class:`LoginLimiter`;
+- :mod:`gcs.auth.ratelimit`: :class:`LoginLimiter` (atomic per user/client limits, hash slots);
+- :mod:`gcs.auth.guards`: :class:`BodyLimit` (413 before a body is read) and
+  :class:`SecurityHeaders` (CSP with frame-ancestors on HTML, nosniff, Referrer-Policy);
 - :mod:`gcs.auth.vehicle_keys`: :class:`VehicleKeyStore` (issue / rotate / retire link keys) and
   :class:`LiveKeyring` (the receiver's keyring, reloaded without a restart);
 - :mod:`gcs.auth.install`: :func:`install_auth`, :func:`install_retention` (wiring into the app);

@@ -45,7 +45,8 @@ from starlette.types import ASGIApp, Message, Receive, Scope, Send
 from gcs.auth.policy import ROLES, scope_for
 from gcs.auth.store import TOKEN_PREFIX, AuthPrincipal, AuthStore
 
-__all__ = ["AccountAuth", "AuditMiddleware", "AuthGate", "PUBLIC_PATHS", "load_static_tokens"]
+__all__ = ["AccountAuth", "AuditMiddleware", "AuthGate", "CrossSiteGuard", "PUBLIC_PATHS", "cross_site",
+           "load_static_tokens"]
 
 log = logging.getLogger(__name__)
 
@@ -218,6 +219,27 @@ class AuthGate:
                 return
             await _send_problem(send, 403, "cross-site request refused (Origin / Sec-Fetch-Site)", path)
             return
+        await self.app(scope, receive, send)
+
+
+class CrossSiteGuard:
+    """ASGI middleware of ``--open`` servers (no gate, no credentials): a browser-sent cross-site
+    state change or WebSocket is refused all the same (403 / close 4403), so a web page an operator
+    visits cannot command the aircraft of a lab ground station."""
+
+    def __init__(self, app: ASGIApp):
+        self.app = app
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] in ("http", "websocket"):
+            method = scope.get("method", "GET") if scope["type"] == "http" else "GET"
+            if (method in UNSAFE or scope["type"] == "websocket") and cross_site(HTTPConnection(scope)):
+                if scope["type"] == "websocket":
+                    await send({"type": "websocket.close", "code": 4403, "reason": "cross-site WebSocket refused"})
+                    return
+                await _send_problem(send, 403, "cross-site request refused (Origin / Sec-Fetch-Site)",
+                                    scope.get("path", ""))
+                return
         await self.app(scope, receive, send)
 
 

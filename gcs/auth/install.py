@@ -30,7 +30,7 @@ from typing import Any
 
 from fastapi import FastAPI
 
-from gcs.auth.backend import AccountAuth, AuditMiddleware, AuthGate, load_static_tokens
+from gcs.auth.backend import AccountAuth, AuditMiddleware, AuthGate, CrossSiteGuard, load_static_tokens
 from gcs.auth.ratelimit import LoginLimiter
 from gcs.auth.routes import build_auth_router
 from gcs.auth.settings import AuthSettings
@@ -163,6 +163,8 @@ def install_auth(app: FastAPI, settings: Any, keyring: LiveKeyring | None = None
             bootstrap_admin(store, data_dir)
         log.info("operator authentication on: %d account(s), %d static token(s)", store.count_operators(),
                  len(static))
+    else:
+        app.add_middleware(CrossSiteGuard)
     app.add_middleware(AuditMiddleware, store=store, open_mode=open_mode,
                        metrics=getattr(app.state, "metrics", None))
     app.include_router(build_auth_router())

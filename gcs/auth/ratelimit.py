@@ -29,7 +29,6 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import hmac
-import math
 import secrets
 import threading
 import time
@@ -145,6 +144,3 @@ class LoginLimiter:
             for k in ticket.keys:
                 if k.startswith(("pair:", "dev:")):
                     self._fail.pop(k, None)
-
-    def retry_after_header(self, wait: float) -> str:
-        return str(max(1, math.ceil(wait)))

@@ -122,3 +122,20 @@ def test_row19_cross_origin_websocket_with_the_session_cookie_is_refused(app: An
     with c.websocket_connect("/api/v1/ws", headers={"origin": "http://testserver"}) as ws:
         app.state.bus.publish("alert.update", {"id": 1})
         assert "alert.update" in ws.receive_text()
+
+
+def test_row6_an_open_lab_server_refuses_cross_site_state_changes_too(tmp_path: Path) -> None:
+    """``--open`` has no credential to check, so a page an operator visits could command the
+    aircraft: browser-sent cross-site state changes and WebSockets are refused there as well."""
+    app = make_app(tmp_path, open_mode=True)
+    with TestClient(app) as c:
+        fly(app, n=40)
+        aid = c.get("/api/v1/alerts").json()["items"][0]["id"]
+        r = c.patch(f"/api/v1/alerts/{aid}", json={"note": "x"}, headers={"sec-fetch-site": "cross-site"})
+        assert r.status_code == 403
+        r = c.patch(f"/api/v1/alerts/{aid}", json={"note": "x"}, headers={"origin": "https://evil.example"})
+        assert r.status_code == 403
+        assert c.patch(f"/api/v1/alerts/{aid}", json={"note": "lab"}).status_code == 200  # curl, scripts
+        with pytest.raises(WebSocketDisconnect), \
+                c.websocket_connect("/api/v1/ws", headers={"origin": "https://evil.example"}) as ws:
+            ws.receive_text()

@@ -35,7 +35,7 @@ class FakeStation:
 
 class Tokens:
     def authenticate(self, request):
-        return "op" if request.headers.get("authorization") == "Bearer good" or request.cookies.get("gcs_token") == "good" else None
+        return "op" if request.headers.get("authorization") == "Bearer good" or request.cookies.get("gcs_session") == "good" else None
 
 
 def make_app(viz3d: str = "off", auth=None) -> tuple[FastAPI, FakeStation]:
@@ -88,7 +88,7 @@ def test_live_frame_needs_the_servers_auth() -> None:
     with TestClient(app) as c:
         assert c.get("/ui/live/uav1/rgb.jpg").status_code == 401
         assert c.get("/ui/live/uav1/rgb.jpg", headers={"Authorization": "Bearer good"}).status_code == 200
-        c.cookies.set("gcs_token", "good")
+        c.cookies.set("gcs_session", "good")
         assert c.get("/ui/live/uav1/rgb.jpg").status_code == 200
         assert c.get("/").status_code == 200  # the page itself asks for a token when the API says 401
 
