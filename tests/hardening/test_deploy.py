@@ -31,7 +31,7 @@ def test_compose_structure() -> None:
     svc = doc["services"]
     assert {"postgres", "gcs", "aircraft", "proxy"} <= set(svc)
     assert set(doc["volumes"]) >= {"pgdata", "gcsdata", "keys", "caddydata"}
-    for name in ("postgres", "gcs", "aircraft", "proxy"):
+    for name in ("postgres", "gcs", "aircraft"):
         assert svc[name].get("healthcheck", {}).get("test"), name
     assert "pg_isready" in " ".join(svc["postgres"]["healthcheck"]["test"])
     assert "/healthz" in " ".join(svc["gcs"]["healthcheck"]["test"])
