@@ -8,6 +8,7 @@ still matches (Host passed through), and the client address is the caller's, not
 from __future__ import annotations
 
 import socket
+import ssl
 import subprocess
 import sys
 import time
@@ -73,7 +74,7 @@ https://localhost:{https} {{
         deadline = time.monotonic() + 30
         while True:  # the site certificate is issued just after start
             try:
-                httpx.get(base + "/healthz", verify=str(root), timeout=5)
+                httpx.get(base + "/healthz", verify=ssl.create_default_context(cafile=str(root)), timeout=5)
                 break
             except httpx.HTTPError:
                 if time.monotonic() > deadline or caddy.poll() is not None:
@@ -92,7 +93,8 @@ https://localhost:{https} {{
 
 
 def test_row20_behind_caddy_the_session_cookie_is_secure_and_origin_checks_hold(front: dict[str, str]) -> None:
-    with httpx.Client(base_url=front["base"], verify=front["ca"], timeout=10) as c:
+    ca = ssl.create_default_context(cafile=front["ca"])
+    with httpx.Client(base_url=front["base"], verify=ca, timeout=10) as c:
         assert c.get("/healthz").status_code == 200
         r = c.post("/api/v1/auth/login", json={"username": "admin", "password": front["password"]},
                    headers={"origin": front["base"]})
