@@ -29,6 +29,8 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from gcs.classify.stats import percentiles
+
 __all__ = [
     "Axes",
     "CropSpec",
@@ -90,6 +92,11 @@ def object_axes(mask: np.ndarray) -> Axes:
     Raises ValueError for an empty mask. A round blob gets an arbitrary but deterministic axis.
     """
     ys, xs = np.nonzero(mask)
+    return _axes_of_pixels(xs, ys)
+
+
+def _axes_of_pixels(xs: np.ndarray, ys: np.ndarray) -> Axes:
+    """:func:`object_axes` of the pixels at columns ``xs``, rows ``ys``."""
     if len(xs) == 0:
         raise ValueError("empty object mask")
     x = xs.astype(np.float64) + 0.5
@@ -104,8 +111,7 @@ def object_axes(mask: np.ndarray) -> Axes:
     if len(u) >= 20:
         # robust extents; a strided subsample keeps large masks cheap
         step = max(1, len(u) // 4000)
-        u0, u1 = np.percentile(u[::step], [1, 99])
-        v0, v1 = np.percentile(v[::step], [1, 99])
+        (u0, v0), (u1, v1) = percentiles(np.stack([u[::step], v[::step]], axis=1), (1.0, 99.0))
     else:
         u0, u1, v0, v1 = u.min(), u.max(), v.min(), v.max()
     # a pixel is 1 wide: extents of pixel centres + 1
@@ -126,8 +132,8 @@ def mask_axes(mask: np.ndarray) -> Axes:
     about twice the growth (minus ~1 pixel for an exact silhouette), and the length and width
     are reduced by that much (at most 4 pixels a side).
     """
-    axes = object_axes(mask)
     ys, xs = np.nonzero(mask)
+    axes = _axes_of_pixels(xs, ys)
     _, _, bw, bh = inner_box(mask.shape)
     excess = ((int(xs.max() - xs.min()) + 1 - bw) + (int(ys.max() - ys.min()) + 1 - bh)) / 4.0
     g = float(np.clip(excess - 0.5, 0.0, 4.0))

@@ -124,29 +124,34 @@ class SizeClassifier:
     prototypes: Sequence[Prototype] = DEFAULT_PROTOTYPES
     max_sigma: float = 3.5
 
+    def __post_init__(self) -> None:
+        p = self.prototypes
+        self._names = [q.name for q in p]
+        self._mu = np.log([[q.length, q.width, q.height] for q in p])  # (P, 3)
+        self._sigma = np.array([q.sigma[:3] for q in p], dtype=np.float64)
+        self._fill = np.array([q.fill for q in p])
+        self._fill_sigma = np.array([q.sigma[3] for q in p])
+        self._ratio = np.array([q.height_ratio for q in p])
+        self._ratio_sigma = np.array([q.height_ratio_sigma for q in p])
+
     def classify(self, obj: ObjectCandidate) -> list[tuple[str, float]]:
         full = np.maximum(obj.full_size, 1e-6)
         # order length >= width, whatever the measured orientation
         length, width = max(full[0], full[1]), min(full[0], full[1])
         x = np.log([length, width, full[2]])
-        logls: list[float] = []
-        worst: list[float] = []
-        for p in self.prototypes:
-            mu = np.log([p.length, p.width, p.height])
-            z = (x - mu) / np.asarray(p.sigma[:3])
-            if obj.touches_border:
-                z[:2] = np.maximum(z[:2], 0.0)  # seen smaller than the class: allowed
-                # the visible part's fill still says "solid box" or "sparse"; its height profile does not
-                zf = (obj.fill - p.fill) / (2.0 * p.sigma[3])
-                zr = 0.0
-            else:
-                zf = (obj.fill - p.fill) / p.sigma[3]
-                zr = (obj.height_ratio - p.height_ratio) / p.height_ratio_sigma
-            zz = np.array([*z, zf, zr])
-            logls.append(-0.5 * float(zz @ zz))
-            worst.append(float(np.abs(zz).max()))
-        names = [p.name for p in self.prototypes]
-        ll = np.array(logls)
+        zz = np.empty((len(self._names), 5))
+        zz[:, :3] = (x[None, :] - self._mu) / self._sigma
+        if obj.touches_border:
+            np.maximum(zz[:, :2], 0.0, out=zz[:, :2])  # seen smaller than the class: allowed
+            # the visible part's fill still says "solid box" or "sparse"; its height profile does not
+            zz[:, 3] = (obj.fill - self._fill) / (2.0 * self._fill_sigma)
+            zz[:, 4] = 0.0
+        else:
+            zz[:, 3] = (obj.fill - self._fill) / self._fill_sigma
+            zz[:, 4] = (obj.height_ratio - self._ratio) / self._ratio_sigma
+        ll = -0.5 * np.einsum("pk,pk->p", zz, zz)
+        worst = np.abs(zz).max(axis=1)
+        names = self._names
         prob = np.exp(ll - ll.max())
         prob /= prob.sum()
         best = int(np.argmax(ll))

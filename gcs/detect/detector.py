@@ -34,16 +34,16 @@ from __future__ import annotations
 
 import logging
 import time
-from collections.abc import Sequence
 from dataclasses import dataclass
 
 import cv2
 import numpy as np
 
+from gcs.classify.stats import percentiles
 from gcs.config import DetectSettings
 from gcs.detect.classifier import CLUTTER_CLASSES, Classifier, ObjectCandidate, default_classifier
 from gcs.detect.ground import DepthNoise, fit_plane, local_ground, mission_scale, plane_basis
-from gcs.detect.row import RouteMemory, horizontal_segment_distance, segment_distances
+from gcs.detect.row import RouteMemory, segment_distances
 from gcs.detect.types import FrameInterference, Intruder
 from onboard.camera import CameraModel
 from onboard.geometry import Pose
@@ -61,33 +61,105 @@ GROUND_WINDOW_M = 8.0  # wider than any vehicle (excavator ~3.4 m) and most tree
 MAX_POINTS_PER_OBJECT = 1500  # subsample for shape statistics and projections
 
 
-def _percentiles(x: np.ndarray, qs: Sequence[float]) -> np.ndarray:
-    """``np.percentile(x, qs, axis=0)`` (linear interpolation) for ``(N,)`` or ``(N, k)`` arrays,
-    by one ``np.partition`` -- several times faster on the few-hundred-point objects here."""
-    n = x.shape[0]
-    pos = np.asarray(qs, dtype=np.float64) / 100.0 * (n - 1)
-    lo = np.floor(pos).astype(np.int64)
-    hi = np.minimum(lo + 1, n - 1)
-    part = np.partition(x, np.unique(np.concatenate([lo, hi])), axis=0)
-    frac = (pos - lo).reshape((-1,) + (1,) * (x.ndim - 1))
-    return part[lo] + frac * (part[hi] - part[lo])
+def _ground_segments(segments: np.ndarray, basis: np.ndarray) -> np.ndarray:
+    """``(M, 2, 3)`` camera-frame segments -> ``(M, 2, 2)`` ground-plane coordinates (e1, e2)."""
+    return segments @ basis[:2].T
 
 
-def _line_distance(points: np.ndarray, segments: np.ndarray, normal: np.ndarray) -> np.ndarray:
-    """Horizontal distance ``(N,)`` of points to the nearest *infinite line* through a segment."""
-    n = normal / np.linalg.norm(normal)
-    p = points - np.outer(points @ n, n)
-    best = np.full(p.shape[0], np.inf)
-    for a, b in segments:
-        a = a - (a @ n) * n
-        d = (b - (b @ n) * n) - a
-        length = np.linalg.norm(d)
-        if length <= 0:
-            continue
-        d /= length
-        rel = p - a
-        best = np.minimum(best, np.linalg.norm(rel - np.outer(rel @ d, d), axis=1))
-    return best
+def _segment_distance_2d(xy: np.ndarray, seg2: np.ndarray) -> np.ndarray:
+    """Distance ``(N,)`` of ground points ``(N, 2)`` to the nearest of ``(M, 2, 2)`` ground
+    segments: the horizontal point-to-segment distance of :func:`gcs.detect.row.segment_distances`,
+    done in the plane's 2D coordinates (a third of the arithmetic)."""
+    a = seg2[:, 0]
+    ab = seg2[:, 1] - a
+    denom = np.einsum("mi,mi->m", ab, ab)
+    denom = np.where(denom > 0, denom, 1.0)
+    ap = xy[:, None, :] - a[None, :, :]  # (N, M, 2)
+    t = np.clip(np.einsum("nmi,mi->nm", ap, ab) / denom, 0.0, 1.0)
+    diff = ap - t[..., None] * ab[None]
+    return np.sqrt(np.einsum("nmi,nmi->nm", diff, diff).min(axis=1))
+
+
+def _line_distance_2d(xy: np.ndarray, seg2: np.ndarray) -> np.ndarray:
+    """Horizontal distance ``(N,)`` of ground points to the nearest *infinite line* through one of
+    the ground segments (``inf`` when no segment has a length)."""
+    a = seg2[:, 0]
+    d = seg2[:, 1] - a
+    length = np.sqrt(np.einsum("mi,mi->m", d, d))
+    good = length > 0
+    if not good.any():
+        return np.full(xy.shape[0], np.inf)
+    a, d = a[good], d[good] / length[good, None]
+    rel = xy[:, None, :] - a[None, :, :]  # (N, M, 2)
+    return np.abs(rel[..., 0] * d[None, :, 1] - rel[..., 1] * d[None, :, 0]).min(axis=1)
+
+
+def _footprint(xy: np.ndarray) -> tuple[float, float]:
+    """Length and width (metres, >= 0.1 mm) of a footprint from its points' ground coordinates
+    ``(N, 2)``: the 1-99 % extent along and across their principal axis (the 2x2 covariance's
+    principal axis in closed form)."""
+    d = xy - xy.mean(axis=0)
+    if d.shape[0] > 2:
+        sxx, syy, sxy = float(d[:, 0] @ d[:, 0]), float(d[:, 1] @ d[:, 1]), float(d[:, 0] @ d[:, 1])
+        angle = 0.5 * np.arctan2(2.0 * sxy, sxx - syy)
+    else:
+        angle = 0.5 * np.pi
+    c, s = np.cos(angle), np.sin(angle)
+    proj = d @ np.array([[c, -s], [s, c]])  # principal axis first
+    lo, hi = percentiles(proj, (1.0, 99.0))
+    return max(float(hi[0] - lo[0]), 1e-4), max(float(hi[1] - lo[1]), 1e-4)
+
+
+def _join_groups(comps: list[np.ndarray], touch: list[dict[int, tuple[float, float, float]]],
+                 tol: float) -> list[np.ndarray]:
+    """Union of pixel groups whose stretches ``(lo, hi, side)`` along the same centre line
+    overlap (within ``tol``) from opposite sides; ``touch[i]`` maps segment -> stretch."""
+    k = len(comps)
+    parent = list(range(k))
+
+    def find(i: int) -> int:
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    touching = [i for i in range(k) if touch[i]]
+    for a_i, i in enumerate(touching):
+        for j in touching[a_i + 1:]:
+            for m_i, (lo_i, hi_i, side_i) in touch[i].items():
+                other = touch[j].get(m_i)
+                if other is None:
+                    continue
+                lo_j, hi_j, side_j = other
+                if side_i != side_j and lo_i <= hi_j + tol and lo_j <= hi_i + tol:
+                    parent[find(j)] = find(i)
+                    break
+    groups: dict[int, list[np.ndarray]] = {}
+    for i in range(k):
+        groups.setdefault(find(i), []).append(comps[i])
+    return [np.concatenate(v) if len(v) > 1 else v[0] for v in groups.values()]
+
+
+@dataclass(frozen=True)
+class _ObjectContext:
+    """What describing the objects of one frame needs: the processed depth image as flat arrays
+    (``z`` metres, ``flat_h`` height above the local ground, ``flat_gain`` = n . ray), its size,
+    the ground ``plane`` and its ``basis`` (rows e1, e2, n), ``pix_area`` (m^2 per pixel at 1 m),
+    the RGB image, the right-of-way segments (camera frame ``(M, 2, 3)`` and ground coordinates
+    ``seg2`` ``(M, 2, 2)``) and the pipe's half-width with its margin, metres."""
+
+    z: np.ndarray
+    w_img: int
+    h_img: int
+    flat_h: np.ndarray
+    flat_gain: np.ndarray
+    plane: np.ndarray
+    basis: np.ndarray
+    pix_area: float
+    rgb: np.ndarray | None
+    row_segments: np.ndarray
+    seg2: np.ndarray
+    pipe_half: float
 
 
 @dataclass(frozen=True)
@@ -147,6 +219,10 @@ class InterferenceDetector:
         # 3x3 cross kernel for closing the one-pixel gaps left by flying pixels
         self._kernel = cv2.getStructuringElement(cv2.MORPH_CROSS, (3, 3))
         self._disc: dict[int, np.ndarray] = {}
+        self._grow: dict[int, np.ndarray] = {}
+        ext = camera.depth_to_rgb
+        self._r_rgb = np.ascontiguousarray(ext.R.T.astype(np.float32))
+        self._t_rgb = ext.t.astype(np.float32)
 
     # ------------------------------------------------------------------ helpers
     def _plane(self, detection: PipelineDetection | None, z: np.ndarray, valid: np.ndarray,
@@ -356,11 +432,31 @@ class InterferenceDetector:
         """Group foreground pixels into objects and describe each (see the module doc, step 3)."""
         cam = self.camera
         s = self._step
+        comps = self._components(fg, z, gsd)
+        basis = plane_basis(plane[:3])
+        ctx = _ObjectContext(z=z.reshape(-1), w_img=z.shape[1], h_img=z.shape[0], flat_h=height.reshape(-1),
+                             flat_gain=gain.reshape(-1), plane=plane, basis=basis,
+                             pix_area=(s * s) / (cam.depth.fx * cam.depth.fy), rgb=rgb, row_segments=row_segments,
+                             seg2=_ground_segments(row_segments, basis), pipe_half=pipe_half)
+        if row_segments.shape[0] and len(comps) > 1:
+            comps = self._bridge_pipe(comps, ctx, pipe_half + 3.0 * gsd)
+        out: list[Intruder] = []
+        for idx in comps:
+            obj = self._describe(idx, ctx)
+            if obj is not None:
+                out.append(obj)
+        return out
+
+    def _components(self, fg: np.ndarray, z: np.ndarray, gsd: float) -> list[np.ndarray]:
+        """Flat pixel indices of each group of foreground pixels (closer than ``merge_gap`` on the
+        ground), groups too small to be an object at any range of the frame left out."""
+        cam = self.camera
+        s = self._step
         mask = fg.astype(np.uint8)
         if np.sqrt(self.min_area) / gsd >= 2.0:  # the smallest object spans 2+ pixels: 1-pixel blobs are speckle
             mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, self._kernel)
         mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, self._kernel)  # one-pixel gaps
-        mask &= (z > 0).astype(np.uint8)
+        mask &= (z > 0).view(np.uint8)
         # image-space gating: parts closer than merge_gap on the ground are one object
         g = max(1, int(round(0.5 * self.merge_gap / gsd)))
         kern = self._disc.get(g)
@@ -375,7 +471,6 @@ class InterferenceDetector:
             return []
         lab = labels.reshape(-1)[pix]
         sizes = np.bincount(lab, minlength=count)
-        h_img, w_img = z.shape
         pix_area = (s * s) / (cam.depth.fx * cam.depth.fy)  # m^2 per pixel at 1 m range
         zmax = float(z.max())
         # cheap pre-filter: even at the farthest range (largest pixels) the group is too small
@@ -391,171 +486,163 @@ class InterferenceDetector:
         pix, lab = pix[order], lab[order]
         starts = np.searchsorted(lab, keep, side="left")
         ends = np.searchsorted(lab, keep, side="right")
-        comps = [pix[a:b] for a, b in zip(starts, ends, strict=True)]
-        if row_segments.shape[0] and len(comps) > 1:
-            comps = self._bridge_pipe(comps, z, plane, row_segments, pipe_half + 3.0 * gsd)
-        basis = plane_basis(plane[:3])
-        out: list[Intruder] = []
-        for idx in comps:
-            obj = self._describe(idx, z, height.reshape(-1), gain, plane, basis, pix_area, w_img, h_img, rgb,
-                                 row_segments, pipe_half)
-            if obj is not None:
-                out.append(obj)
-        return out
+        return [pix[a:b] for a, b in zip(starts, ends, strict=True)]
 
-    def _bridge_pipe(self, comps: list[np.ndarray], z: np.ndarray, plane: np.ndarray, segments: np.ndarray,
-                     reach: float) -> list[np.ndarray]:
+    def _bridge_pipe(self, comps: list[np.ndarray], ctx: _ObjectContext, reach: float) -> list[np.ndarray]:
         """Join the two halves of an object the pipe crosses (it hides a strip of the object).
 
         Two groups are one object when both come within ``reach`` of the same centre line, from
-        opposite sides, over overlapping stretches of it.
+        opposite sides, over overlapping stretches of it. All segments of a group are measured
+        at once, in ground-plane coordinates (along the line and lateral to it).
         """
-        n = plane[:3] / np.linalg.norm(plane[:3])
-        k = len(comps)
+        seg2 = ctx.seg2
+        a = seg2[:, 0]
+        axis = seg2[:, 1] - a
+        length = np.sqrt(np.einsum("mi,mi->m", axis, axis))
+        good = length > 0
+        axis = axis[good] / length[good, None]
+        a, length = a[good], length[good]
+        seg_ids = np.flatnonzero(good)
+        side_dir = np.stack([-axis[:, 1], axis[:, 0]], axis=1)  # normal x axis, in (e1, e2)
         touch: list[dict[int, tuple[float, float, float]]] = []
         for idx in comps:
-            p = self._points(z, idx[:: max(1, idx.size // 1000)]).astype(np.float64)
-            p -= np.outer(p @ n, n)
+            rel = self._ground_xy(ctx, idx[:: max(1, idx.size // 1000)])[:, None, :] - a[None, :, :]  # (N, M, 2)
+            along = np.einsum("nmi,mi->nm", rel, axis)
+            lateral = np.einsum("nmi,mi->nm", rel, side_dir)
+            near = (np.abs(lateral) <= reach) & (along >= -reach) & (along <= length[None, :] + reach)
             info: dict[int, tuple[float, float, float]] = {}
-            for m_i, (a, b) in enumerate(segments):
-                a = a - (a @ n) * n
-                b = b - (b @ n) * n
-                axis = b - a
-                length = float(np.linalg.norm(axis))
-                if length <= 0:
-                    continue
-                axis /= length
-                side_dir = np.cross(n, axis)
-                rel = p - a
-                along = rel @ axis
-                lateral = rel @ side_dir
-                near = (np.abs(lateral) <= reach) & (along >= -reach) & (along <= length + reach)
-                if near.any():
-                    info[m_i] = (float(along[near].min()), float(along[near].max()), float(np.sign(np.median(lateral))))
+            hit = np.flatnonzero(near.any(axis=0))
+            if hit.size:
+                lo = np.where(near[:, hit], along[:, hit], np.inf).min(axis=0)
+                hi = np.where(near[:, hit], along[:, hit], -np.inf).max(axis=0)
+                side = np.sign(np.median(lateral[:, hit], axis=0))
+                for k, m_i in enumerate(hit):
+                    info[int(seg_ids[m_i])] = (float(lo[k]), float(hi[k]), float(side[k]))
             touch.append(info)
-        parent = list(range(k))
+        return _join_groups(comps, touch, reach)
 
-        def find(i: int) -> int:
-            while parent[i] != i:
-                parent[i] = parent[parent[i]]
-                i = parent[i]
-            return i
+    def _ground_xy(self, ctx: _ObjectContext, idx: np.ndarray) -> np.ndarray:
+        """Ground-plane coordinates ``(N, 2)`` (e1, e2; metres) of flat pixel indices."""
+        return self._points(ctx.z.reshape(ctx.h_img, ctx.w_img), idx).astype(np.float64) @ ctx.basis[:2].T
 
-        tol = reach
-        for i in range(k):
-            for j in range(i + 1, k):
-                for m_i, (lo_i, hi_i, side_i) in touch[i].items():
-                    other = touch[j].get(m_i)
-                    if other is None:
-                        continue
-                    lo_j, hi_j, side_j = other
-                    if side_i != side_j and lo_i <= hi_j + tol and lo_j <= hi_i + tol:
-                        parent[find(j)] = find(i)
-                        break
-        groups: dict[int, list[np.ndarray]] = {}
-        for i in range(k):
-            groups.setdefault(find(i), []).append(comps[i])
-        return [np.concatenate(v) if len(v) > 1 else v[0] for v in groups.values()]
-
-    def _describe(self, idx: np.ndarray, z: np.ndarray, flat_h: np.ndarray, gain: np.ndarray, plane: np.ndarray,
-                  basis: np.ndarray, pix_area: float, w_img: int, h_img: int, rgb: np.ndarray | None,
-                  row_segments: np.ndarray, pipe_half: float) -> Intruder | None:
-        cam = self.camera
-        mission = self.mission
-        zz = z.reshape(-1)[idx]
+    def _describe(self, idx: np.ndarray, ctx: _ObjectContext) -> Intruder | None:
+        """One object from its flat pixel indices ``idx``, or None when it is too small or low,
+        or is a piece of pipe (see the module doc, steps 3-6)."""
+        zz = ctx.z[idx]
         # visible top area: a pixel covers z^2 * pix_area / |n . ray| of a horizontal surface
-        g = np.maximum(np.abs(gain.reshape(-1)[idx]), np.float32(0.3))
-        area = float((zz * zz / g).sum(dtype=np.float64) * pix_area)
+        g = np.maximum(np.abs(ctx.flat_gain[idx]), np.float32(0.3))
+        area = float((zz * zz / g).sum(dtype=np.float64) * ctx.pix_area)
+        if area < self.min_area:
+            return None
         sub_idx = idx if idx.size <= MAX_POINTS_PER_OBJECT else idx[:: idx.size // MAX_POINTS_PER_OBJECT + 1]
-        hh = flat_h[sub_idx]
-        top = float(_percentiles(hh, (98.0,))[0]) if hh.size >= 20 else float(hh.max())
-        if top < self.min_height or area < self.min_area:
+        hh = ctx.flat_h[sub_idx]
+        if hh.size >= 20:
+            median_h, top = (float(v) for v in percentiles(hh, (50.0, 98.0)))
+        else:
+            median_h, top = float(percentiles(hh, (50.0,))[0]), float(hh.max())
+        if top < self.min_height:
             return None
-        sub = self._points(z, sub_idx).astype(np.float64)
-        p = sub
-        q = sub @ basis.T  # (e1, e2, height)
-        xy = q[:, :2]
-        c2 = xy.mean(axis=0)
-        cov = np.cov((xy - c2).T) if xy.shape[0] > 2 else np.eye(2) * 1e-8
-        evals, evecs = np.linalg.eigh(cov)
-        proj = (xy - c2) @ evecs[:, ::-1]  # principal axis first
-        lo, hi = _percentiles(proj, (1.0, 99.0))
-        length, width = float(hi[0] - lo[0]), float(hi[1] - lo[1])
-        length, width = max(length, 1e-4), max(width, 1e-4)
-        fill = min(1.0, area / (length * width))
-        # ---- a stretch of pipe nobody reported: pipe-wide, elongated, no higher than the pipe
-        if (width <= 2.5 * mission.pipe_diameter and length >= 5.0 * width and length >= 3.0 * mission.pipe_diameter
-                and top <= mission.pipe_max_height + 2.0 * mission.pipe_diameter):
+        sub = self._points(ctx.z.reshape(ctx.h_img, ctx.w_img), sub_idx).astype(np.float64)
+        xy = sub @ ctx.basis[:2].T
+        length, width = _footprint(xy)
+        if self._is_pipe_piece(sub, xy, length, width, top, ctx):
             return None
-        # ---- or a piece of pipe past the end of a reported segment (straight on, or round a bend the
-        # aircraft has not reported yet): no higher than the pipe, on its line or pipe-wide at an end
-        if row_segments.shape[0] and top <= mission.pipe_max_height + pipe_half:
-            on_line = _line_distance(sub, row_segments, plane[:3]) <= pipe_half + mission.pipe_radius
-            if on_line.mean() >= 0.8:
-                return None
-            if width <= 2.5 * mission.pipe_diameter:
-                ends = row_segments.reshape(-1, 3)
-                gap = np.sqrt(((sub[:, None, :] - ends[None, :, :]) ** 2).sum(axis=2)).min()
-                if gap <= 3.0 * mission.pipe_diameter:
-                    return None
         # ---- image boxes
+        w_img, h_img = ctx.w_img, ctx.h_img
         u = idx % w_img
         v = idx // w_img
         s = self._step
         u0, u1, v0, v1 = int(u.min()), int(u.max()), int(v.min()), int(v.max())
-        touches = u0 == 0 or v0 == 0 or u1 >= w_img - 1 or v1 >= h_img - 1
         bbox_depth = (u0 * s, v0 * s, (u1 - u0 + 1) * s, (v1 - v0 + 1) * s)
-        bbox = bbox_depth
-        roi = roi_mask = None
-        if rgb is not None:
-            uv = cam.project_to_rgb(sub)
-            ok = np.all(np.isfinite(uv), axis=1)
-            if ok.any():
-                rw, rh = rgb.shape[1], rgb.shape[0]
-                (ru0, rv0), (ru1, rv1) = _percentiles(uv[ok], (0.5, 99.5))
-                ru0, rv0 = int(np.clip(np.floor(ru0), 0, rw - 1)), int(np.clip(np.floor(rv0), 0, rh - 1))
-                ru1, rv1 = int(np.clip(np.ceil(ru1), 0, rw - 1)), int(np.clip(np.ceil(rv1), 0, rh - 1))
-                bbox = (ru0, rv0, max(1, ru1 - ru0 + 1), max(1, rv1 - rv0 + 1))
-                touches = touches or ru0 == 0 or rv0 == 0 or ru1 >= rw - 1 or rv1 >= rh - 1
-                pad_u, pad_v = max(2, bbox[2] // 8), max(2, bbox[3] // 8)
-                y0, x0 = max(0, rv0 - pad_v), max(0, ru0 - pad_u)
-                roi = rgb[y0: rv1 + pad_v + 1, x0: ru1 + pad_u + 1]
-                roi_mask = np.zeros(roi.shape[:2], dtype=np.uint8)
-                pu = np.clip(np.round(uv[ok, 0]).astype(np.int64) - x0, 0, roi.shape[1] - 1)
-                pv = np.clip(np.round(uv[ok, 1]).astype(np.int64) - y0, 0, roi.shape[0] - 1)
-                roi_mask[pv, pu] = 1
-                grow = max(1, int(round(cam.rgb.fx / cam.depth.fx * s)))
-                roi_mask = cv2.dilate(roi_mask, np.ones((2 * grow + 1, 2 * grow + 1), np.uint8)).astype(bool)
+        bbox, roi, roi_mask, cut = self._rgb_region(sub, ctx.rgb)
+        touches = u0 == 0 or v0 == 0 or u1 >= w_img - 1 or v1 >= h_img - 1 or cut
         # ---- classification
-        ratio = float(_percentiles(hh, (50.0,))[0]) / top if top > 0 else 1.0
+        fill = min(1.0, area / (length * width))
+        ratio = median_h / top if top > 0 else 1.0
         z_obj = float(sub[:, 2].mean())
         cand = ObjectCandidate(size=(length, width, top), scale=self.scale, fill=fill, height_ratio=ratio,
                                area_m2=area, roi=roi, roi_mask=roi_mask, touches_border=touches,
-                               px_per_m=cam.rgb.fx / z_obj if z_obj > 0 else None)
+                               px_per_m=self.camera.rgb.fx / z_obj if z_obj > 0 else None)
         scores = self.classifier.classify(cand) or [("unknown", 0.0)]
-        cls_name, score = scores[0]
         # ---- localisation and right-of-way
-        centroid = p.mean(axis=0)
+        plane = ctx.plane
+        centroid = sub.mean(axis=0)
         ground = centroid - (centroid @ plane[:3] + plane[3]) * plane[:3]
-        dist: float | None = None
-        in_row: bool | None = None
-        if row_segments.shape[0]:
-            dist = float(horizontal_segment_distance(sub, row_segments, plane[:3]).min())
-            in_row = dist <= mission.row_distance
+        dist = float(_segment_distance_2d(xy, ctx.seg2).min()) if ctx.seg2.shape[0] else None
         return Intruder(
-            class_name=cls_name,
-            score=float(score),
-            bbox=tuple(int(x) for x in bbox),  # type: ignore[arg-type]
-            position=centroid.astype(np.float64),
-            distance_to_pipeline=dist,
-            in_row=in_row,
-            size=(length, width, top),
-            bbox_depth=bbox_depth,
-            area_m2=area,
-            fill=fill,
-            height_ratio=ratio,
-            n_pixels=int(idx.size),
-            touches_border=bool(touches),
-            class_scores=dict(scores),
-            ground_position=ground,
+            class_name=scores[0][0], score=float(scores[0][1]), bbox=tuple(int(x) for x in bbox or bbox_depth),  # type: ignore[arg-type]
+            position=centroid, distance_to_pipeline=dist,
+            in_row=None if dist is None else dist <= self.mission.row_distance,
+            size=(length, width, top), bbox_depth=bbox_depth, area_m2=area, fill=fill, height_ratio=ratio,
+            n_pixels=int(idx.size), touches_border=bool(touches), class_scores=dict(scores), ground_position=ground,
         )
+
+    def _is_pipe_piece(self, sub: np.ndarray, xy: np.ndarray, length: float, width: float, top: float,
+                       ctx: _ObjectContext) -> bool:
+        """A stretch of pipe nobody reported (pipe-wide, elongated, no higher than the pipe), or a
+        piece past the end of a reported segment (straight on, or round a bend the aircraft has
+        not reported yet): no higher than the pipe, on its line or pipe-wide at an end.
+        ``sub``: camera-frame points of the object, ``xy`` their ground coordinates."""
+        mission = self.mission
+        if (width <= 2.5 * mission.pipe_diameter and length >= 5.0 * width and length >= 3.0 * mission.pipe_diameter
+                and top <= mission.pipe_max_height + 2.0 * mission.pipe_diameter):
+            return True
+        if ctx.seg2.shape[0] and top <= mission.pipe_max_height + ctx.pipe_half:
+            on_line = _line_distance_2d(xy, ctx.seg2) <= ctx.pipe_half + mission.pipe_radius
+            if on_line.mean() >= 0.8:
+                return True
+            if width <= 2.5 * mission.pipe_diameter:
+                ends = ctx.row_segments.reshape(-1, 3)
+                gap = np.sqrt(((sub[:, None, :] - ends[None, :, :]) ** 2).sum(axis=2)).min()
+                if gap <= 3.0 * mission.pipe_diameter:
+                    return True
+        return False
+
+    def _rgb_region(self, sub: np.ndarray, rgb: np.ndarray | None
+                    ) -> tuple[tuple[int, int, int, int] | None, np.ndarray | None, np.ndarray | None, bool]:
+        """The object's RGB box ``(u, v, w, h)`` (0.5-99.5 % extent of its points projected through
+        ``depth_to_rgb``), the padded crop, the points' mask in it (grown over the depth pixel
+        spacing as seen in RGB) and whether the box touches the RGB border; Nones without RGB."""
+        if rgb is None:
+            return None, None, None, False
+        uv = self._project_rgb(sub)
+        ok = np.isfinite(uv).all(axis=1)
+        if not ok.any():
+            return None, None, None, False
+        cam = self.camera
+        uv = uv[ok]
+        rw, rh = rgb.shape[1], rgb.shape[0]
+        (ru0, rv0), (ru1, rv1) = percentiles(uv, (0.5, 99.5))
+        ru0, rv0 = min(max(int(np.floor(ru0)), 0), rw - 1), min(max(int(np.floor(rv0)), 0), rh - 1)
+        ru1, rv1 = min(max(int(np.ceil(ru1)), 0), rw - 1), min(max(int(np.ceil(rv1)), 0), rh - 1)
+        bbox = (ru0, rv0, max(1, ru1 - ru0 + 1), max(1, rv1 - rv0 + 1))
+        touches = ru0 == 0 or rv0 == 0 or ru1 >= rw - 1 or rv1 >= rh - 1
+        pad_u, pad_v = max(2, bbox[2] // 8), max(2, bbox[3] // 8)
+        y0, x0 = max(0, rv0 - pad_v), max(0, ru0 - pad_u)
+        roi = rgb[y0: rv1 + pad_v + 1, x0: ru1 + pad_u + 1]
+        roi_mask = np.zeros(roi.shape[:2], dtype=np.uint8)
+        puv = np.rint(uv).astype(np.int64)
+        pu = np.clip(puv[:, 0] - x0, 0, roi.shape[1] - 1)
+        pv = np.clip(puv[:, 1] - y0, 0, roi.shape[0] - 1)
+        roi_mask[pv, pu] = 1
+        grow = max(1, int(round(cam.rgb.fx / cam.depth.fx * self._step)))
+        kern = self._grow.get(grow)
+        if kern is None:
+            kern = self._grow[grow] = np.ones((2 * grow + 1, 2 * grow + 1), np.uint8)
+        roi_mask = cv2.dilate(roi_mask, kern).astype(bool)
+        return bbox, roi, roi_mask, touches
+
+    def _project_rgb(self, points: np.ndarray) -> np.ndarray:
+        """Depth-camera points ``(N, 3)`` -> RGB pixels ``(N, 2)`` float64, NaN behind the camera
+        (:meth:`CameraModel.project_to_rgb`, same arithmetic, without its per-call conversions)."""
+        q = points.astype(np.float32) @ self._r_rgb + self._t_rgb
+        zq = q[:, 2].astype(np.float64)
+        rgbi = self.camera.rgb
+        uv = np.empty((q.shape[0], 2))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            np.divide(rgbi.fx * q[:, 0].astype(np.float64), zq, out=uv[:, 0])
+            np.divide(rgbi.fy * q[:, 1].astype(np.float64), zq, out=uv[:, 1])
+        uv[:, 0] += rgbi.cx
+        uv[:, 1] += rgbi.cy
+        uv[zq <= 0] = np.nan
+        return uv
