@@ -219,6 +219,8 @@ class InterferenceDetector:
         # 3x3 cross kernel for closing the one-pixel gaps left by flying pixels
         self._kernel = cv2.getStructuringElement(cv2.MORPH_CROSS, (3, 3))
         self._disc: dict[int, np.ndarray] = {}
+        # raw depth unit -> metres (0 outside the sensor's range) for every uint16 value: one gather per frame
+        self._metres = camera.depth_to_metres(np.arange(65536, dtype=np.uint16))
         self._grow: dict[int, np.ndarray] = {}
         ext = camera.depth_to_rgb
         self._r_rgb = np.ascontiguousarray(ext.R.T.astype(np.float32))
@@ -302,7 +304,9 @@ class InterferenceDetector:
             out.reason = str(exc)
             return out
         s = self._step
-        z = cam.depth_to_metres(depth[::s, ::s] if s > 1 else depth)
+        raw = depth[::s, ::s] if s > 1 else depth
+        # cam.depth_to_metres by look-up for the usual raw uint16 (any other type the general way)
+        z = np.take(self._metres, raw) if raw.dtype == np.uint16 else cam.depth_to_metres(raw)
         h_img, w_img = z.shape
         valid = z > 0
         plane = self._plane(detection, z, valid, t)
@@ -315,7 +319,8 @@ class InterferenceDetector:
         nx, ny, nz = (np.float32(v) for v in plane[:3])
         # height above the plane: n . (z * ray) + D, with ray = (xr[u], yr[v], 1)
         gain = (nx * self._xr)[None, :] + (ny * self._yr)[:, None] + nz
-        height = z * gain + np.float32(plane[3])
+        height = np.multiply(z, gain)
+        height += np.float32(plane[3])
         zs = z[::8, ::8]
         zs = zs[zs > 0]
         zmed = float(np.median(zs)) if zs.size else 1.0
@@ -463,30 +468,22 @@ class InterferenceDetector:
         if kern is None:
             kern = self._disc[g] = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * g + 1, 2 * g + 1))
         grouped = cv2.dilate(mask, kern)
-        count, labels = cv2.connectedComponents(grouped, connectivity=8)
-        if count <= 1:
-            return []
-        pix = np.flatnonzero(mask)
-        if pix.size == 0:
-            return []
-        lab = labels.reshape(-1)[pix]
-        sizes = np.bincount(lab, minlength=count)
+        # Bolelli-Grana block-based labelling: the fastest of OpenCV's with statistics here (raster-order labels)
+        _, labels, stats, _ = cv2.connectedComponentsWithStatsWithAlgorithm(grouped, 8, cv2.CV_32S, cv2.CCL_BBDT)
         pix_area = (s * s) / (cam.depth.fx * cam.depth.fy)  # m^2 per pixel at 1 m range
         zmax = float(z.max())
-        # cheap pre-filter: even at the farthest range (largest pixels) the group is too small
-        keep = np.flatnonzero(sizes * pix_area * zmax * zmax >= self.min_area)
-        keep = keep[keep > 0]
-        if keep.size == 0:
-            return []
-        lut = np.zeros(count, dtype=bool)
-        lut[keep] = True
-        sel = lut[lab]
-        pix, lab = pix[sel], lab[sel]
-        order = np.argsort(lab, kind="stable")
-        pix, lab = pix[order], lab[order]
-        starts = np.searchsorted(lab, keep, side="left")
-        ends = np.searchsorted(lab, keep, side="right")
-        return [pix[a:b] for a, b in zip(starts, ends, strict=True)]
+        # cheap pre-filter: even at the farthest range (largest pixels) the group is too small; a
+        # group's own pixels are fewer than its dilated area, so that is tested first
+        largest = pix_area * zmax * zmax
+        w_img = z.shape[1]
+        comps = []
+        for k in np.flatnonzero(stats[1:, cv2.CC_STAT_AREA] * largest >= self.min_area) + 1:
+            x0, y0, bw, bh = (int(v) for v in stats[k, :4])
+            block = (labels[y0:y0 + bh, x0:x0 + bw] == k) & mask[y0:y0 + bh, x0:x0 + bw].view(bool)
+            ys, xs = np.nonzero(block)
+            if ys.size * largest >= self.min_area:
+                comps.append((ys + y0) * w_img + (xs + x0))
+        return comps
 
     def _bridge_pipe(self, comps: list[np.ndarray], ctx: _ObjectContext, reach: float) -> list[np.ndarray]:
         """Join the two halves of an object the pipe crosses (it hides a strip of the object).

@@ -145,7 +145,7 @@ def local_ground(height: np.ndarray, valid: np.ndarray, window_px: float, block:
     h, w = height.shape
     hb, wb = max(1, h // block), max(1, w // block)
     v = valid.astype(np.float32)
-    hv = np.where(valid, height, np.float32(0.0)).astype(np.float32)
+    hv = np.multiply(height, v, dtype=np.float32)  # 0 where there is no depth
     sums = cv2.resize(hv, (wb, hb), interpolation=cv2.INTER_AREA)
     counts = cv2.resize(v, (wb, hb), interpolation=cv2.INTER_AREA)
     pooled = np.where(counts >= 0.25, sums / np.maximum(counts, 1e-6), big).astype(np.float32)
