@@ -23,6 +23,7 @@ as at run time.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
@@ -136,7 +137,7 @@ def mask_axes(mask: np.ndarray) -> Axes:
     axes = _axes_of_pixels(xs, ys)
     _, _, bw, bh = inner_box(mask.shape)
     excess = ((int(xs.max() - xs.min()) + 1 - bw) + (int(ys.max() - ys.min()) + 1 - bh)) / 4.0
-    g = float(np.clip(excess - 0.5, 0.0, 4.0))
+    g = min(max(excess - 0.5, 0.0), 4.0)
     if g == 0.0:
         return axes
     return Axes(axes.cx, axes.cy, axes.angle, max(1.0, axes.length - 2 * g), max(1.0, axes.width - 2 * g))
@@ -147,21 +148,23 @@ def detector_pad(size: int) -> int:
     return max(2, size // 8)
 
 
+@functools.lru_cache(maxsize=4096)
+def _inner_extent(n: int) -> tuple[int, int]:
+    """(offset, size) of the box inside a region side of ``n`` pixels (see :func:`inner_box`)."""
+    best = max(1, n - 4)
+    for b in range(max(1, n - 2 * (n // 8) - 6), n + 1):
+        if b + 2 * detector_pad(b) <= n:
+            best = b
+    return (n - best) // 2, best
+
+
 def inner_box(shape: tuple[int, ...]) -> tuple[int, int, int, int]:
     """The object's box ``(x, y, w, h)`` inside a region padded by :func:`detector_pad`.
 
     Inverts ``region = box + 2 * pad(box)`` per axis (the nearest box when the region was
     clipped by the image border).
     """
-    out = []
-    for n in (shape[1], shape[0]):
-        best = max(1, n - 4)
-        for b in range(max(1, n - 2 * (n // 8) - 6), n + 1):
-            if b + 2 * detector_pad(b) <= n:
-                best = b
-        p = (n - best) // 2
-        out.append((p, best))
-    (x, w), (y, h) = out
+    (x, w), (y, h) = _inner_extent(int(shape[1])), _inner_extent(int(shape[0]))
     return x, y, w, h
 
 

@@ -69,15 +69,21 @@ def _ground_segments(segments: np.ndarray, basis: np.ndarray) -> np.ndarray:
 def _segment_distance_2d(xy: np.ndarray, seg2: np.ndarray) -> np.ndarray:
     """Distance ``(N,)`` of ground points ``(N, 2)`` to the nearest of ``(M, 2, 2)`` ground
     segments: the horizontal point-to-segment distance of :func:`gcs.detect.row.segment_distances`,
-    done in the plane's 2D coordinates (a third of the arithmetic)."""
+    done in the plane's 2D coordinates on ``(N, M)`` arrays per axis."""
     a = seg2[:, 0]
     ab = seg2[:, 1] - a
-    denom = np.einsum("mi,mi->m", ab, ab)
+    denom = ab[:, 0] * ab[:, 0] + ab[:, 1] * ab[:, 1]
     denom = np.where(denom > 0, denom, 1.0)
-    ap = xy[:, None, :] - a[None, :, :]  # (N, M, 2)
-    t = np.clip(np.einsum("nmi,mi->nm", ap, ab) / denom, 0.0, 1.0)
-    diff = ap - t[..., None] * ab[None]
-    return np.sqrt(np.einsum("nmi,nmi->nm", diff, diff).min(axis=1))
+    px = xy[:, :1] - a[None, :, 0]  # (N, M)
+    py = xy[:, 1:] - a[None, :, 1]
+    t = (px * ab[:, 0] + py * ab[:, 1]) / denom
+    np.clip(t, 0.0, 1.0, out=t)
+    px -= t * ab[:, 0]
+    py -= t * ab[:, 1]
+    px *= px
+    py *= py
+    px += py
+    return np.sqrt(px.min(axis=1))
 
 
 def _line_distance_2d(xy: np.ndarray, seg2: np.ndarray) -> np.ndarray:
@@ -85,13 +91,13 @@ def _line_distance_2d(xy: np.ndarray, seg2: np.ndarray) -> np.ndarray:
     the ground segments (``inf`` when no segment has a length)."""
     a = seg2[:, 0]
     d = seg2[:, 1] - a
-    length = np.sqrt(np.einsum("mi,mi->m", d, d))
+    length = np.sqrt(d[:, 0] * d[:, 0] + d[:, 1] * d[:, 1])
     good = length > 0
     if not good.any():
         return np.full(xy.shape[0], np.inf)
     a, d = a[good], d[good] / length[good, None]
-    rel = xy[:, None, :] - a[None, :, :]  # (N, M, 2)
-    return np.abs(rel[..., 0] * d[None, :, 1] - rel[..., 1] * d[None, :, 0]).min(axis=1)
+    cross = (xy[:, :1] - a[None, :, 0]) * d[:, 1] - (xy[:, 1:] - a[None, :, 1]) * d[:, 0]  # (N, M)
+    return np.abs(cross).min(axis=1)
 
 
 def _footprint(xy: np.ndarray) -> tuple[float, float]:
@@ -603,11 +609,9 @@ class InterferenceDetector:
         if rgb is None:
             return None, None, None, False
         uv = self._project_rgb(sub)
-        ok = np.isfinite(uv).all(axis=1)
-        if not ok.any():
+        if uv.shape[0] == 0:
             return None, None, None, False
         cam = self.camera
-        uv = uv[ok]
         rw, rh = rgb.shape[1], rgb.shape[0]
         (ru0, rv0), (ru1, rv1) = percentiles(uv, (0.5, 99.5))
         ru0, rv0 = min(max(int(np.floor(ru0)), 0), rw - 1), min(max(int(np.floor(rv0)), 0), rh - 1)
@@ -619,9 +623,10 @@ class InterferenceDetector:
         roi = rgb[y0: rv1 + pad_v + 1, x0: ru1 + pad_u + 1]
         roi_mask = np.zeros(roi.shape[:2], dtype=np.uint8)
         puv = np.rint(uv).astype(np.int64)
-        pu = np.clip(puv[:, 0] - x0, 0, roi.shape[1] - 1)
-        pv = np.clip(puv[:, 1] - y0, 0, roi.shape[0] - 1)
-        roi_mask[pv, pu] = 1
+        puv -= (x0, y0)
+        np.maximum(puv, 0, out=puv)
+        np.minimum(puv, (roi.shape[1] - 1, roi.shape[0] - 1), out=puv)
+        roi_mask[puv[:, 1], puv[:, 0]] = 1
         grow = max(1, int(round(cam.rgb.fx / cam.depth.fx * self._step)))
         kern = self._grow.get(grow)
         if kern is None:
@@ -630,16 +635,18 @@ class InterferenceDetector:
         return bbox, roi, roi_mask, touches
 
     def _project_rgb(self, points: np.ndarray) -> np.ndarray:
-        """Depth-camera points ``(N, 3)`` -> RGB pixels ``(N, 2)`` float64, NaN behind the camera
-        (:meth:`CameraModel.project_to_rgb`, same arithmetic, without its per-call conversions)."""
+        """Depth-camera points ``(N, 3)`` -> RGB pixels ``(K, 2)`` float64 of those in front of the
+        RGB camera (:meth:`CameraModel.project_to_rgb`, same arithmetic, without its per-call
+        conversions and NaN rows)."""
         q = points.astype(np.float32) @ self._r_rgb + self._t_rgb
+        front = q[:, 2] > 0
+        if not front.all():
+            q = q[front]
         zq = q[:, 2].astype(np.float64)
         rgbi = self.camera.rgb
         uv = np.empty((q.shape[0], 2))
-        with np.errstate(divide="ignore", invalid="ignore"):
-            np.divide(rgbi.fx * q[:, 0].astype(np.float64), zq, out=uv[:, 0])
-            np.divide(rgbi.fy * q[:, 1].astype(np.float64), zq, out=uv[:, 1])
+        np.divide(rgbi.fx * q[:, 0].astype(np.float64), zq, out=uv[:, 0])
+        np.divide(rgbi.fy * q[:, 1].astype(np.float64), zq, out=uv[:, 1])
         uv[:, 0] += rgbi.cx
         uv[:, 1] += rgbi.cy
-        uv[zq <= 0] = np.nan
         return uv
