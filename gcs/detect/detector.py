@@ -478,17 +478,16 @@ class InterferenceDetector:
         _, labels, stats, _ = cv2.connectedComponentsWithStatsWithAlgorithm(grouped, 8, cv2.CV_32S, cv2.CCL_BBDT)
         pix_area = (s * s) / (cam.depth.fx * cam.depth.fy)  # m^2 per pixel at 1 m range
         zmax = float(z.max())
-        # cheap pre-filter: even at the farthest range (largest pixels) the group is too small; a
-        # group's own pixels are fewer than its dilated area, so that is tested first
+        # cheap pre-filter: even at the farthest range (largest pixels) the group is too small
         largest = pix_area * zmax * zmax
         w_img = z.shape[1]
+        sizes = np.bincount(labels.reshape(-1)[np.flatnonzero(mask)], minlength=stats.shape[0])  # own pixels
         comps = []
-        for k in np.flatnonzero(stats[1:, cv2.CC_STAT_AREA] * largest >= self.min_area) + 1:
+        for k in np.flatnonzero(sizes[1:] * largest >= self.min_area) + 1:
             x0, y0, bw, bh = (int(v) for v in stats[k, :4])
             block = (labels[y0:y0 + bh, x0:x0 + bw] == k) & mask[y0:y0 + bh, x0:x0 + bw].view(bool)
             ys, xs = np.nonzero(block)
-            if ys.size * largest >= self.min_area:
-                comps.append((ys + y0) * w_img + (xs + x0))
+            comps.append((ys + y0) * w_img + (xs + x0))
         return comps
 
     def _bridge_pipe(self, comps: list[np.ndarray], ctx: _ObjectContext, reach: float) -> list[np.ndarray]:
