@@ -42,7 +42,7 @@ import numpy as np
 from gcs.classify.stats import percentiles
 from gcs.config import DetectSettings
 from gcs.detect.classifier import CLUTTER_CLASSES, Classifier, ObjectCandidate, default_classifier
-from gcs.detect.ground import DepthNoise, fit_plane, local_ground, mission_scale, plane_basis
+from gcs.detect.ground import DepthNoise, fit_plane, local_ground, measured_noise_k, mission_scale, plane_basis
 from gcs.detect.row import RouteMemory, segment_distances
 from gcs.detect.types import FrameInterference, Intruder
 from onboard.camera import CameraModel
@@ -59,6 +59,9 @@ GROUND_ROUGHNESS_M = 0.10  # bumps, grass, stones that are still "ground"
 MERGE_GAP_M = 0.5  # parts of one object closer than this are one object
 GROUND_WINDOW_M = 8.0  # wider than any vehicle (excavator ~3.4 m) and most tree crowns; narrower than terrain
 MAX_POINTS_PER_OBJECT = 1500  # subsample for shape statistics and projections
+#: The pipe removal covers each reported segment extended by this many pipe diameters at both ends
+#: (the aircraft's endpoint error along the pipe, ~1-2 cm at rig scale, issue #14).
+PIPE_EXTENSION_D = 4.0
 
 
 def _ground_segments(segments: np.ndarray, basis: np.ndarray) -> np.ndarray:
@@ -152,7 +155,8 @@ class _ObjectContext:
     (``z`` metres, ``flat_h`` height above the local ground, ``flat_gain`` = n . ray), its size,
     the ground ``plane`` and its ``basis`` (rows e1, e2, n), ``pix_area`` (m^2 per pixel at 1 m),
     the RGB image, the right-of-way segments (camera frame ``(M, 2, 3)`` and ground coordinates
-    ``seg2`` ``(M, 2, 2)``) and the pipe's half-width with its margin, metres."""
+    ``seg2`` ``(M, 2, 2)``; ``seg2_ext`` the same extended as for the pipe removal) and the pipe's
+    half-width with its margin, metres."""
 
     z: np.ndarray
     w_img: int
@@ -166,6 +170,7 @@ class _ObjectContext:
     row_segments: np.ndarray
     seg2: np.ndarray
     pipe_half: float
+    seg2_ext: np.ndarray
 
 
 @dataclass(frozen=True)
@@ -333,8 +338,10 @@ class InterferenceDetector:
         gsd = zmed / self.camera.depth.fx * s  # metres per processed pixel on the ground
         ground = local_ground(height, valid, self.ground_window / gsd)
         height -= ground
+        # the noise model's k, or this frame's measured one when the sensor is noisier than the model
+        k = max(self.noise.k, measured_noise_k(height, z, valid))
         margin = z * z
-        margin *= np.float32(self.settings.noise_sigmas * self.noise.k)
+        margin *= np.float32(self.settings.noise_sigmas * k)
         np.maximum(margin, np.float32(self._margin_floor), out=margin)
         fg = valid & (height > margin)
         t1 = time.perf_counter()
@@ -369,7 +376,7 @@ class InterferenceDetector:
             zc = float(np.median(row_segments[..., 2]))
             m_pipe = self.settings.pipe_margin_m or max(
                 float(self.settings.noise_sigmas * self.noise.sigma(zc)), 0.5 * self.mission.pipe_diameter)
-            ext = self._extend(row_segments, 4.0 * self.mission.pipe_diameter)
+            ext = self._extend(row_segments, PIPE_EXTENSION_D * self.mission.pipe_diameter)
             band = self._band(ext, r + m_pipe)
             cand = np.flatnonzero(fg & band) if band is not None else np.flatnonzero(fg)
             if cand.size:
@@ -448,7 +455,9 @@ class InterferenceDetector:
         ctx = _ObjectContext(z=z.reshape(-1), w_img=z.shape[1], h_img=z.shape[0], flat_h=height.reshape(-1),
                              flat_gain=gain.reshape(-1), plane=plane, basis=basis,
                              pix_area=(s * s) / (cam.depth.fx * cam.depth.fy), rgb=rgb, row_segments=row_segments,
-                             seg2=_ground_segments(row_segments, basis), pipe_half=pipe_half)
+                             seg2=_ground_segments(row_segments, basis), pipe_half=pipe_half,
+                             seg2_ext=_ground_segments(self._extend(row_segments, PIPE_EXTENSION_D * self.mission.pipe_diameter),
+                                                       basis))
         if row_segments.shape[0] and len(comps) > 1:
             comps = self._bridge_pipe(comps, ctx, pipe_half + 3.0 * gsd)
         out: list[Intruder] = []
@@ -463,11 +472,14 @@ class InterferenceDetector:
         ground), groups too small to be an object at any range of the frame left out."""
         cam = self.camera
         s = self._step
+        valid = (z > 0).view(np.uint8)
         mask = fg.astype(np.uint8)
         if np.sqrt(self.min_area) / gsd >= 2.0:  # the smallest object spans 2+ pixels: 1-pixel blobs are speckle
-            mask = cv2.morphologyEx(mask, cv2.MORPH_OPEN, self._kernel)
+            # pixels without depth neither confirm nor contradict a neighbour: a small object whose
+            # depth is riddled with dropouts (dark, edge or shadow holes) survives, speckle does not
+            mask = cv2.morphologyEx(mask | (1 - valid), cv2.MORPH_OPEN, self._kernel) & mask
         mask = cv2.morphologyEx(mask, cv2.MORPH_CLOSE, self._kernel)  # one-pixel gaps
-        mask &= (z > 0).view(np.uint8)
+        mask &= valid
         # image-space gating: parts closer than merge_gap on the ground are one object
         g = max(1, int(round(0.5 * self.merge_gap / gsd)))
         kern = self._disc.get(g)
@@ -538,10 +550,7 @@ class InterferenceDetector:
             return None
         sub_idx = idx if idx.size <= MAX_POINTS_PER_OBJECT else idx[:: idx.size // MAX_POINTS_PER_OBJECT + 1]
         hh = ctx.flat_h[sub_idx]
-        if hh.size >= 20:
-            median_h, top = (float(v) for v in percentiles(hh, (50.0, 98.0)))
-        else:
-            median_h, top = float(percentiles(hh, (50.0,))[0]), float(hh.max())
+        median_h, top = self._median_and_top(hh, idx.size, area)
         if top < self.min_height:
             return None
         sub = self._points(ctx.z.reshape(ctx.h_img, ctx.w_img), sub_idx).astype(np.float64)
@@ -579,6 +588,23 @@ class InterferenceDetector:
             n_pixels=int(idx.size), touches_border=bool(touches), class_scores=dict(scores), ground_position=ground,
         )
 
+    def _median_and_top(self, hh: np.ndarray, n_pixels: int, area: float) -> tuple[float, float]:
+        """Median and top height (metres) of an object's heights ``hh`` (a subsample of its
+        ``n_pixels`` pixels, which cover ``area`` m^2 of top surface).
+
+        The top is the height exceeded by 2 % of its pixels (a tall boom or mirror does not
+        count), but by at least half the pixels the smallest object (``min_object_area`` of the
+        mission) covers at this object's range: the smallest object shows at least half its top
+        area above the minimum height, whereas a cluster of depth-noise outliers has only a few
+        pixels there, however noisy the sensor. Objects of more than 25 smallest-object areas are
+        unaffected."""
+        n = hh.size
+        q = 98.0 if n >= 20 else 100.0
+        small_px = self.min_area / max(area / n_pixels, 1e-12)  # pixels of the smallest object here
+        q = min(q, 100.0 * (1.0 - min(0.5 * small_px * n / n_pixels, n) / n))
+        med, top = (float(v) for v in percentiles(hh, (50.0, q)))
+        return med, top
+
     def _is_pipe_piece(self, sub: np.ndarray, xy: np.ndarray, length: float, width: float, top: float,
                        ctx: _ObjectContext) -> bool:
         """A stretch of pipe nobody reported (pipe-wide, elongated, no higher than the pipe), or a
@@ -594,9 +620,13 @@ class InterferenceDetector:
             if on_line.mean() >= 0.8:
                 return True
             if width <= 2.5 * mission.pipe_diameter:
+                # pipe-wide near an end, and bordering the strip removed around the (extended) centre
+                # line: a piece of the same pipe is cut from that strip, an object beside the pipe's end
+                # (a person standing there) is not
                 ends = ctx.row_segments.reshape(-1, 3)
                 gap = np.sqrt(((sub[:, None, :] - ends[None, :, :]) ** 2).sum(axis=2)).min()
-                if gap <= 3.0 * mission.pipe_diameter:
+                if (gap <= 3.0 * mission.pipe_diameter
+                        and _segment_distance_2d(xy, ctx.seg2_ext).min() <= ctx.pipe_half + mission.pipe_diameter):
                     return True
         return False
 

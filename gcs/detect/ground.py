@@ -29,6 +29,7 @@ from onboard.mission import Mission
 
 __all__ = [
     "DepthNoise",
+    "measured_noise_k",
     "fit_plane",
     "local_ground",
     "mission_scale",
@@ -75,6 +76,23 @@ class DepthNoise:
     def sigma(self, z: np.ndarray | float) -> np.ndarray:
         z = np.asarray(z, dtype=np.float32)
         return np.sqrt((np.float32(self.k) * z * z) ** 2 + np.float32(self.q * self.q / 12.0)).astype(np.float32)
+
+
+def measured_noise_k(height: np.ndarray, z: np.ndarray, valid: np.ndarray, stride: int = 8) -> float:
+    """This frame's range-squared depth noise coefficient ``k`` (1/m), measured: the robust spread
+    of the height above the local ground, ``1.4826 * MAD(h / z^2)`` over a ``stride`` grid of the
+    valid pixels (metres, ``(H, W)``). Ground pixels are the majority of a downward view, so the
+    median absolute deviation (50 % breakdown) measures the sensor's axial noise, its quantisation
+    and the ground's own texture (grass, gravel) together, whatever the sensor and its depth unit;
+    objects, which are a minority, do not move it. 0 when fewer than 100 pixels have depth."""
+    v = valid[::stride, ::stride]
+    zz = z[::stride, ::stride][v]
+    if zz.size < 100:
+        return 0.0
+    r = height[::stride, ::stride][v] / (zz * zz)
+    med = np.partition(r, r.size // 2)[r.size // 2]
+    dev = np.abs(r - med)
+    return float(1.4826 * np.partition(dev, dev.size // 2)[dev.size // 2])
 
 
 def plane_basis(normal: np.ndarray) -> np.ndarray:
