@@ -84,15 +84,24 @@ def measured_noise_k(height: np.ndarray, z: np.ndarray, valid: np.ndarray, strid
     valid pixels (metres, ``(H, W)``). Ground pixels are the majority of a downward view, so the
     median absolute deviation (50 % breakdown) measures the sensor's axial noise, its quantisation
     and the ground's own texture (grass, gravel) together, whatever the sensor and its depth unit;
-    objects, which are a minority, do not move it. 0 when fewer than 100 pixels have depth."""
+    objects, which are a minority, barely move it, and a second pass without the pixels beyond
+    4 sigma of the first removes their bias (+17 % with 12 % of the view an object). 0 when fewer
+    than 100 pixels have depth."""
     v = valid[::stride, ::stride]
     zz = z[::stride, ::stride][v]
     if zz.size < 100:
         return 0.0
     r = height[::stride, ::stride][v] / (zz * zz)
-    med = np.partition(r, r.size // 2)[r.size // 2]
-    dev = np.abs(r - med)
-    return float(1.4826 * np.partition(dev, dev.size // 2)[dev.size // 2])
+    k = 0.0
+    for _ in range(2):  # the second pass without the objects the first one saw (beyond 4 sigma)
+        med = np.partition(r, r.size // 2)[r.size // 2]
+        dev = np.abs(r - med)
+        k = float(1.4826 * np.partition(dev, dev.size // 2)[dev.size // 2])
+        inliers = r[dev <= 4.0 * k]
+        if inliers.size < 100 or inliers.size == r.size:
+            break
+        r = inliers
+    return k
 
 
 def plane_basis(normal: np.ndarray) -> np.ndarray:

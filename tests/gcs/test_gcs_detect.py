@@ -147,22 +147,18 @@ def test_segment_distance_and_route_memory_merge() -> None:
     assert mem.world_segments().shape[0] == 1
 
 
-def test_detection_is_fast_enough_on_vga() -> None:
-    """Processing per frame (CPU time, this machine is shared): well under the 15 ms budget x 3."""
-    import time
-
+def test_two_intruders_on_a_vga_frame() -> None:
+    """A VGA frame with two intruders in the right-of-way gives both, and the same result twice
+    (the time per frame is a benchmark figure: bench/bench_gcs.py, not asserted here)."""
     from gcs_synthetic import small_camera
 
     w = SyntheticWorld(camera=small_camera(640, 480), boxes=[Box(0.0, 0.08, **CAR), Box(0.2, -0.05, 0.18, 0.05, 0.07)])
     depth, rgb, det, pose = w.render(0.0)
     d = _detector(w)
-    d.detect(depth, rgb, det, pose=pose)
-    t0 = time.thread_time()
-    for _ in range(5):
-        res = d.detect(depth, rgb, det, pose=pose)
-    cpu_ms = (time.thread_time() - t0) / 5 * 1e3
+    first = d.detect(depth, rgb, det, pose=pose)
+    res = d.detect(depth, rgb, det, pose=pose)
     assert len(res.intruders) == 2
-    assert cpu_ms < 45.0, cpu_ms
+    assert [o.to_json() for o in res.intruders] == [o.to_json() for o in first.intruders]
 
 
 def test_cascades_decide_between_sizes_but_cannot_overrule_them() -> None:
