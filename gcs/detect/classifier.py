@@ -99,12 +99,16 @@ THIRD_PARTY_PROTOTYPES: tuple[Prototype, ...] = (
     Prototype("excavator", 8.50, 3.40, 3.80, 0.50, (0.30, 0.18, 0.25, 0.20), 0.55, 0.2),
 )
 #: Things that are above the ground but are not third-party interference: buildings, trees,
-#: walls, hoses/cables lying on the ground. Reported as ``clutter``, never as intruders.
+#: walls, hoses/cables lying on the ground, posts (utility poles, pipeline marker posts, masts:
+#: ~0.3 m across and several metres tall, a shape no third-party class has -- a person is a
+#: third of that tall for the same footprint; it is also what a patch of sensor speckle floating
+#: above the ground looks like). Reported as ``clutter``, never as intruders.
 CLUTTER_PROTOTYPES: tuple[Prototype, ...] = (
     Prototype("building", 12.0, 8.0, 6.0, 0.95, (0.40, 0.35, 0.35, 0.15), 0.9, 0.15),
     Prototype("tree", 6.0, 5.5, 8.0, 0.75, (0.45, 0.45, 0.35, 0.20), 0.8, 0.15),
     Prototype("wall", 7.0, 0.30, 1.05, 0.90, (0.40, 0.40, 0.35, 0.20), 0.9, 0.15),
     Prototype("hose", 12.0, 1.5, 0.45, 0.25, (0.40, 0.80, 0.30, 0.20), 0.8, 0.2),
+    Prototype("post", 0.35, 0.30, 5.0, 0.90, (0.40, 0.40, 0.35, 0.25), 0.85, 0.2),
 )
 DEFAULT_PROTOTYPES: tuple[Prototype, ...] = THIRD_PARTY_PROTOTYPES + CLUTTER_PROTOTYPES
 CLUTTER_CLASSES: tuple[str, ...] = tuple(p.name for p in CLUTTER_PROTOTYPES)

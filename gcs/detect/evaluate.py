@@ -127,10 +127,13 @@ def _inside(p: tuple[float, float], b: list[float]) -> bool:
 
 
 def match_objects(dets: list[dict[str, Any]], truth: list[dict[str, Any]]) -> list[int | None]:
-    """Index into ``truth`` (or None) for each detection: greedy by box IoU, else box containment."""
+    """Index into ``truth`` (or None) for each detection: greedy by box IoU, else box containment.
+    Labelled objects without an RGB box (outside the RGB view) match nothing."""
     pairs = []
     for i, d in enumerate(dets):
         for j, t in enumerate(truth):
+            if not t.get("bbox"):
+                continue
             iou = _iou(d["bbox"], t["bbox"])
             c = (d["bbox"][0] + d["bbox"][2] / 2, d["bbox"][1] + d["bbox"][3] / 2)
             if iou >= 0.1 or _inside(c, t["bbox"]):

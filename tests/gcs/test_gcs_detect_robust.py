@@ -121,3 +121,27 @@ def test_partition_percentiles_equal_numpy(n: int) -> None:
     qs = (0.5, 1.0, 50.0, 98.0, 99.0, 99.5)
     assert np.allclose(percentiles(x, qs), np.percentile(x, qs, axis=0), rtol=0, atol=1e-6)
     assert np.allclose(percentiles(x[:, 0], qs), np.percentile(x[:, 0], qs), rtol=0, atol=1e-6)
+
+
+def test_labelled_object_outside_the_rgb_view_matches_nothing() -> None:
+    """A label with ``bbox: null`` (in the depth view only, e.g. the second renderer's) is skipped."""
+    from gcs.detect.evaluate import match_objects
+
+    dets = [{"bbox": [10, 10, 20, 20]}]
+    truth = [{"bbox": None, "class": "car"}, {"bbox": [12, 12, 18, 18], "class": "truck"}]
+    assert match_objects(dets, truth) == [1]
+
+
+@pytest.mark.parametrize("height", [1.0, 1.4, 1.75, 2.0])
+def test_people_of_any_measured_height_stay_people_next_to_the_post_class(height: float) -> None:
+    """The post prototype (0.3 m across, metres tall) takes what no third-party class is -- a 4 m
+    spike of 0.35 m footprint -- but not a person measured between 1 and 2 m."""
+    from gcs.detect.classifier import CLUTTER_CLASSES, ObjectCandidate
+
+    c = SizeClassifier()
+    person = c.classify(ObjectCandidate(size=(0.55 * 0.02, 0.33 * 0.02, height * 0.02), scale=0.02, fill=0.9,
+                                        height_ratio=0.75))
+    assert person[0][0] in ("person", "unknown"), person
+    spike = c.classify(ObjectCandidate(size=(0.35 * 0.02, 0.32 * 0.02, 4.0 * 0.02), scale=0.02, fill=1.0,
+                                       height_ratio=0.95))
+    assert spike[0][0] == "post" and "post" in CLUTTER_CLASSES, spike
