@@ -4,7 +4,8 @@
 Pipeline, all in the depth camera frame (metres) unless said otherwise:
 
 1. **Foreground**: height above the local ground larger than a margin from the depth noise
-   model (``noise_sigmas`` x sigma(z), at least the ground roughness of the mission's scale).
+   (``noise_sigmas`` x sigma(z), sigma the model's or this frame's measured one, whichever is
+   larger; at least the ground roughness of the mission's scale).
    The local ground is the aircraft's plane ``n.p + D`` plus the terrain's undulation
    (:func:`~gcs.detect.ground.local_ground`, a morphological opening wider than any vehicle).
    The thesis removes the RANSAC plane's inliers with a fixed threshold; here the margin
@@ -28,6 +29,27 @@ Pipeline, all in the depth camera frame (metres) unless said otherwise:
    hoses) are kept apart from the intruders.
 6. **Localisation**: 3D centroid (camera frame), footprint centre on the ground, local NED
    through the pose and WGS84 through the home (pymap3d).
+
+Where every threshold comes from (sizes are full scale, multiplied by the mission's scale):
+
+- foreground margin: ``noise_sigmas`` x ``k z^2`` with ``k`` the larger of the noise model's and
+  the one measured on this frame (:func:`~gcs.detect.ground.measured_noise_k`: MAD of the
+  height above the local ground over z^2), at least the quantisation step's sigma
+  (``depth_scale`` of camera.json) and the ground roughness (0.10 m: grass, stones);
+- ground window 8 m (wider than the widest vehicle, 3.4 m); merge gap 0.5 m; image kernels from
+  these divided by the ground sampling distance ``z / fx`` (camera.json intrinsics, measured range);
+- speckle filter only when the smallest object (``min_object_area_m2``) spans 2+ pixels at the
+  measured range; pixels without depth do not count against a neighbour;
+- object top: the height over 2 % of its pixels and over at least half the smallest object's
+  pixel count at its range (:meth:`InterferenceDetector._median_and_top`); minimum height and
+  area ``min_object_height_m``/``min_object_area_m2`` (DetectSettings, full scale);
+- pipe: radius, diameter and highest centre line from mission.json, the strip's margin from the
+  noise at the segments' range, segments extended by ``PIPE_EXTENSION_D`` diameters (the
+  aircraft's endpoint error along the pipe); right-of-way half-width ``row_distance`` of mission.json;
+- RGB: projection through camera.json's ``depth_to_rgb`` and RGB intrinsics, the mask grown by
+  the depth pixel spacing seen in RGB (``fx_rgb / fx_depth``); class size priors in metres
+  (:mod:`gcs.detect.classifier`) compared with the object's metric size, and the cascades'
+  pixel size priors rescaled by ``fx_rgb / z`` (:class:`~gcs.detect.classifier.CascadeClassifier`).
 """
 
 from __future__ import annotations
