@@ -540,20 +540,22 @@ class InterferenceDetector:
         a, length = a[good], length[good]
         seg_ids = np.flatnonzero(good)
         side_dir = np.stack([-axis[:, 1], axis[:, 0]], axis=1)  # normal x axis, in (e1, e2)
+        subs = [idx[:: max(1, idx.size // 1000)] for idx in comps]
+        bounds = np.cumsum([0] + [x.size for x in subs])
+        rel = self._ground_xy(ctx, np.concatenate(subs))[:, None, :] - a[None, :, :]  # (N, M, 2), all groups
+        along = np.einsum("nmi,mi->nm", rel, axis)
+        lateral = np.einsum("nmi,mi->nm", rel, side_dir)
+        near = (np.abs(lateral) <= reach) & (along >= -reach) & (along <= length[None, :] + reach)
+        starts = bounds[:-1]
+        any_near = np.logical_or.reduceat(near, starts, axis=0)  # (groups, M)
+        lo_all = np.minimum.reduceat(np.where(near, along, np.inf), starts, axis=0)
+        hi_all = np.maximum.reduceat(np.where(near, along, -np.inf), starts, axis=0)
         touch: list[dict[int, tuple[float, float, float]]] = []
-        for idx in comps:
-            rel = self._ground_xy(ctx, idx[:: max(1, idx.size // 1000)])[:, None, :] - a[None, :, :]  # (N, M, 2)
-            along = np.einsum("nmi,mi->nm", rel, axis)
-            lateral = np.einsum("nmi,mi->nm", rel, side_dir)
-            near = (np.abs(lateral) <= reach) & (along >= -reach) & (along <= length[None, :] + reach)
+        for g in range(len(comps)):
             info: dict[int, tuple[float, float, float]] = {}
-            hit = np.flatnonzero(near.any(axis=0))
-            if hit.size:
-                lo = np.where(near[:, hit], along[:, hit], np.inf).min(axis=0)
-                hi = np.where(near[:, hit], along[:, hit], -np.inf).max(axis=0)
-                side = np.sign(np.median(lateral[:, hit], axis=0))
-                for k, m_i in enumerate(hit):
-                    info[int(seg_ids[m_i])] = (float(lo[k]), float(hi[k]), float(side[k]))
+            for m_i in np.flatnonzero(any_near[g]):
+                side = float(np.sign(np.median(lateral[bounds[g]:bounds[g + 1], m_i])))
+                info[int(seg_ids[m_i])] = (float(lo_all[g, m_i]), float(hi_all[g, m_i]), side)
             touch.append(info)
         return _join_groups(comps, touch, reach)
 
