@@ -6,7 +6,8 @@
 1. **Detection per frame** on a VGA flight with 4-6 objects per frame (``--flight``: a recorded
    flight directory; default: ``onboard.sim record --scenario flight6 --seed 11`` recorded now,
    ``--frames`` 240 at 640x480: 4.7 objects per frame). The process is pinned to one core
-   (``--cpu``, default the last one it may use; what ``taskset -c N`` does) with
+   (``--cpu``, default the last one it may use; what ``taskset -c N`` does; the latency part
+   below runs on all cores again) with
    ``cv2.setNumThreads(1)``. The aircraft's pipeline detection is computed first (it is the
    aircraft's cost, not the ground station's); then ``InterferenceDetector.detect`` is timed
    ``--repeat`` times per frame: wall-clock and CPU (thread) time, and the per-frame minimum of
@@ -141,6 +142,7 @@ def main() -> int:
     logging.basicConfig(level=logging.WARNING)
     from bench_perception import machine_reference
 
+    allowed = os.sched_getaffinity(0) if hasattr(os, "sched_getaffinity") else None
     core = pin_to_one_core(a.cpu)
     with tempfile.TemporaryDirectory() as tmp:
         flight = a.flight
@@ -150,6 +152,8 @@ def main() -> int:
         ref_before = machine_reference()
         d = bench_detection(flight, a.frames, a.repeat)
         ref_after = machine_reference()
+    if allowed is not None:
+        os.sched_setaffinity(0, allowed)  # the station's latency runs on the machine as deployed
     print(f"interference detection ({d['frames']} frames {d['size']}, {d['objects_per_frame']:.1f} objects/frame, "
           f"{flight.name}, core {core}, cv2 1 thread):")
     print(f"  machine reference workload before {ref_before:.2f} ms, after {ref_after:.2f} ms")
