@@ -23,11 +23,14 @@ as at run time.
 
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
 import cv2
 import numpy as np
+
+from gcs.classify.stats import percentiles
 
 __all__ = [
     "Axes",
@@ -90,6 +93,11 @@ def object_axes(mask: np.ndarray) -> Axes:
     Raises ValueError for an empty mask. A round blob gets an arbitrary but deterministic axis.
     """
     ys, xs = np.nonzero(mask)
+    return _axes_of_pixels(xs, ys)
+
+
+def _axes_of_pixels(xs: np.ndarray, ys: np.ndarray) -> Axes:
+    """:func:`object_axes` of the pixels at columns ``xs``, rows ``ys``."""
     if len(xs) == 0:
         raise ValueError("empty object mask")
     x = xs.astype(np.float64) + 0.5
@@ -104,8 +112,7 @@ def object_axes(mask: np.ndarray) -> Axes:
     if len(u) >= 20:
         # robust extents; a strided subsample keeps large masks cheap
         step = max(1, len(u) // 4000)
-        u0, u1 = np.percentile(u[::step], [1, 99])
-        v0, v1 = np.percentile(v[::step], [1, 99])
+        (u0, v0), (u1, v1) = percentiles(np.stack([u[::step], v[::step]], axis=1), (1.0, 99.0))
     else:
         u0, u1, v0, v1 = u.min(), u.max(), v.min(), v.max()
     # a pixel is 1 wide: extents of pixel centres + 1
@@ -126,11 +133,11 @@ def mask_axes(mask: np.ndarray) -> Axes:
     about twice the growth (minus ~1 pixel for an exact silhouette), and the length and width
     are reduced by that much (at most 4 pixels a side).
     """
-    axes = object_axes(mask)
     ys, xs = np.nonzero(mask)
+    axes = _axes_of_pixels(xs, ys)
     _, _, bw, bh = inner_box(mask.shape)
     excess = ((int(xs.max() - xs.min()) + 1 - bw) + (int(ys.max() - ys.min()) + 1 - bh)) / 4.0
-    g = float(np.clip(excess - 0.5, 0.0, 4.0))
+    g = min(max(excess - 0.5, 0.0), 4.0)
     if g == 0.0:
         return axes
     return Axes(axes.cx, axes.cy, axes.angle, max(1.0, axes.length - 2 * g), max(1.0, axes.width - 2 * g))
@@ -141,21 +148,23 @@ def detector_pad(size: int) -> int:
     return max(2, size // 8)
 
 
+@functools.lru_cache(maxsize=4096)
+def _inner_extent(n: int) -> tuple[int, int]:
+    """(offset, size) of the box inside a region side of ``n`` pixels (see :func:`inner_box`)."""
+    best = max(1, n - 4)
+    for b in range(max(1, n - 2 * (n // 8) - 6), n + 1):
+        if b + 2 * detector_pad(b) <= n:
+            best = b
+    return (n - best) // 2, best
+
+
 def inner_box(shape: tuple[int, ...]) -> tuple[int, int, int, int]:
     """The object's box ``(x, y, w, h)`` inside a region padded by :func:`detector_pad`.
 
     Inverts ``region = box + 2 * pad(box)`` per axis (the nearest box when the region was
     clipped by the image border).
     """
-    out = []
-    for n in (shape[1], shape[0]):
-        best = max(1, n - 4)
-        for b in range(max(1, n - 2 * (n // 8) - 6), n + 1):
-            if b + 2 * detector_pad(b) <= n:
-                best = b
-        p = (n - best) // 2
-        out.append((p, best))
-    (x, w), (y, h) = out
+    (x, w), (y, h) = _inner_extent(int(shape[1])), _inner_extent(int(shape[0]))
     return x, y, w, h
 
 
