@@ -33,15 +33,20 @@ from onboard.link.messages import (
     encode_meta_record,
 )
 from onboard.link.protocol import HEADER, MAGIC, VERSION, MsgType, PacketWriter, compute_tag
+from onboard.link.session import encode_hello
 from onboard.link.synthetic import synthetic_camera
 from onboard.mission import Mission
 
 __all__ = ["fuzz_receiver"]
 
 
-def _corpus(key: KeyEntry | None, vid: str, camera: CameraModel, rng: np.random.Generator) -> list[bytes]:
-    w = PacketWriter(vid, key.key_id if key else 0, key.key if key else None)
-    out = []
+def _corpus(rx: Receiver, key: KeyEntry | None, vid: str, camera: CameraModel,
+            rng: np.random.Generator) -> list[bytes]:
+    """Datagrams of one link session the receiver's cookies know (so they reach the parsers)."""
+    air = 0x0123456789ABCDEF
+    w = PacketWriter(vid, key.key_id if key else 0, key.key if key else None, session=air,
+                     peer=rx.cookies.issue(vid, air))
+    out = [w.pack(MsgType.HELLO, encode_hello(1.0))]
     depth = (1500 + rng.normal(0, 3, (48, 64))).astype(np.uint16)
     rgb = rng.integers(0, 255, (48, 64, 3), dtype=np.uint8)
     S = frag_payload_size(w.max_body)
@@ -65,7 +70,7 @@ def _resign(data: bytes, key: KeyEntry | None, seq: int, rnd: random.Random) -> 
     """Rebuild a datagram's header with a fresh sequence number and a valid tag/CRC over a mutated body."""
     if len(data) < HEADER.size + 2:
         return data
-    _, _, mtype, flags, vlen, key_id, session, _ = HEADER.unpack_from(data)
+    _, _, mtype, flags, vlen, key_id, session, peer, _ = HEADER.unpack_from(data)
     vlen = max(1, min(vlen, 32))
     vid = data[HEADER.size:HEADER.size + vlen]
     trailer = 16 if key is not None else 4
@@ -79,14 +84,17 @@ def _resign(data: bytes, key: KeyEntry | None, seq: int, rnd: random.Random) -> 
     elif choice < 0.8:
         body = bytearray(rnd.randbytes(rnd.randrange(0, 1100)))
     elif choice < 0.9:
-        mtype = rnd.choice([1, 2, 3, 4, 5, 16, rnd.randrange(256)])
+        mtype = rnd.choice([1, 2, 3, 4, 5, 6, 16, 17, rnd.randrange(256)])
     else:
         body += rnd.randbytes(rnd.randrange(1, 64))
     if key is not None:
         flags, key_id = (flags | 1) & 0x03, key.key_id
     else:
         flags, key_id = flags & 0x02, 0
-    head = HEADER.pack(MAGIC, VERSION, mtype, flags & 0x01, len(vid), key_id, session, seq) + bytes(vid) + bytes(body)
+    if rnd.random() < 0.03:  # another (unknown) link session
+        peer = rnd.getrandbits(64)
+    head = HEADER.pack(MAGIC, VERSION, mtype, flags & 0x01, len(vid), key_id, session, peer, seq) + bytes(vid) \
+        + bytes(body)
     head = head[:1200 - trailer]
     if key is not None:
         return head + compute_tag(key.key, head)
@@ -100,7 +108,7 @@ def fuzz_receiver(n: int = 10_000, seed: int = 0, insecure: bool = False, decode
     key = None if insecure else generate_key("uav1")
     cfg = ReceiverConfig(max_vehicles=8, max_pending_frames=6, max_pending_bytes=4 << 20, frame_timeout_s=0.2)
     rx = Receiver(None if insecure else Keyring([key]), insecure=insecure, config=cfg)
-    corpus = _corpus(key, "uav1", synthetic_camera(64, 48), rng)
+    corpus = _corpus(rx, key, "uav1", synthetic_camera(64, 48), rng)
     seq = time.time_ns() // 1000 + 10_000_000
     escaped = 0
     decoded = 0
@@ -130,7 +138,7 @@ def fuzz_receiver(n: int = 10_000, seed: int = 0, insecure: bool = False, decode
             d = base  # exact replay
         elif r < 0.60 and insecure:
             b = bytearray(base)  # other vehicle ids (the insecure vehicle cap)
-            b[22] = ord("a") + rnd.randrange(26)
+            b[HEADER.size] = ord("a") + rnd.randrange(26)
             d = _resign(bytes(b), None, seq, rnd)
             seq += 1
         else:

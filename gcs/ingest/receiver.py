@@ -16,9 +16,19 @@ dropped (newest wins, counted as ``frames_dropped_slow``). Images are decoded in
 default thread pool.
 
 Every datagram is accounted for exactly once: per vehicle in ``datagrams_received``,
-``auth_failures``, ``replayed`` or ``malformed``, or globally (``stats()["global"]``) in
-``malformed`` (unparsable header), ``unknown_key``, ``unauthenticated``,
-``wrong_direction`` or ``too_many_vehicles``. Nothing a datagram contains can raise out of
+``hellos``, ``auth_failures``, ``stale_session``, ``replayed`` or ``malformed``, or globally
+(``stats()["global"]``) in ``malformed`` (unparsable header), ``unsupported_version``,
+``unknown_key``, ``unauthenticated``, ``wrong_direction`` or ``too_many_vehicles``.
+
+Link sessions (docs/protocol.md §2, ``onboard.link.session``): an authenticated HELLO is
+answered with a HELLO_ACK carrying this boot's nonce for that aircraft session (stateless
+cookie, nothing stored); a datagram is accepted only when it names the vehicle's current
+session, or a newer one this boot issued (which then becomes current: new replay window,
+pending frames finished). Anything else is ``stale_session`` and is answered, at most
+:data:`HINTS_PER_S` times a second per vehicle, with a HELLO_ACK that tells a live aircraft
+to open a new session (that is how the link comes back after this station restarts). The
+command route moves only with an accepted datagram whose sequence number is the highest of
+the session. Nothing a datagram contains can raise out of
 the receive path (``internal_errors`` would count a bug, with a log line).
 """
 
@@ -57,7 +67,16 @@ from onboard.link.messages import (
     encode_command,
     validate_command,
 )
-from onboard.link.protocol import AIR_TYPES, MsgType, PacketWriter, ProtocolError, parse_header, verify
+from onboard.link.protocol import (
+    AIR_TYPES,
+    MsgType,
+    PacketWriter,
+    ProtocolError,
+    VersionError,
+    parse_header,
+    verify,
+)
+from onboard.link.session import GroundCookies, decode_hello, encode_hello_ack
 from onboard.mission import Mission
 from onboard.perception.types import PipelineDetection
 
@@ -67,8 +86,10 @@ log = logging.getLogger(__name__)
 
 FrameCallback = Callable[[ReceivedFrame], Awaitable[None] | None]
 
-GLOBAL_COUNTERS = ("datagrams_total", "malformed", "unknown_key", "unauthenticated", "wrong_direction",
-                   "too_many_vehicles", "socket_errors", "internal_errors", "task_errors", "consumer_errors")
+GLOBAL_COUNTERS = ("datagrams_total", "malformed", "unsupported_version", "unknown_key", "unauthenticated",
+                   "wrong_direction", "too_many_vehicles", "socket_errors", "internal_errors", "task_errors",
+                   "consumer_errors")
+HINTS_PER_S = 20.0  # HELLO_ACKs (answers and stale-session hints) per vehicle and second, burst 10
 
 
 @dataclass
@@ -95,7 +116,11 @@ class _Vehicle:
     stats: VehicleStats
     tracker: FrameTracker
     window: ReplayWindow = field(default_factory=ReplayWindow)
-    session: int | None = None
+    session: int | None = None  # the aircraft's nonce of the current link session
+    peer: int = 0  # our nonce for it (the cookie)
+    issued: int = 0  # the cookie's issue counter: a session issued earlier can never take over
+    hint_tokens: float = 10.0
+    hint_t: float = 0.0
     addr: Any = None
     key: KeyEntry | None = None
     camera: CameraModel | None = None
@@ -107,7 +132,7 @@ class _Vehicle:
     task: asyncio.Task[None] | None = None
     latest: ReceivedFrame | None = None
     pending_cmds: dict[int, asyncio.Future[CommandAck]] = field(default_factory=dict)
-    writers: dict[int, PacketWriter] = field(default_factory=dict)
+    writer: PacketWriter | None = None  # commands of the current session
     busy: bool = False
 
 
@@ -138,7 +163,8 @@ class Receiver:
             raise ValueError("a keyring is required unless insecure=True")
         if insecure:
             log.warning("ingest accepts UNAUTHENTICATED datagrams (--insecure): lab use only")
-        self.keyring = keyring or Keyring()
+        # the caller's object, even when empty: a live keyring filled later must be the one checked
+        self.keyring = keyring if keyring is not None else Keyring()
         self.insecure = insecure
         self.on_frame = on_frame
         self.config = config or ReceiverConfig()
@@ -148,7 +174,7 @@ class Receiver:
         self._loop: asyncio.AbstractEventLoop | None = None
         self._ticker: asyncio.Task[None] | None = None
         self._closed = False
-        self._session = secrets.randbelow(1 << 32)
+        self.cookies = GroundCookies()
         self._cmd_ids = itertools.count(secrets.randbelow(1 << 30) + 1)
         self._started = time.monotonic()
 
@@ -238,10 +264,11 @@ class Receiver:
     def unaccounted(self) -> int:
         """Datagrams not in exactly one outcome counter (0 unless there is a bug)."""
         g = self.global_counts
-        total = sum(g[k] for k in ("malformed", "unknown_key", "unauthenticated", "wrong_direction",
-                                   "too_many_vehicles", "internal_errors"))
+        total = sum(g[k] for k in ("malformed", "unsupported_version", "unknown_key", "unauthenticated",
+                                   "wrong_direction", "too_many_vehicles", "internal_errors"))
         for v in self._vehicles.values():
-            total += sum(v.stats.c[k] for k in ("datagrams_received", "auth_failures", "replayed", "malformed"))
+            total += sum(v.stats.c[k] for k in ("datagrams_received", "hellos", "auth_failures", "stale_session",
+                                                "replayed", "malformed"))
         return g["datagrams_total"] - total
 
     # ------------------------------------------------------------------ receive path
@@ -266,46 +293,27 @@ class Receiver:
         g["datagrams_total"] += 1
         try:
             h = parse_header(data)
+        except VersionError:
+            g["unsupported_version"] += 1
+            return
         except ProtocolError:
             g["malformed"] += 1
             return
         if h.from_ground or h.type not in AIR_TYPES:
             g["wrong_direction"] += 1
             return
-        if h.authenticated:
-            entry = self.keyring.get(h.key_id)
-            if entry is None:
-                g["unknown_key"] += 1
-                return
-            v = self._vehicle(entry.vehicle_id)
-            if v is None:
-                return
-            if entry.vehicle_id != h.vehicle_id or not verify(data, h, entry.key):
-                v.stats.c["auth_failures"] += 1
-                return
-            v.key = entry
-        else:
-            if not self.insecure:
-                known = self._vehicles.get(h.vehicle_id)
-                if known is not None:
-                    known.stats.c["auth_failures"] += 1
-                else:
-                    g["unauthenticated"] += 1
-                return
-            v = self._vehicle(h.vehicle_id)
-            if v is None:
-                return
+        v = self._authenticate(data, h)
+        if v is None:
+            return
         st = v.stats
+        if h.type is MsgType.HELLO:
+            self._answer_hello(v, h, addr)
+            return
+        if not self._in_session(v, h, addr):
+            return
         if not v.window.accept(h.seq):
             st.c["replayed"] += 1
             return
-        if h.session != v.session:
-            if v.session is not None:
-                log.info("ingest: %s started a new session", v.vehicle_id)
-            v.session = h.session
-            st.new_session()
-            for ff in v.tracker.reset():
-                self._enqueue(v, ff)
         now = time.monotonic()
         try:
             self._dispatch(v, h.type, h.body, now)
@@ -313,9 +321,82 @@ class Receiver:
             st.c["malformed"] += 1
             log.debug("ingest: malformed %s from %s: %s", h.type.name, v.vehicle_id, exc)
             return
-        v.addr = addr
-        st.address = f"{addr[0]}:{addr[1]}"
+        if h.seq == v.window.highest:  # the newest datagram of the session: the route may move
+            v.addr = addr
+            st.address = f"{addr[0]}:{addr[1]}"
         st.on_datagram(h.seq, len(data), now)
+
+    def _authenticate(self, data: bytes, h: Any) -> _Vehicle | None:
+        """The vehicle of an authentic datagram (or, insecure, of a well-formed one); counts refusals."""
+        g = self.global_counts
+        if h.authenticated:
+            entry = self.keyring.get(h.key_id)
+            if entry is None:
+                g["unknown_key"] += 1
+                return None
+            v = self._vehicle(entry.vehicle_id)
+            if v is None:
+                return None
+            if entry.vehicle_id != h.vehicle_id or not verify(data, h, entry.key):
+                v.stats.c["auth_failures"] += 1
+                return None
+            v.key = entry
+            return v
+        if not self.insecure:
+            known = self._vehicles.get(h.vehicle_id)
+            if known is not None:
+                known.stats.c["auth_failures"] += 1
+            else:
+                g["unauthenticated"] += 1
+            return None
+        return self._vehicle(h.vehicle_id)
+
+    def _in_session(self, v: _Vehicle, h: Any, addr: Any) -> bool:
+        """Is the datagram of the vehicle's current link session (or a newer one, now current)?"""
+        if h.session == v.session and h.peer == v.peer and v.session is not None:
+            return True
+        issued = self.cookies.check(v.vehicle_id, h.session, h.peer)
+        if issued is None or issued <= v.issued:
+            v.stats.c["stale_session"] += 1
+            if issued is None:  # an earlier boot of ours (or a replay of one): tell a live aircraft
+                self._send_hello_ack(v, h.session, self.cookies.issue(v.vehicle_id, h.session), 0.0, addr)
+            return False
+        if v.session is not None:
+            log.info("ingest: %s opened a new link session", v.vehicle_id)
+        v.session, v.peer, v.issued = h.session, h.peer, issued
+        v.window = ReplayWindow()
+        v.writer = None
+        v.addr = None
+        v.stats.new_session()
+        for ff in v.tracker.reset():
+            self._enqueue(v, ff)
+        return True
+
+    def _answer_hello(self, v: _Vehicle, h: Any, addr: Any) -> None:
+        try:
+            t_sent = decode_hello(h.body)
+        except ProtocolError:
+            v.stats.c["malformed"] += 1
+            return
+        v.stats.c["hellos"] += 1
+        cookie = v.peer if h.session == v.session and v.session is not None else self.cookies.issue(v.vehicle_id,
+                                                                                                     h.session)
+        self._send_hello_ack(v, h.session, cookie, t_sent, addr)
+
+    def _send_hello_ack(self, v: _Vehicle, air_session: int, cookie: int, echo: float, addr: Any) -> None:
+        """HELLO_ACK to ``addr`` (never larger than what it answers), rate-limited per vehicle."""
+        now = time.monotonic()
+        v.hint_tokens = min(10.0, v.hint_tokens + (now - v.hint_t) * HINTS_PER_S)
+        v.hint_t = now
+        if v.hint_tokens < 1.0 or self._transport is None:
+            v.stats.c["hello_acks_limited"] += 1
+            return
+        v.hint_tokens -= 1.0
+        key = v.key
+        w = PacketWriter(v.vehicle_id, key.key_id if key else 0, key.key if key else None, from_ground=True,
+                         session=cookie, peer=air_session)
+        self._transport.sendto(w.pack(MsgType.HELLO_ACK, encode_hello_ack(echo, time.time())), addr)
+        v.stats.c["hello_acks_sent"] += 1
 
     def _dispatch(self, v: _Vehicle, mtype: MsgType, body: memoryview, now: float) -> None:
         if mtype is MsgType.FRAG:
@@ -417,12 +498,13 @@ class Receiver:
 
     # ------------------------------------------------------------------ commands
     def _writer(self, v: _Vehicle) -> PacketWriter:
+        """The command writer of the vehicle's current link session (session=our nonce, peer=theirs)."""
         key_id = v.key.key_id if v.key is not None else 0
-        w = v.writers.get(key_id)
-        if w is None:
+        w = v.writer
+        if w is None or w.key_id != key_id:
             w = PacketWriter(v.vehicle_id, key_id, v.key.key if v.key else None, from_ground=True,
-                             session=self._session)
-            v.writers[key_id] = w
+                             session=v.peer, peer=v.session or 0)
+            v.writer = w
         return w
 
     def new_command_id(self) -> int:
@@ -447,9 +529,8 @@ class Receiver:
         retry = self.config.command_retry_s if retry_interval is None else retry_interval
         cid = self.new_command_id() if command_id is None else command_id & 0xFFFFFFFF
         v = self._vehicles.get(vehicle_id)
-        if v is None or v.addr is None or self._transport is None:
-            return CommandAck(cid, CommandResult.NO_ROUTE, f"no datagram received from {vehicle_id} yet")
-        body = encode_command(Command(cid, str(kind), params, time.time()))
+        if v is None or v.addr is None or v.session is None or self._transport is None:
+            return CommandAck(cid, CommandResult.NO_ROUTE, f"no datagram received from {vehicle_id} in this session yet")
         fut: asyncio.Future[CommandAck] = asyncio.get_running_loop().create_future()
         v.pending_cmds[cid] = fut
         t0 = time.monotonic()
@@ -457,6 +538,13 @@ class Receiver:
         attempts = 0
         try:
             while True:
+                if v.addr is None:  # the aircraft is opening a new session: wait for its first datagram
+                    await asyncio.sleep(min(retry, max(0.0, deadline - time.monotonic())))
+                    if time.monotonic() >= deadline:
+                        break
+                    continue
+                # every attempt is stamped anew: the aircraft refuses commands older than a few seconds
+                body = encode_command(Command(cid, str(kind), params, time.time()))
                 attempts += 1
                 self._transport.sendto(self._writer(v).pack(MsgType.COMMAND, body), v.addr)
                 v.stats.c["commands_sent"] += 1

@@ -23,6 +23,10 @@ COUNTERS = (
     "auth_failures",  # bad or missing tag for this vehicle's key
     "malformed",  # authentic but unparsable body
     "replayed",  # sequence number seen before or older than the window (replays, duplicates)
+    "stale_session",  # authentic but of another link session (before a restart of either end, or replayed)
+    "hellos",  # authentic HELLOs (an aircraft opening or keeping alive a link session)
+    "hello_acks_sent",  # answers and stale-session hints
+    "hello_acks_limited",  # answers not sent: over the per-vehicle rate (a replayed-HELLO flood)
     "surplus_fragments",  # fragments of a frame already complete or finished (unneeded parity, stragglers)
     "frames_delivered",
     "frames_dropped_slow",  # replaced in the delivery queue because the consumer was slow

@@ -4,17 +4,23 @@ Every datagram, in both directions, is::
 
     offset size  field
     0      2     magic  b"PW"
-    2      1     version (1)
+    2      1     version (2)
     3      1     message type (:class:`MsgType`)
     4      1     flags: bit 0 = HMAC tag present (else CRC-32), bit 1 = sent by the ground
     5      1     vehicle id length n (1..32)
     6      4     key id (uint32, 0 when insecure)
-    10     4     session (uint32, random per sender start)
-    14     8     sequence number (uint64, per sender, +1 per datagram)
-    22     n     vehicle id (ASCII)
-    22+n   ...   body (per message type, see messages.py / bundle.py)
+    10     8     session: the sender's link-session nonce (uint64)
+    18     8     peer: the receiver's link-session nonce as the sender knows it (0 in HELLO)
+    26     8     sequence number (uint64, per link session, +1 per datagram)
+    34     n     vehicle id (``[A-Za-z0-9][A-Za-z0-9_.-]*``, no "..")
+    34+n   ...   body (per message type, see messages.py / bundle.py / session.py)
     end-16 16    HMAC-SHA256(key, everything before the tag) truncated to 16 bytes
                  (insecure mode: end-4, 4, CRC-32 of everything before it)
+
+The tag covers both nonces and the sequence number, so a datagram made in an earlier session
+of either end fails verification in the current one (``onboard.link.session``, docs/protocol.md
+§2). Version 1 datagrams are refused (:class:`VersionError`): they carry no peer nonce, so a
+recording would replay across a restart.
 
 All integers are big-endian. A datagram never exceeds :data:`MAX_DATAGRAM` bytes of UDP
 payload so that it is never IP-fragmented on a 1280-byte IPv6 / typical radio MTU.
@@ -27,8 +33,8 @@ from __future__ import annotations
 import hmac
 import itertools
 import os
+import re
 import struct
-import time
 import zlib
 from enum import IntEnum
 from typing import NamedTuple
@@ -45,27 +51,37 @@ __all__ = [
     "MsgType",
     "PacketWriter",
     "ProtocolError",
+    "VersionError",
     "check_vehicle_id",
+    "valid_vehicle_id",
     "compute_tag",
+    "new_nonce",
     "parse_header",
     "verify",
 ]
 
 MAGIC = b"PW"
-VERSION = 1
+VERSION = 2
 MAX_DATAGRAM = 1200
 TAG_LEN = 16
 CRC_LEN = 4
 MAX_VEHICLE_ID = 32
 FLAG_AUTH = 0x01
 FLAG_GROUND = 0x02
-HEADER = struct.Struct(">2sBBBBIIQ")  # 22 bytes
+HEADER = struct.Struct(">2sBBBBIQQQ")  # 34 bytes
+#: vehicle ids everywhere (wire, key files, key store file names, API paths): starts with a letter or
+#: digit, then letters, digits, ``_ . -``; at most 32 characters; never ``..`` (no path can be formed)
+VEHICLE_ID_RE = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]{0,31}")
 _CRC = struct.Struct(">I")
 _VID_CACHE: dict[bytes, str] = {}
 
 
 class ProtocolError(ValueError):
     """A datagram is truncated, malformed or of an unknown version/type."""
+
+
+class VersionError(ProtocolError):
+    """A datagram of another protocol version (v1 is refused: it cannot prove freshness)."""
 
 
 class MsgType(IntEnum):
@@ -76,12 +92,14 @@ class MsgType(IntEnum):
     CALIB = 3  # camera calibration (CameraModel.to_dict())
     MISSION = 4  # mission parameters (Mission)
     ACK = 5  # acknowledgement of a ground command
+    HELLO = 6  # aircraft opens a link session (its nonce in the header's session field)
     COMMAND = 16  # operator command to the aircraft
+    HELLO_ACK = 17  # ground answers a HELLO with its nonce for that session
 
 
 _TYPES = {int(t): t for t in MsgType}
-AIR_TYPES = frozenset({MsgType.META, MsgType.FRAG, MsgType.CALIB, MsgType.MISSION, MsgType.ACK})
-GROUND_TYPES = frozenset({MsgType.COMMAND})
+AIR_TYPES = frozenset({MsgType.META, MsgType.FRAG, MsgType.CALIB, MsgType.MISSION, MsgType.ACK, MsgType.HELLO})
+GROUND_TYPES = frozenset({MsgType.COMMAND, MsgType.HELLO_ACK})
 
 
 class Header(NamedTuple):
@@ -90,7 +108,8 @@ class Header(NamedTuple):
     type: int
     flags: int
     key_id: int
-    session: int
+    session: int  # the sender's link-session nonce
+    peer: int  # the receiver's nonce as the sender knows it (0: none yet)
     seq: int
     vehicle_id: str
     body: memoryview
@@ -105,12 +124,22 @@ class Header(NamedTuple):
         return bool(self.flags & FLAG_GROUND)
 
 
+def valid_vehicle_id(vehicle_id: object) -> bool:
+    """True for a vehicle id of the safe set (:data:`VEHICLE_ID_RE`, no ``..``)."""
+    return (isinstance(vehicle_id, str) and VEHICLE_ID_RE.fullmatch(vehicle_id) is not None
+            and ".." not in vehicle_id)
+
+
 def check_vehicle_id(vehicle_id: str) -> bytes:
-    """The ASCII bytes of a valid vehicle id (1..32 printable ASCII, no spaces); raises ValueError."""
-    b = vehicle_id.encode("ascii", errors="strict") if vehicle_id.isascii() else b""
-    if not 1 <= len(b) <= MAX_VEHICLE_ID or not all(33 <= c < 127 for c in b):
-        raise ValueError(f"invalid vehicle id {vehicle_id!r}: use 1..32 printable ASCII characters, no spaces")
-    return b
+    """The ASCII bytes of a valid vehicle id; raises ValueError with a one-line reason.
+
+    Valid: 1..32 characters, letters/digits first, then letters, digits, ``_``, ``.``, ``-``,
+    never ``..`` -- so an id is always a safe file-name part and URL path segment.
+    """
+    if not valid_vehicle_id(vehicle_id):
+        raise ValueError(f"invalid vehicle id {str(vehicle_id)[:40]!r}: use 1..32 of A-Z a-z 0-9 _ . - "
+                         "(starting with a letter or digit, no '..')")
+    return vehicle_id.encode("ascii")
 
 
 def parse_header(data: bytes) -> Header:
@@ -122,13 +151,13 @@ def parse_header(data: bytes) -> Header:
     n = len(data)
     if n > MAX_DATAGRAM:
         raise ProtocolError(f"datagram of {n} bytes exceeds {MAX_DATAGRAM}")
+    if n < 3 or data[:2] != MAGIC:
+        raise ProtocolError("bad magic")
+    if data[2] != VERSION:
+        raise VersionError(f"unsupported protocol version {data[2]} (this end speaks {VERSION})")
     if n < HEADER.size + 1 + CRC_LEN:
         raise ProtocolError(f"datagram of {n} bytes is shorter than a header")
-    magic, version, mtype, flags, vlen, key_id, session, seq = HEADER.unpack_from(data)
-    if magic != MAGIC:
-        raise ProtocolError("bad magic")
-    if version != VERSION:
-        raise ProtocolError(f"unsupported protocol version {version}")
+    _, _, mtype, flags, vlen, key_id, session, peer, seq = HEADER.unpack_from(data)
     if flags & ~(FLAG_AUTH | FLAG_GROUND):
         raise ProtocolError(f"unknown flags 0x{flags:02x}")
     if not 1 <= vlen <= MAX_VEHICLE_ID:
@@ -141,9 +170,9 @@ def parse_header(data: bytes) -> Header:
     vid_b = data[HEADER.size:body_start]
     vid = _VID_CACHE.get(vid_b)
     if vid is None:
-        if not all(33 <= c < 127 for c in vid_b):
-            raise ProtocolError("vehicle id is not printable ASCII")
-        vid = vid_b.decode("ascii")
+        vid = vid_b.decode("ascii", errors="replace")
+        if not valid_vehicle_id(vid):
+            raise ProtocolError("vehicle id outside the safe character set")
         if len(_VID_CACHE) < 256:
             _VID_CACHE[bytes(vid_b)] = vid
     if not flags & FLAG_AUTH:
@@ -153,7 +182,7 @@ def parse_header(data: bytes) -> Header:
     mt = _TYPES.get(mtype)
     if mt is None:
         raise ProtocolError(f"unknown message type {mtype}")
-    return Header(mt, flags, key_id, session, seq, vid, memoryview(data)[body_start:signed_len], signed_len)
+    return Header(mt, flags, key_id, session, peer, seq, vid, memoryview(data)[body_start:signed_len], signed_len)
 
 
 def compute_tag(key: bytes, signed: bytes | memoryview) -> bytes:
@@ -170,24 +199,25 @@ def verify(data: bytes, header: Header, key: bytes) -> bool:
 
 
 class PacketWriter:
-    """Builds datagrams of one sender: header, sequence numbers, tag or CRC.
+    """Builds the datagrams of one link session of one sender: header, sequence numbers, tag or CRC.
 
-    ``key=None`` means insecure (CRC-32 trailer, key id 0). Sequence numbers start at the
-    wall clock in microseconds (or ``seq_start``) so that a restarted sender continues above
-    the values its previous run used and the receiver's replay window accepts it; +1 per
-    datagram. Thread-safe: ``next()`` on an ``itertools.count`` is atomic under the GIL.
+    ``key=None`` means insecure (CRC-32 trailer, key id 0). ``session`` is this sender's nonce
+    (random when None), ``peer`` the receiver's nonce (0 before the handshake: HELLO only).
+    Sequence numbers start at ``seq_start`` (1) and grow by one per datagram; freshness across
+    restarts comes from the nonces, not from the numbers, so no clock is needed. Thread-safe:
+    ``next()`` on an ``itertools.count`` is atomic under the GIL.
     """
 
     def __init__(self, vehicle_id: str, key_id: int = 0, key: bytes | None = None, from_ground: bool = False,
-                 session: int | None = None, seq_start: int | None = None):
+                 session: int | None = None, seq_start: int | None = None, peer: int = 0):
         self.vehicle_id = vehicle_id
         self._vid = check_vehicle_id(vehicle_id)
         self.key = key
         self.key_id = key_id if key is not None else 0
         self.flags = (FLAG_AUTH if key is not None else 0) | (FLAG_GROUND if from_ground else 0)
-        self.session = session if session is not None else int.from_bytes(os.urandom(4), "big")
-        start = seq_start if seq_start is not None else time.time_ns() // 1000
-        self._seq = itertools.count(start)
+        self.session = session if session is not None else new_nonce()
+        self.peer = peer
+        self._seq = itertools.count(seq_start if seq_start is not None else 1)
         self.trailer = TAG_LEN if key is not None else CRC_LEN
         self.overhead = HEADER.size + len(self._vid) + self.trailer
 
@@ -201,7 +231,12 @@ class PacketWriter:
         if len(body) > self.max_body:
             raise ValueError(f"{mtype.name} body of {len(body)} bytes exceeds {self.max_body}")
         head = HEADER.pack(MAGIC, VERSION, int(mtype), self.flags, len(self._vid), self.key_id, self.session,
-                           next(self._seq)) + self._vid + body
+                           self.peer, next(self._seq)) + self._vid + body
         if self.key is not None:
             return head + compute_tag(self.key, head)
         return head + _CRC.pack(zlib.crc32(head))
+
+
+def new_nonce() -> int:
+    """A random non-zero 64-bit link-session nonce."""
+    return int.from_bytes(os.urandom(8), "big") or 1

@@ -21,6 +21,13 @@ depth). Every other command goes to ``on_command(cmd) -> (CommandResult, message
 on the link's receive thread (keep it short: hand over to the navigator and return). With no
 ``on_command`` they are answered ``unsupported`` ("no navigator connected"). A command id is
 applied once; retries of it get the cached ack again.
+
+Freshness (docs/protocol.md §2, ``onboard.link.session``): the sender opens a link session
+with a HELLO and sends nothing else until the ground station answers (metadata waits in its
+queue, images newest-wins meanwhile); a command is accepted only when it names this session,
+passes the replay window and is at most ``command_max_age_s`` old on the ground's clock
+(offset measured in the handshake). Stale commands are dropped unanswered and counted
+(``commands_stale``); the ground station retries with a fresh issue time.
 """
 
 from __future__ import annotations
@@ -41,7 +48,7 @@ from typing import Any
 import numpy as np
 
 from onboard.camera import CameraModel
-from onboard.link.auth import KeyEntry, ReplayWindow
+from onboard.link.auth import KeyEntry
 from onboard.link.bundle import frag_payload_size, fragment_bundle
 from onboard.link.codecs import CodecError, DepthCodec, RgbCodec, best_depth_codec, encode_depth, encode_rgb
 from onboard.link.impair import Impairment
@@ -61,11 +68,16 @@ from onboard.link.messages import (
 )
 from onboard.link.pacing import FrameRateLimiter, QualityController, TokenBucket
 from onboard.link.protocol import MsgType, PacketWriter, ProtocolError, parse_header, verify
+from onboard.link.session import COMMAND_MAX_AGE_S, AirSession
 from onboard.mission import Mission
 from onboard.perception.types import PipelineDetection
 from onboard.sources.base import Frame
 
 __all__ = ["CommandHandler", "LinkConfig", "LinkSender", "StreamSettings"]
+
+
+def _fmt_age(age: float | None) -> str:
+    return "unknown (no clock sample)" if age is None else f"{age:.2f}"
 
 log = logging.getLogger(__name__)
 
@@ -102,6 +114,7 @@ class LinkConfig:
     bind: tuple[str, int] = ("0.0.0.0", 0)
     sndbuf: int = 4 * 1024 * 1024
     metadata_queue: int = 256
+    command_max_age_s: float = COMMAND_MAX_AGE_S  # older commands (ground clock) are refused
 
 
 @dataclass
@@ -164,8 +177,7 @@ class LinkSender:
         self.config = config
         self.key = key
         self.vehicle_id = key.vehicle_id if key is not None else str(vehicle_id)
-        self.writer = PacketWriter(self.vehicle_id, key.key_id if key else 0, key.key if key else None,
-                                   seq_start=seq_start)
+        self._link = AirSession(self.vehicle_id, key, seq_start=seq_start)
         if key is None:
             log.warning("link to the ground station is INSECURE (no authentication): lab use only")
         self.on_command = on_command
@@ -173,7 +185,8 @@ class LinkSender:
         self._mission = mission
         self._settings = config.settings
         self.depth_codec = DepthCodec(config.depth_codec) if config.depth_codec is not None else best_depth_codec()
-        self.frag_size = frag_payload_size(self.writer.max_body)
+        self._max_body = self._link.max_body()
+        self.frag_size = frag_payload_size(self._max_body)
         fam, self._gcs_addr = _resolve(*config.gcs)
         self.sock = socket.socket(fam, socket.SOCK_DGRAM)
         with contextlib.suppress(OSError):
@@ -200,13 +213,13 @@ class LinkSender:
         self._quality = QualityController(config.jpeg_start_quality, config.jpeg_min_quality, config.jpeg_max_quality)
         self._meta_rate = _RateWindow()
         self._tx_rate = _RateWindow()
-        self._ground_window = ReplayWindow()
         self._acks: dict[int, CommandAck] = {}
         self._counts = dict.fromkeys(
             ("frames_submitted", "metadata_records", "metadata_datagrams", "metadata_dropped", "images_sent",
              "images_skipped_rate", "images_replaced", "images_over_budget", "encode_errors", "datagrams_sent",
              "bytes_sent", "send_errors", "calibration_sent", "mission_sent", "commands_received",
-             "commands_duplicate", "acks_sent", "rx_auth_failures", "rx_malformed", "rx_replayed"), 0)
+             "commands_duplicate", "commands_stale", "acks_sent", "rx_auth_failures", "rx_malformed", "rx_replayed",
+             "rx_stale_session", "hellos_sent", "handshakes"), 0)
         self._last_bundle: dict[str, Any] = {}
         self._unbilled = 0
 
@@ -243,6 +256,27 @@ class LinkSender:
         self.close(flush_timeout=2.0)
 
     # ------------------------------------------------------------------ public API
+    @property
+    def writer(self) -> PacketWriter | None:
+        """The packet writer of the current link session (None before the first handshake)."""
+        return self._link.writer
+
+    @property
+    def established(self) -> bool:
+        """True once the ground station answered a HELLO (data flows only then)."""
+        return self._link.established
+
+    def wait_established(self, timeout: float = 5.0) -> bool:
+        """Block until the first handshake completed; False on timeout."""
+        deadline = time.monotonic() + timeout
+        with self._lock:
+            while not self._link.established:
+                left = deadline - time.monotonic()
+                if left <= 0 or not self._running:
+                    return self._link.established
+                self._lock.wait(min(left, 0.05))
+        return True
+
     @property
     def settings(self) -> StreamSettings:
         return self._settings
@@ -402,6 +436,11 @@ class LinkSender:
                     return
             try:
                 self._service()
+                if not self._link.established:
+                    with self._lock:
+                        if self._running:
+                            self._lock.wait(timeout=max(0.001, self._link.next_hello_in(time.monotonic())))
+                    continue
                 job = None
                 with self._lock:
                     if self._slot is not None and self._bucket.debt_seconds() <= 0:
@@ -425,14 +464,21 @@ class LinkSender:
 
     def _idle_timeout(self) -> float:
         now = time.monotonic()
-        t = max(0.0, self._next_calib - now)
+        t = min(max(0.0, self._next_calib - now), self._link.next_hello_in(now))
         if self._copies:
             t = min(t, max(0.0, self._copies[0][0] - now))
         return min(0.1, t) if t > 0 else 0.001
 
     def _service(self) -> None:
-        """Send what has priority over images: calibration/mission, new metadata, due copies."""
+        """Send what has priority over images: handshake, calibration/mission, new metadata, due copies."""
         now = time.monotonic()
+        hello = self._link.due_hello(now)
+        if hello is not None:
+            self._send_paced(hello)
+            self._counts["hellos_sent"] += 1
+        if not self._link.established:
+            self._bill()
+            return
         if now >= self._next_calib:
             self._send_calibration()
             self._calib_burst = max(0, self._calib_burst - 1)
@@ -455,6 +501,13 @@ class LinkSender:
                 self._sendto(d)
         self._bill()
 
+    def _pack(self, mtype: MsgType, body: bytes) -> bytes:
+        """A datagram of the current link session (the send loop sends data only once established)."""
+        w = self._link.writer
+        if w is None:
+            raise RuntimeError("no link session yet")
+        return w.pack(mtype, body)
+
     def _send_calibration(self) -> None:
         with self._lock:
             camera, mission = self._camera, self._mission
@@ -465,7 +518,7 @@ class LinkSender:
             data = obj.to_dict() if isinstance(obj, CameraModel) else obj.model_dump(mode="json")
             enc, body = encode_json_body(data)
             try:
-                self._send_paced(self.writer.pack(mtype, bytes([enc]) + body))
+                self._send_paced(self._pack(mtype, bytes([enc]) + body))
                 self._counts[counter] += 1
             except ValueError as exc:
                 log.error("cannot send %s: %s", mtype.name, exc)
@@ -474,7 +527,7 @@ class LinkSender:
         info = dict(job.info)
         info["link"] = {"q": self._settings.jpeg_quality or self._quality.quality,
                         "kbps": round(self._tx_rate.rate(time.monotonic()) * 8 / 1000, 1)}
-        limit = self.writer.max_body - 1
+        limit = self._max_body - 1
         rec = encode_meta_record(job.frame_id, job.t_sensor, t_sent, parts, info)
         if len(rec) <= limit:
             return rec
@@ -503,16 +556,16 @@ class LinkSender:
         rec = self._record(job, parts, time.time())
         self._counts["metadata_records"] += 1
         recs = [rec]
-        if self._prev_record is not None and 1 + len(rec) + len(self._prev_record) <= self.writer.max_body:
+        if self._prev_record is not None and 1 + len(rec) + len(self._prev_record) <= self._max_body:
             recs.append(self._prev_record)
         self._prev_record = rec
-        first = self.writer.pack(MsgType.META, encode_meta(recs))
+        first = self._pack(MsgType.META, encode_meta(recs))
         self._send_paced(first)
         self._meta_rate.add(len(first), time.monotonic())
         self._counts["metadata_datagrams"] += 1
         now = time.monotonic()
         for k in range(1, self.config.metadata_copies):
-            d = self.writer.pack(MsgType.META, encode_meta([rec]))
+            d = self._pack(MsgType.META, encode_meta([rec]))
             heapq.heappush(self._copies, (now + k * self.config.copy_spacing_s, next(self._tie), d))
 
     def _send_bundle(self, job: _Job) -> None:
@@ -548,7 +601,7 @@ class LinkSender:
         for i, body in enumerate(bodies):
             if not self._running:
                 return
-            d = self.writer.pack(MsgType.FRAG, body)
+            d = self._pack(MsgType.FRAG, body)
             self._send_paced(d)
             sent += len(d)
             if i % 8 == 7:
@@ -595,7 +648,7 @@ class LinkSender:
         except ProtocolError:
             self._counts["rx_malformed"] += 1
             return
-        if not h.from_ground or h.type is not MsgType.COMMAND or h.vehicle_id != self.vehicle_id:
+        if not h.from_ground or h.type not in (MsgType.COMMAND, MsgType.HELLO_ACK) or h.vehicle_id != self.vehicle_id:
             self._counts["rx_malformed"] += 1
             return
         if self.key is not None:
@@ -605,8 +658,12 @@ class LinkSender:
         elif h.authenticated:
             self._counts["rx_auth_failures"] += 1  # we have no key to check it with
             return
-        if not self._ground_window.accept(h.seq):
-            self._counts["rx_replayed"] += 1
+        if h.type is MsgType.HELLO_ACK:
+            self._on_hello_ack(h)
+            return
+        verdict = self._link.accept_ground(h)
+        if verdict != "ok":
+            self._counts["rx_stale_session" if verdict == "stale" else "rx_replayed"] += 1
             return
         try:
             cmd = decode_command(h.body)
@@ -617,14 +674,38 @@ class LinkSender:
         if cached is not None:
             self._counts["commands_duplicate"] += 1
             ack = cached
+        elif not self._link.command_fresh(cmd.t_issued, time.monotonic(), self.config.command_max_age_s):
+            self._counts["commands_stale"] += 1
+            log.warning("refused a stale ground command %s (id %d, age %s s)", cmd.kind, cmd.command_id,
+                        _fmt_age(self._link.command_age(cmd.t_issued, time.monotonic())))
+            return
         else:
             self._counts["commands_received"] += 1
             ack = self._handle_command(cmd)
             self._acks[cmd.command_id] = ack
             while len(self._acks) > 256:
                 self._acks.pop(next(iter(self._acks)))
-        self._emit(self.writer.pack(MsgType.ACK, encode_ack(ack)))
+        self._emit(self._pack(MsgType.ACK, encode_ack(ack)))
         self._counts["acks_sent"] += 1
+
+    def _on_hello_ack(self, h: Any) -> None:
+        try:
+            verdict = self._link.on_hello_ack(h, time.monotonic())
+        except ProtocolError:
+            self._counts["rx_malformed"] += 1
+            return
+        if verdict == "established":
+            self._counts["handshakes"] += 1
+            log.info("link session %016x open with the ground station (clock offset %.3f s)", self._link.nonce,
+                     self._link.clock_offset or 0.0)
+            with self._lock:
+                self._calib_burst = 3  # a (re)started ground station needs calibration and mission at once
+                self._next_calib = 0.0
+                self._lock.notify_all()
+        elif verdict == "stale":
+            self._counts["rx_stale_session"] += 1
+        elif verdict == "rehandshake":
+            log.info("the ground station does not know link session %016x: opening a new one", self._link.nonce)
 
     def _handle_command(self, cmd: Command) -> CommandAck:
         known = cmd.kind in {c.value for c in CommandType}

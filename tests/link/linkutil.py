@@ -8,8 +8,32 @@ import threading
 import time
 from collections.abc import Callable
 
-from onboard.link import LinkSender
+from onboard.link import KeyEntry, LinkSender
+from onboard.link.protocol import MsgType, PacketWriter, ProtocolError, parse_header
+from onboard.link.session import GroundCookies, decode_hello, encode_hello_ack
 from onboard.sources.base import Frame
+
+
+class HelloResponder:
+    """The ground station's half of the handshake for sockets that only record (test sinks)."""
+
+    def __init__(self, key: KeyEntry | None = None):
+        self.key = key
+        self.cookies = GroundCookies()
+
+    def answer(self, data: bytes) -> bytes | None:
+        """The HELLO_ACK for a HELLO datagram, else None (the key is trusted, not checked)."""
+        try:
+            h = parse_header(data)
+            if h.type is not MsgType.HELLO:
+                return None
+            t_sent = decode_hello(h.body)
+        except ProtocolError:
+            return None
+        k = self.key
+        w = PacketWriter(h.vehicle_id, k.key_id if k else 0, k.key if k else None, from_ground=True,
+                         session=self.cookies.issue(h.vehicle_id, h.session), peer=h.session)
+        return w.pack(MsgType.HELLO_ACK, encode_hello_ack(t_sent, time.time()))
 
 
 def stream(link: LinkSender, frames: list[Frame], fps: float, n: int | None = None,

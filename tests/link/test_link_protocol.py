@@ -36,10 +36,12 @@ from onboard.perception.types import PipelineDetection, PipeSegment
 
 
 def test_header_round_trip_tag_and_limits(key1) -> None:
-    w = PacketWriter("uav1", key1.key_id, key1.key)
+    w = PacketWriter("uav1", key1.key_id, key1.key, peer=0x1234_5678_9ABC_DEF0)
     d = w.pack(MsgType.META, b"\x01" + b"x" * 10)
     h = parse_header(d)
-    assert (h.type, h.vehicle_id, h.key_id, h.session) == (MsgType.META, "uav1", key1.key_id, w.session)
+    assert (h.type, h.vehicle_id, h.key_id, h.session, h.peer) == (MsgType.META, "uav1", key1.key_id, w.session,
+                                                                   0x1234_5678_9ABC_DEF0)
+    assert d[2] == 2 and len(d) == 34 + 4 + 11 + 16  # version 2, 34-byte header
     assert h.authenticated and not h.from_ground and bytes(h.body) == b"\x01" + b"x" * 10
     assert verify(d, h, key1.key)
     assert not verify(d, h, generate_key("uav1").key)
@@ -51,7 +53,11 @@ def test_header_round_trip_tag_and_limits(key1) -> None:
         w.pack(MsgType.FRAG, b"y" * (w.max_body + 1))
     seqs = [parse_header(w.pack(MsgType.META, b"\x01")).seq for _ in range(3)]
     assert seqs[1] == seqs[0] + 1 and seqs[2] == seqs[0] + 2
-    assert abs(seqs[0] / 1e6 - __import__("time").time()) < 60  # starts at the wall clock, microseconds
+    assert seqs[0] == 3  # per link session from 1 (two datagrams packed above): freshness comes from the nonces, not from a clock
+    for peer_or_session in (18, 12):  # either nonce is under the tag
+        other = bytearray(d)
+        other[peer_or_session] ^= 1
+        assert not verify(bytes(other), parse_header(bytes(other)), key1.key)
 
 
 def test_parse_header_rejects_bad_datagrams(key1) -> None:

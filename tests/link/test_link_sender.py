@@ -6,7 +6,7 @@ import time
 
 import numpy as np
 import pytest
-from linkutil import stream
+from linkutil import HelloResponder, stream
 
 from onboard.link import LinkConfig, LinkSender, StreamSettings, parse_impair
 from onboard.link.impair import Impairment
@@ -18,9 +18,10 @@ from onboard.mission import Mission
 
 
 class Sink:
-    """A UDP socket that records (arrival time, datagram)."""
+    """A UDP socket that answers HELLOs and records (arrival time, datagram) of everything else."""
 
-    def __init__(self) -> None:
+    def __init__(self, key=None) -> None:
+        self.hello = HelloResponder(key)
         self.sock = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         self.sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4 << 20)
         self.sock.bind(("127.0.0.1", 0))
@@ -37,8 +38,12 @@ class Sink:
     def _loop(self) -> None:
         while self._run:
             try:
-                d, _ = self.sock.recvfrom(2048)
+                d, addr = self.sock.recvfrom(2048)
             except (TimeoutError, OSError):
+                continue
+            reply = self.hello.answer(d)
+            if reply is not None:
+                self.sock.sendto(reply, addr)
                 continue
             self.got.append((time.monotonic(), d))
 
@@ -49,7 +54,7 @@ class Sink:
 
 
 def test_bandwidth_cap_quality_adaptation_and_never_blocking(qvga_frames, key1) -> None:
-    sink = Sink()
+    sink = Sink(key1)
     cap_kbps = 3000.0
     link = LinkSender(LinkConfig(gcs=sink.address, settings=StreamSettings(max_kbps=cap_kbps, fps=30)), key=key1).start()
     n = 60
@@ -77,7 +82,7 @@ def test_bandwidth_cap_quality_adaptation_and_never_blocking(qvga_frames, key1) 
 
 
 def test_images_that_cannot_fit_the_cap_are_skipped_not_queued(qvga_frames, key1) -> None:
-    sink = Sink()
+    sink = Sink(key1)
     link = LinkSender(LinkConfig(gcs=sink.address, settings=StreamSettings(max_kbps=40, fps=5), max_bundle_s=1.0),
                       key=key1).start()
     stream(link, qvga_frames, 10, 8)
@@ -89,7 +94,7 @@ def test_images_that_cannot_fit_the_cap_are_skipped_not_queued(qvga_frames, key1
 
 
 def test_calibration_and_mission_are_sent_at_start_and_periodically(key1) -> None:
-    sink = Sink()
+    sink = Sink(key1)
     cfg = LinkConfig(gcs=sink.address, settings=StreamSettings(max_kbps=50_000), calib_period_s=0.3)
     link = LinkSender(cfg, key=key1, camera=synthetic_camera(320, 240), mission=Mission()).start()
     time.sleep(1.0)

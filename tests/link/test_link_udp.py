@@ -148,12 +148,12 @@ def test_forged_and_replayed_datagrams_are_rejected_and_counted(qvga_frames, key
         wrong = generate_key("uav1", key_id=key1.key_id)  # 2. right key id, wrong key
         forger = PacketWriter("uav1", wrong.key_id, wrong.key)
         for d in captured[:50]:
-            attacker.sendto(forger.pack(MsgType(d[3]), d[26:-16]), rx.address)
+            attacker.sendto(forger.pack(MsgType(d[3]), d[38:-16]), rx.address)
         other = generate_key("uav1")  # 3. unknown key id
         for d in captured[:20]:
-            attacker.sendto(PacketWriter("uav1", other.key_id, other.key).pack(MsgType(d[3]), d[26:-16]), rx.address)
+            attacker.sendto(PacketWriter("uav1", other.key_id, other.key).pack(MsgType(d[3]), d[38:-16]), rx.address)
         for d in captured[:20]:  # 4. unauthenticated (CRC only), 5. one bit flipped
-            attacker.sendto(PacketWriter("uav1").pack(MsgType(d[3]), d[26:-16]), rx.address)
+            attacker.sendto(PacketWriter("uav1").pack(MsgType(d[3]), d[38:-16]), rx.address)
             flipped = bytearray(d)
             flipped[40] ^= 0x10
             attacker.sendto(bytes(flipped), rx.address)
@@ -163,7 +163,9 @@ def test_forged_and_replayed_datagrams_are_rejected_and_counted(qvga_frames, key
         await asyncio.sleep(0.5)
         after = rx.stats()
         v = after["vehicles"]["uav1"]
-        assert v["replayed"] - before["replayed"] == len(captured)
+        hellos = sum(d[3] == MsgType.HELLO for d in captured)
+        assert v["replayed"] - before["replayed"] == len(captured) - hellos
+        assert v["hellos"] - before["hellos"] == hellos  # answered, but they change nothing
         assert v["auth_failures"] - before["auth_failures"] == 50 + 20 + 20 + 10
         assert after["global"]["unknown_key"] == 20
         assert v["datagrams_received"] == before["datagrams_received"]
