@@ -16,7 +16,15 @@ installed on the aircraft without an outage), or at once with ``grace_s=0``.
 the static ``--key-file`` (file, keyring file or directory) and the key directory by
 :meth:`LiveKeyring.reload`; the receiver holds the same object, so an issued key is accepted
 and a retired key refused from the next datagram on, without a restart. Several GCS processes
-sharing one key directory (a volume) pick changes up with :meth:`LiveKeyring.start_watch`.
+sharing one key directory (a volume) pick changes up with :meth:`LiveKeyring.start_watch`, and so
+does the running server when ``python -m gcs keys ...`` (another process) writes the directory:
+the watcher compares the key files' names and mtimes every :data:`WATCH_INTERVAL_S`, so a key
+issued or retired anywhere is accepted or refused within that time, without a restart.
+
+Vehicle ids are those of the link (``onboard.link.protocol.check_vehicle_id``: 1..32 of
+``A-Z a-z 0-9 _ . -``, starting with a letter or digit, no ``..``): ``../escape`` or ``a/b`` is
+refused with a ValueError (the API answers 422, the CLI one line) before any file is written,
+and every key file path is checked to lie inside the key directory.
 """
 
 from __future__ import annotations
@@ -33,10 +41,13 @@ from sqlalchemy.orm import Session
 
 from gcs.auth.models import VehicleKey
 from onboard.link.auth import KeyEntry, KeyFileError, Keyring, generate_key, load_key_file, load_keyring, write_key_file
+from onboard.link.protocol import check_vehicle_id
 
-__all__ = ["LiveKeyring", "VehicleKeyStore"]
+__all__ = ["WATCH_INTERVAL_S", "LiveKeyring", "VehicleKeyStore"]
 
 log = logging.getLogger(__name__)
+
+WATCH_INTERVAL_S = 1.0  # key-store polling period: issued/retired keys take effect within this (target <= 5 s)
 
 
 class LiveKeyring(Keyring):
@@ -82,7 +93,7 @@ class LiveKeyring(Keyring):
         self._signature = self._sig()
         return len(self._by_id)
 
-    def start_watch(self, interval_s: float = 5.0) -> None:
+    def start_watch(self, interval_s: float = WATCH_INTERVAL_S) -> None:
         """Reload whenever the key files change (checked every ``interval_s``)."""
         if self._watch is not None:
             return
@@ -122,14 +133,22 @@ class VehicleKeyStore:
         os.chmod(self.dir, 0o700)
 
     def _file(self, e: KeyEntry) -> Path:
-        return self.dir / f"{e.vehicle_id}-{e.key_id:08x}.key"
+        check_vehicle_id(e.vehicle_id)
+        path = self.dir / f"{e.vehicle_id}-{e.key_id:08x}.key"
+        if path.resolve().parent != self.dir.resolve():
+            raise ValueError(f"vehicle id {e.vehicle_id!r} would leave the key directory")
+        return path
 
     def _reload(self) -> None:
         if self.keyring is not None:
             self.keyring.reload()
 
     def issue(self, vehicle_id: str, by: str = "system", note: str | None = None) -> KeyEntry:
-        """A new key for ``vehicle_id`` (accepted at once); the caller hands the file to the aircraft."""
+        """A new key for ``vehicle_id`` (accepted at once); the caller hands the file to the aircraft.
+
+        Raises ValueError for a vehicle id outside the safe set (nothing is written).
+        """
+        check_vehicle_id(vehicle_id)
         self._ensure_dir()
         existing = {r["key_id"] for r in self.list(include_retired=True)}
         entry = generate_key(vehicle_id)
@@ -149,6 +168,7 @@ class VehicleKeyStore:
 
         Returns the new key and the key ids scheduled for retirement.
         """
+        check_vehicle_id(vehicle_id)
         grace = self.grace_s if grace_s is None else float(grace_s)
         old = [r["key_id"] for r in self.list() if r["vehicle_id"] == vehicle_id]
         entry = self.issue(vehicle_id, by=by, note="rotation")

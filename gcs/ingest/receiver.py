@@ -56,7 +56,7 @@ from gcs.ingest.types import ReceivedFrame
 from onboard.camera import CalibrationError, CameraModel
 from onboard.link.auth import KeyEntry, Keyring, ReplayWindow
 from onboard.link.bundle import parse_frag
-from onboard.link.codecs import CodecError, DepthCodec, decode_depth, decode_rgb
+from onboard.link.codecs import CodecError, DepthCodec, ImageTooLargeError, decode_depth, decode_rgb
 from onboard.link.messages import (
     Command,
     CommandAck,
@@ -89,6 +89,7 @@ FrameCallback = Callable[[ReceivedFrame], Awaitable[None] | None]
 GLOBAL_COUNTERS = ("datagrams_total", "malformed", "unsupported_version", "unknown_key", "unauthenticated",
                    "wrong_direction", "too_many_vehicles", "socket_errors", "internal_errors", "task_errors",
                    "consumer_errors")
+TOO_LARGE = "too large: "  # prefix of ReceivedFrame.errors entries of images refused by the pixel cap
 HINTS_PER_S = 20.0  # HELLO_ACKs (answers and stale-session hints) per vehicle and second, burst 10
 
 
@@ -119,6 +120,7 @@ class _Vehicle:
     session: int | None = None  # the aircraft's nonce of the current link session
     peer: int = 0  # our nonce for it (the cookie)
     issued: int = 0  # the cookie's issue counter: a session issued earlier can never take over
+    offer: tuple[int, int] = (0, 0)  # (aircraft nonce, cookie) of the last HELLO answered (one slot)
     hint_tokens: float = 10.0
     hint_t: float = 0.0
     addr: Any = None
@@ -379,8 +381,13 @@ class Receiver:
             v.stats.c["malformed"] += 1
             return
         v.stats.c["hellos"] += 1
-        cookie = v.peer if h.session == v.session and v.session is not None else self.cookies.issue(v.vehicle_id,
-                                                                                                     h.session)
+        if h.session == v.session and v.session is not None:
+            cookie = v.peer
+        elif h.session == v.offer[0]:  # a retry of the opening HELLO: the same answer
+            cookie = v.offer[1]
+        else:
+            cookie = self.cookies.issue(v.vehicle_id, h.session)
+            v.offer = (h.session, cookie)
         self._send_hello_ack(v, h.session, cookie, t_sent, addr)
 
     def _send_hello_ack(self, v: _Vehicle, air_session: int, cookie: int, echo: float, addr: Any) -> None:
@@ -480,6 +487,7 @@ class Receiver:
                 st = v.stats
                 if rf.errors:
                     st.c["decode_errors"] += 1
+                    st.c["images_too_large"] += sum(e.startswith(TOO_LARGE) for e in rf.errors)
                 if rf.complete and math.isfinite(rf.t_sensor):
                     st.latency.append(rf.latency_ms)
                 st.on_delivered(time.monotonic())
@@ -592,11 +600,15 @@ def _decode(vehicle_id: str, ff: FinishedFrame, camera: CameraModel | None, miss
     if images and ff.depth_blob is not None:
         try:
             depth = decode_depth(ff.depth_blob, ff.depth_codec)
+        except ImageTooLargeError as exc:
+            errors.append(f"{TOO_LARGE}depth: {exc}")
         except CodecError as exc:
             errors.append(f"depth: {exc}")
     if images and ff.rgb_blob is not None:
         try:
             rgb = decode_rgb(ff.rgb_blob, ff.rgb_codec)
+        except ImageTooLargeError as exc:
+            errors.append(f"{TOO_LARGE}rgb: {exc}")
         except CodecError as exc:
             errors.append(f"rgb: {exc}")
     complete = ff.complete and (depth is not None or not ff.depth_codec) and (rgb is not None or not ff.rgb_codec)

@@ -32,6 +32,7 @@ COUNTERS = (
     "frames_dropped_slow",  # replaced in the delivery queue because the consumer was slow
     "frames_evicted",  # finished early to respect the memory cap
     "decode_errors",
+    "images_too_large",  # depth or JPEG claiming more than onboard.link.codecs.MAX_PIXELS (refused undecoded)
     "calibration_received",
     "mission_received",
     "commands_sent",  # command datagrams, retries included

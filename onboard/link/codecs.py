@@ -44,6 +44,7 @@ except ImportError:  # pragma: no cover
 __all__ = [
     "CodecError",
     "DepthCodec",
+    "ImageTooLargeError",
     "RgbCodec",
     "available_depth_codecs",
     "best_depth_codec",
@@ -51,6 +52,7 @@ __all__ = [
     "decode_rgb",
     "encode_depth",
     "encode_rgb",
+    "jpeg_size",
     "rvl_decode",
     "rvl_encode",
 ]
@@ -61,6 +63,10 @@ _DIMS = struct.Struct(">HH")
 
 class CodecError(ValueError):
     """A blob cannot be encoded/decoded: corrupt payload, unknown or unavailable codec."""
+
+
+class ImageTooLargeError(CodecError):
+    """A blob claims more than :data:`MAX_PIXELS` pixels (refused before anything is allocated)."""
 
 
 class DepthCodec(IntEnum):
@@ -401,8 +407,10 @@ def decode_depth(blob: bytes | memoryview, codec: int) -> np.ndarray:
         raise CodecError("depth blob shorter than its size header")
     w, h = _DIMS.unpack_from(blob)
     n = w * h
-    if n == 0 or n > MAX_PIXELS:
+    if n == 0:
         raise CodecError(f"depth blob claims an image of {w}x{h}")
+    if n > MAX_PIXELS:
+        raise ImageTooLargeError(f"depth blob claims {w}x{h} pixels, more than the {MAX_PIXELS} cap")
     try:
         codec = DepthCodec(codec)
     except ValueError as exc:
@@ -454,14 +462,58 @@ def encode_rgb(rgb: np.ndarray, quality: int) -> bytes:
     return buf.tobytes()
 
 
+# SOFn markers (frame headers) of ITU-T T.81 B.2.2; C4 (DHT), C8 (JPG), CC (DAC) share the range
+_SOF = frozenset(range(0xC0, 0xD0)) - {0xC4, 0xC8, 0xCC}
+
+
+def jpeg_size(blob: bytes | memoryview) -> tuple[int, int]:
+    """``(width, height)`` from a JPEG's frame header, read without decoding; raises :class:`CodecError`.
+
+    Walks the marker segments after SOI (T.81 B.1.1.4: ``FF xx`` + big-endian length) up to the
+    first SOFn; a stream that reaches its scan (SOS) or its end first, or whose frame header
+    says height 0 (size given later by DNL), is refused.
+    """
+    b = blob if isinstance(blob, bytes) else bytes(blob)
+    if len(b) < 4 or b[0] != 0xFF or b[1] != 0xD8:
+        raise CodecError("colour payload is not a JPEG")
+    pos = 2
+    while pos + 4 <= len(b):
+        if b[pos] != 0xFF:
+            raise CodecError("corrupt JPEG header (marker expected)")
+        marker = b[pos + 1]
+        if marker == 0xFF:  # fill byte
+            pos += 1
+            continue
+        (length,) = struct.unpack_from(">H", b, pos + 2)
+        if marker in _SOF:
+            if length < 8 or pos + 9 > len(b):
+                raise CodecError("truncated JPEG frame header")
+            h, w = struct.unpack_from(">HH", b, pos + 5)
+            if w == 0 or h == 0:
+                raise CodecError(f"JPEG frame header claims {w}x{h} pixels")
+            return w, h
+        if marker in (0xDA, 0xD9) or length < 2:
+            break
+        pos += 2 + length
+    raise CodecError("JPEG without a frame header before its scan")
+
+
 def decode_rgb(blob: bytes | memoryview, codec: int = RgbCodec.JPEG) -> np.ndarray:
-    """JPEG blob -> ``(H, W, 3)`` BGR uint8; raises :class:`CodecError`."""
+    """JPEG blob -> ``(H, W, 3)`` BGR uint8; raises :class:`CodecError`.
+
+    The size in the JPEG's frame header is checked against :data:`MAX_PIXELS` (the depth cap,
+    16.8 Mpx: a 4096x4096 image, 50 MB decoded) before decoding, so a 600-byte JPEG claiming
+    5000x5000 costs nothing (:class:`ImageTooLargeError`).
+    """
     if codec != RgbCodec.JPEG:
         raise CodecError(f"unknown colour codec id {codec}")
+    w, h = jpeg_size(blob)
+    if w * h > MAX_PIXELS:
+        raise ImageTooLargeError(f"JPEG claims {w}x{h} pixels, more than the {MAX_PIXELS} cap")
     arr = np.frombuffer(blob, dtype=np.uint8)
-    if arr.size < 4 or arr[0] != 0xFF or arr[1] != 0xD8:
-        raise CodecError("colour payload is not a JPEG")
     img = cv2.imdecode(arr, cv2.IMREAD_COLOR)
     if img is None:
         raise CodecError("corrupt JPEG payload")
+    if img.shape[0] != h or img.shape[1] != w:
+        raise CodecError(f"JPEG decoded to {img.shape[1]}x{img.shape[0]}, its header said {w}x{h}")
     return img

@@ -145,8 +145,9 @@ class AirSession:
         self._pending: PacketWriter | None = None
         self._keepalive: PacketWriter | None = None
         self._next_hello = 0.0
-        self._last_start = -1e9
+        self._last_rehandshake = -1e9
         self._hellos: deque[float] = deque(maxlen=8)  # t_sent of recent HELLOs (echo check)
+        self._opening: deque[float] = deque(maxlen=64)  # t_sent of the HELLOs that opened the current session
         self.clock_offset: float | None = None  # ground wall clock - our monotonic clock, s
         self.clock_error: float = 0.0  # half the round trip of the offset sample, s
         self.handshakes = 0
@@ -159,9 +160,9 @@ class AirSession:
                             peer=peer)
 
     def _start(self, now: float) -> None:
+        self._opening_next: list[float] = []
         self._pending = self._writer(0)
         self._next_hello = now
-        self._last_start = now
 
     @property
     def writer(self) -> PacketWriter | None:
@@ -191,7 +192,9 @@ class AirSession:
                 return None
             self._next_hello = now + (HELLO_RETRY_S if self._pending is not None else KEEPALIVE_S)
             self._hellos.append(now)
-            if self._pending is None:  # keepalive: own numbers, so the ground counts no sequence gap
+            if self._pending is not None:
+                self._opening_next.append(now)
+            else:  # keepalive: own numbers, so the ground counts no sequence gap
                 if self._keepalive is None or self._keepalive.session != w.session:
                     self._keepalive = self._writer(0, w.session)
                 w = self._keepalive
@@ -209,6 +212,7 @@ class AirSession:
                 pend.peer = h.session
                 self._cur = _Established(pend, h.session, ReplayWindow())
                 self._pending = None
+                self._opening = deque(self._opening_next, maxlen=64)
                 self._next_hello = now + KEEPALIVE_S
                 self.handshakes += 1
                 self._clock_sample(echo, t_ground, now)
@@ -217,7 +221,10 @@ class AirSession:
                 if h.session == cur.ground:
                     self._clock_sample(echo, t_ground, now)
                     return "current"
-                if pend is None and now - self._last_start >= REHANDSHAKE_MIN_S:
+                if echo in self._opening:  # a second answer to a HELLO retry of the opening: not a disowning
+                    return "current"
+                if pend is None and now - self._last_rehandshake >= REHANDSHAKE_MIN_S:
+                    self._last_rehandshake = now
                     self._start(now)
                 return "rehandshake"
             return "stale"
