@@ -152,7 +152,7 @@ def test_row2_recording_replayed_into_a_restarted_ground_station_is_refused(fram
     proxy = UdpProxy(rx1.address, lambda d, data: d == "up" and captured.append(data) is None and False)
     link = LinkSender(LinkConfig(gcs=proxy.address, settings=FAST), key=key).start()
     stream(link, frames[:5], 30)
-    wait_until(lambda: vstats(rx1).get("frames_complete", 0) == 5, what="5 frames")
+    wait_until(lambda: vstats(rx1).get("frames_delivered", 0) == 5, what="5 frames")
     link.close()
     proxy.close()
     rx1.stop()
@@ -181,14 +181,15 @@ def test_row4_new_aircraft_session_with_a_clock_10s_behind_is_accepted(frames, k
     try:
         link1 = LinkSender(LinkConfig(gcs=rx.address, settings=FAST), key=key).start()
         stream(link1, frames[:3], 30)
-        wait_until(lambda: vstats(rx).get("frames_complete", 0) == 3, what="first session")
+        wait_until(lambda: vstats(rx).get("frames_delivered", 0) == 3, what="first session")
         link1.close()
         # the restarted aircraft's clock is 10 s behind: v1 numbered datagrams by that clock
         behind = int((time.time() - 10.0) * 1e6)
         link2 = LinkSender(LinkConfig(gcs=rx.address, settings=FAST), key=key, seq_start=behind).start()
         try:
             stream(link2, frames[:3], 30)
-            wait_until(lambda: vstats(rx).get("frames_complete", 0) >= 6, timeout=15.0, what="second session")
+            wait_until(lambda: vstats(rx).get("frames_delivered", 0) >= 6, timeout=15.0,
+                       what="the second session's frames")
         finally:
             link2.close()
         assert vstats(rx)["sessions"] == 2
@@ -205,7 +206,7 @@ def test_link_recovers_when_either_end_restarts_mid_flight(frames, key) -> None:
     rx2 = None
     try:
         stream(link, frames[:3], 30)
-        wait_until(lambda: vstats(rx1).get("frames_complete", 0) == 3, what="before the restart")
+        wait_until(lambda: vstats(rx1).get("frames_delivered", 0) == 3, what="before the restart")
         rx1.stop()
         rx2 = start_receiver_thread("127.0.0.1", port, Keyring([key]))
         t0 = time.monotonic()
@@ -233,7 +234,7 @@ def test_hello_floods_and_reflections_allocate_nothing_and_change_nothing(frames
     attacker.bind(("127.0.0.1", 0))
     try:
         stream(link, frames[:2], 30)
-        wait_until(lambda: vstats(rx).get("frames_complete", 0) == 2, what="session")
+        wait_until(lambda: vstats(rx).get("frames_delivered", 0) == 2, what="session")
         route = vstats(rx)["address"]
         hello = next(d for d in captured if d[3] == HELLO)
         forged = bytearray(hello)
