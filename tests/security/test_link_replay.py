@@ -210,12 +210,14 @@ def test_link_recovers_when_either_end_restarts_mid_flight(frames, key) -> None:
         rx1.stop()
         rx2 = start_receiver_thread("127.0.0.1", port, Keyring([key]))
         t0 = time.monotonic()
-        for k in range(20):  # keep flying; the link re-establishes by itself
+        passes = 0
+        while passes < 20:  # keep flying; the link re-establishes by itself
+            passes += 1
             stream(link, frames[:3], 30)
             if vstats(rx2).get("frames_complete", 0) >= 3:
                 break
         took = time.monotonic() - t0
-        assert vstats(rx2)["frames_complete"] >= 3, f"not re-established after {took:.1f} s ({k + 1} passes)"
+        assert vstats(rx2)["frames_complete"] >= 3, f"not re-established after {took:.1f} s ({passes} passes)"
         assert vstats(rx2)["stale_session"] >= 1 and link.stats()["handshakes"] == 2
         assert rx2.send_command("uav1", "loiter", timeout=3.0, retry_interval=0.2).ok
     finally:
