@@ -25,7 +25,7 @@ answered with a HELLO_ACK carrying this boot's nonce for that aircraft session (
 cookie, nothing stored); a datagram is accepted only when it names the vehicle's current
 session, or a newer one this boot issued (which then becomes current: new replay window,
 pending frames finished). Anything else is ``stale_session`` and is answered, at most
-:data:`HINTS_PER_S` times a second per vehicle, with a HELLO_ACK that tells a live aircraft
+:data:`HELLO_ACK_RATE` times a second per vehicle, with a HELLO_ACK that tells a live aircraft
 to open a new session (that is how the link comes back after this station restarts). The
 command route moves only with an accepted datagram whose sequence number is the highest of
 the session. Nothing a datagram contains can raise out of
@@ -90,7 +90,10 @@ GLOBAL_COUNTERS = ("datagrams_total", "malformed", "unsupported_version", "unkno
                    "wrong_direction", "too_many_vehicles", "socket_errors", "internal_errors", "task_errors",
                    "consumer_errors")
 TOO_LARGE = "too large: "  # prefix of ReceivedFrame.errors entries of images refused by the pixel cap
-HINTS_PER_S = 20.0  # HELLO_ACKs (answers and stale-session hints) per vehicle and second, burst 10
+#: HELLO_ACKs per vehicle and second (token bucket rate, burst): answers to HELLOs, and unsolicited
+#: hints to stale datagrams -- separate, so the hints a restarted station sends while the aircraft
+#: is still on its old session never starve the answer to the aircraft's new HELLO
+HELLO_ACK_RATE = {"answer": (20.0, 10.0), "hint": (5.0, 5.0)}
 
 
 @dataclass
@@ -121,8 +124,7 @@ class _Vehicle:
     peer: int = 0  # our nonce for it (the cookie)
     issued: int = 0  # the cookie's issue counter: a session issued earlier can never take over
     offer: tuple[int, int] = (0, 0)  # (aircraft nonce, cookie) of the last HELLO answered (one slot)
-    hint_tokens: float = 10.0
-    hint_t: float = 0.0
+    buckets: dict[str, list[float]] = field(default_factory=lambda: {"answer": [10.0, 0.0], "hint": [5.0, 0.0]})
     addr: Any = None
     key: KeyEntry | None = None
     camera: CameraModel | None = None
@@ -361,7 +363,7 @@ class Receiver:
         if issued is None or issued <= v.issued:
             v.stats.c["stale_session"] += 1
             if issued is None:  # an earlier boot of ours (or a replay of one): tell a live aircraft
-                self._send_hello_ack(v, h.session, self.cookies.issue(v.vehicle_id, h.session), 0.0, addr)
+                self._send_hello_ack(v, h.session, self.cookies.issue(v.vehicle_id, h.session), 0.0, addr, "hint")
             return False
         if v.session is not None:
             log.info("ingest: %s opened a new link session", v.vehicle_id)
@@ -388,17 +390,20 @@ class Receiver:
         else:
             cookie = self.cookies.issue(v.vehicle_id, h.session)
             v.offer = (h.session, cookie)
-        self._send_hello_ack(v, h.session, cookie, t_sent, addr)
+        self._send_hello_ack(v, h.session, cookie, t_sent, addr, "answer")
 
-    def _send_hello_ack(self, v: _Vehicle, air_session: int, cookie: int, echo: float, addr: Any) -> None:
-        """HELLO_ACK to ``addr`` (never larger than what it answers), rate-limited per vehicle."""
+    def _send_hello_ack(self, v: _Vehicle, air_session: int, cookie: int, echo: float, addr: Any,
+                        kind: str) -> None:
+        """HELLO_ACK to ``addr`` (never larger than a HELLO), rate-limited per vehicle and ``kind``."""
         now = time.monotonic()
-        v.hint_tokens = min(10.0, v.hint_tokens + (now - v.hint_t) * HINTS_PER_S)
-        v.hint_t = now
-        if v.hint_tokens < 1.0 or self._transport is None:
+        rate, burst = HELLO_ACK_RATE[kind]
+        bucket = v.buckets[kind]
+        bucket[0] = min(burst, bucket[0] + (now - bucket[1]) * rate)
+        bucket[1] = now
+        if bucket[0] < 1.0 or self._transport is None:
             v.stats.c["hello_acks_limited"] += 1
             return
-        v.hint_tokens -= 1.0
+        bucket[0] -= 1.0
         key = v.key
         w = PacketWriter(v.vehicle_id, key.key_id if key else 0, key.key if key else None, from_ground=True,
                          session=cookie, peer=air_session)

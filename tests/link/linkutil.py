@@ -40,6 +40,8 @@ def stream(link: LinkSender, frames: list[Frame], fps: float, n: int | None = No
            submit_kwargs: Callable[[int], dict] | None = None) -> float:
     """Submit ``n`` frames (cycling through ``frames``) at ``fps``; returns the worst submit time, s."""
     n = len(frames) if n is None else n
+    if hasattr(link, "wait_established"):  # v2: images wait for the handshake (newest wins meanwhile)
+        link.wait_established(5.0)
     t0 = time.monotonic()
     worst = 0.0
     for i in range(n):

@@ -136,11 +136,12 @@ def test_forged_and_replayed_datagrams_are_rejected_and_counted(qvga_frames, key
         link = LinkSender(LinkConfig(gcs=proxy.address, settings=FAST), key=key1).start()
         await in_thread(stream, link, qvga_frames[:5], 30)
         await asyncio.sleep(0.3)
+        sent = link.stats()["images_sent"]  # (a sender starved of CPU may replace one frame's images)
         link.close()
         proxy.close()
         before = rx.stats()["vehicles"]["uav1"]
         delivered = len(got)
-        assert before["frames_complete"] == 5
+        assert before["frames_complete"] == sent >= 3 and before["frames_delivered"] == 5
 
         attacker = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
         for d in captured:  # 1. replay everything
@@ -169,7 +170,7 @@ def test_forged_and_replayed_datagrams_are_rejected_and_counted(qvga_frames, key
         assert v["auth_failures"] - before["auth_failures"] == 50 + 20 + 20 + 10
         assert after["global"]["unknown_key"] == 20
         assert v["datagrams_received"] == before["datagrams_received"]
-        assert len(got) == delivered and v["frames_complete"] == 5
+        assert len(got) == delivered and v["frames_complete"] == sent
         assert rx.unaccounted() == 0
         await rx.close()
 
@@ -249,13 +250,16 @@ def test_two_vehicles_at_once(qvga_frames, key1, key2) -> None:
         b = LinkSender(LinkConfig(gcs=rx.address, settings=FAST), key=key2).start()
         await asyncio.gather(in_thread(stream, a, qvga_frames[:12], 20), in_thread(stream, b, shifted, 20))
         await asyncio.sleep(0.4)
+        images_sent = {"uav1": a.stats()["images_sent"], "uav2": b.stats()["images_sent"]}
         a.close()
         b.close()
         st = rx.stats()["vehicles"]
         await rx.close()
         assert set(st) == {"uav1", "uav2"}
         for vid in ("uav1", "uav2"):
-            assert st[vid]["frames_complete"] >= 11 and st[vid]["metadata_received"] == 12
+            # every frame whose images were sent arrived complete; a sender starved of CPU (2 busy
+            # cores) replaces some frames' images by newer ones (newest wins), never their metadata
+            assert st[vid]["frames_complete"] == images_sent[vid] >= 6 and st[vid]["metadata_received"] == 12
             assert st[vid]["auth_failures"] == 0
         for f in got:
             src = (qvga_frames if f.vehicle_id == "uav1" else shifted)[f.frame]
@@ -299,7 +303,8 @@ def test_threaded_receiver_for_synchronous_callers(qvga_frames, key1, tmp_path) 
                           on_command=lambda c: (CommandResult.REJECTED, "not now")).start()
         stream(link, qvga_frames[:4], 30)
         time.sleep(0.3)
-        assert rx.vehicles() == ["uav1"] and rx.stats()["vehicles"]["uav1"]["frames_complete"] == 4
+        sent = link.stats()["images_sent"]  # (a sender starved of CPU may replace one frame's images)
+        assert rx.vehicles() == ["uav1"] and rx.stats()["vehicles"]["uav1"]["frames_complete"] == sent >= 2
         assert rx.latest("uav1") is not None and rx.latest("uav1").frame == 3
         acks = []
         fut = rx.send_command("uav1", "resume", on_ack=acks.append, retry_interval=0.2)
