@@ -186,3 +186,39 @@ def test_commands_and_acks() -> None:
     assert "unknown" in validate_command("set_stream", {"fps": 5, "colour": 1})
     assert validate_command("set_stream", {"rgb": "yes"}) is not None
     assert validate_command("loiter", {}) is None
+
+
+def test_air_session_state_machine(key1) -> None:
+    """HELLO retries answered twice are not a disowning; a foreign G opens a new session; replays do nothing."""
+    import struct
+    import time
+
+    from onboard.link.session import AirSession, GroundCookies, encode_hello_ack
+
+    def ack(cookies: GroundCookies, hello: bytes, echo: float | None = None, peer: int | None = None) -> object:
+        h = parse_header(hello)
+        w = PacketWriter("uav1", key1.key_id, key1.key, from_ground=True, session=cookies.issue("uav1", h.session),
+                         peer=h.session if peer is None else peer)
+        t_sent = float(struct.unpack(">d", bytes(h.body[:8]))[0])
+        return parse_header(w.pack(MsgType.HELLO_ACK, encode_hello_ack(t_sent if echo is None else echo,
+                                                                       time.time())))
+
+    s = AirSession("uav1", key1)
+    t = time.monotonic()
+    h1 = s.due_hello(t)
+    assert h1 is not None and s.due_hello(t + 0.1) is None and not s.established
+    h2 = s.due_hello(t + 0.3)  # a retry: same nonce
+    assert parse_header(h2).session == parse_header(h1).session
+    g = GroundCookies()
+    assert s.on_hello_ack(ack(g, h1), t + 0.31) == "established" and s.writer.peer != 0
+    assert abs(s.clock_offset - (time.time() - (t + 0.155))) < 1.0
+    assert s.on_hello_ack(ack(g, h2), t + 0.32) == "current"  # second answer to the retry
+    old = s.nonce
+    g2 = GroundCookies()  # the ground station restarted: its hint disowns our session
+    assert s.on_hello_ack(ack(g2, h1, echo=0.0), t + 0.4) == "rehandshake"
+    h3 = s.due_hello(t + 0.41)
+    assert parse_header(h3).session != old and s.nonce == old  # the old session carries data meanwhile
+    assert s.on_hello_ack(ack(g2, h1, echo=0.0), t + 0.42) == "rehandshake"  # no second handshake at once
+    assert s.on_hello_ack(ack(g2, h3), t + 0.43) == "established" and s.nonce != old
+    assert s.on_hello_ack(ack(g, h1), t + 0.5) == "stale"  # a replayed answer of the first session
+    assert s.command_fresh(time.time(), t + 0.43) and not s.command_fresh(time.time() - 3.0, t + 0.43)
