@@ -72,11 +72,11 @@ class UdpProxy:
         self.target = target
         self.drop = drop
         self.up = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        self.up.bind(("127.0.0.1", 0))
-        self.up.settimeout(0.05)
         self.down = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        self.down.bind(("127.0.0.1", 0))
-        self.down.settimeout(0.05)
+        for sock in (self.up, self.down):  # room for bursts while the relay thread waits for a CPU
+            sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4 << 20)
+            sock.bind(("127.0.0.1", 0))
+            sock.settimeout(0.05)
         self.vehicle_addr = None
         self.dropped: list[tuple[str, int]] = []
         self._run = True
