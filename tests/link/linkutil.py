@@ -8,14 +8,40 @@ import threading
 import time
 from collections.abc import Callable
 
-from onboard.link import LinkSender
+from onboard.link import KeyEntry, LinkSender
+from onboard.link.protocol import MsgType, PacketWriter, ProtocolError, parse_header
+from onboard.link.session import GroundCookies, decode_hello, encode_hello_ack
 from onboard.sources.base import Frame
+
+
+class HelloResponder:
+    """The ground station's half of the handshake for sockets that only record (test sinks)."""
+
+    def __init__(self, key: KeyEntry | None = None):
+        self.key = key
+        self.cookies = GroundCookies()
+
+    def answer(self, data: bytes) -> bytes | None:
+        """The HELLO_ACK for a HELLO datagram, else None (the key is trusted, not checked)."""
+        try:
+            h = parse_header(data)
+            if h.type is not MsgType.HELLO:
+                return None
+            t_sent = decode_hello(h.body)
+        except ProtocolError:
+            return None
+        k = self.key
+        w = PacketWriter(h.vehicle_id, k.key_id if k else 0, k.key if k else None, from_ground=True,
+                         session=self.cookies.issue(h.vehicle_id, h.session), peer=h.session)
+        return w.pack(MsgType.HELLO_ACK, encode_hello_ack(t_sent, time.time()))
 
 
 def stream(link: LinkSender, frames: list[Frame], fps: float, n: int | None = None,
            submit_kwargs: Callable[[int], dict] | None = None) -> float:
     """Submit ``n`` frames (cycling through ``frames``) at ``fps``; returns the worst submit time, s."""
     n = len(frames) if n is None else n
+    if hasattr(link, "wait_established"):  # v2: images wait for the handshake (newest wins meanwhile)
+        link.wait_established(5.0)
     t0 = time.monotonic()
     worst = 0.0
     for i in range(n):
@@ -46,11 +72,11 @@ class UdpProxy:
         self.target = target
         self.drop = drop
         self.up = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        self.up.bind(("127.0.0.1", 0))
-        self.up.settimeout(0.05)
         self.down = socket.socket(socket.AF_INET, socket.SOCK_DGRAM)
-        self.down.bind(("127.0.0.1", 0))
-        self.down.settimeout(0.05)
+        for sock in (self.up, self.down):  # room for bursts while the relay thread waits for a CPU
+            sock.setsockopt(socket.SOL_SOCKET, socket.SO_RCVBUF, 4 << 20)
+            sock.bind(("127.0.0.1", 0))
+            sock.settimeout(0.05)
         self.vehicle_addr = None
         self.dropped: list[tuple[str, int]] = []
         self._run = True
