@@ -31,6 +31,7 @@ from gcs.auth.passwords import PasswordPolicyError
 from gcs.auth.policy import ROLES, SCOPES
 from gcs.auth.ratelimit import DEVICE_COOKIE, LoginLimiter
 from gcs.auth.store import AuthError, AuthStore
+from onboard.link.protocol import check_vehicle_id
 
 __all__ = ["build_auth_router"]
 
@@ -75,7 +76,7 @@ class UserPatch(BaseModel):
 
 class KeyBody(BaseModel):
     model_config = {"extra": "forbid"}
-    vehicle_id: str = Field(min_length=1, max_length=64)
+    vehicle_id: str = Field(min_length=1, max_length=64)  # checked by the key store: check_vehicle_id, a clear 422
     note: str | None = Field(None, max_length=500)
 
 
@@ -477,8 +478,11 @@ def _username(username: str) -> str:
 
 
 def _vehicle_id(vehicle_id: str) -> str:
-    if not 0 < len(vehicle_id) <= 64:
-        raise HTTPException(422, "vehicle_id: 1-64 characters")
+    """The link's one rule for vehicle ids (:func:`onboard.link.protocol.check_vehicle_id`)."""
+    try:
+        check_vehicle_id(vehicle_id)
+    except ValueError as exc:
+        raise HTTPException(422, f"vehicle_id: {exc}") from exc
     return vehicle_id
 
 
