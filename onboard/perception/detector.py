@@ -110,6 +110,25 @@ class DetectorParams:
         LineDetector(self.line_method)  # validates the name
 
 
+def depth_step(z: np.ndarray, z_ref: float, quantum: float) -> float:
+    """The depth quantisation step at the range ``z_ref`` (metres), measured on the readings ``z``
+    (metres, > 0): the median spacing of the distinct depth levels within 5 % of ``z_ref``.
+
+    It is ``1 / depth_scale`` for a sensor that quantises depth (5000 units/m: 0.2 mm) and grows as
+    ``z^2`` for one that quantises disparity (Kinect: 2.85e-3 z^2, 2.9 mm at 1 m with 1000
+    units/m), which the unit alone does not say; never below ``quantum`` (the unit), 0 readings
+    are ignored.
+    """
+    z = z[::3]  # a third of the plane's grid is plenty for the level spacing
+    near = z[np.abs(z - np.float32(z_ref)) <= np.float32(0.05 * z_ref)]
+    if near.size < 20:
+        return quantum
+    levels = np.unique(near)
+    if levels.size < 3:
+        return max(quantum, float(np.ptp(levels)) if levels.size > 1 else quantum)
+    return max(quantum, _median(np.diff(levels)))
+
+
 class PipelineDetector:
     """Per-frame pipeline detector with temporal state (the previous ground plane and noise).
 
@@ -214,7 +233,7 @@ class PipelineDetector:
         def lap(name: str) -> None:
             nonlocal tic
             now = time.perf_counter()
-            stages[name] = (now - tic) * 1000.0
+            stages[name] = stages.get(name, 0.0) + (now - tic) * 1000.0  # the second pass adds to the first
             tic = now
 
         z, err = self._metres(depth)
@@ -276,6 +295,8 @@ class PipelineDetector:
                 hg = height_map(zs, plane, self._sub_rays)
                 cells = ground_cells(hg, cell_g, limit)
             ground_grid = cells
+        step_z = depth_step(zz, z_med, quantum)
+        sigma_raw = sigma
         sigma = max(sigma, quantum / math.sqrt(12.0))
         self._prev_plane, self._prev_sigma = plane, sigma
         lap("plane")
@@ -292,6 +313,11 @@ class PipelineDetector:
             sigma=sigma,
             footprint=fp,
             band=(lo, top),
+            # sub-pixel rims (verify.lift_lines) at the half-height crossing, each within a pixel
+            # footprint of its silhouette (half a pixel of sampling, and the sensor's or renderer's
+            # choice of surface for the boundary pixel: edge fattening or thinning by one pixel),
+            # plus the mission's diameter tolerance; pair_lines widens this by the standard error
+            # of the two fitted rim lines, from their measured scatter
             spacing=(m.pipe_diameter - fp_s - (0.5 * fp_s + p.spacing_tol * m.pipe_diameter),
                      m.pipe_diameter - fp_s + (0.5 * fp_s + p.spacing_tol * m.pipe_diameter)),
             parallel=max(0.25 * m.pipe_diameter, 2.0 * fp_s),
@@ -331,23 +357,86 @@ class PipelineDetector:
         em = height_edges(h, valid8, tol.band, 0.5 * step_hi, step_hi, (-top, top + lo), scratch=self._scratch)
         lap("edges")
 
-        # ---- e) straight lines
+        # ---- e) straight lines, f) verification, g) endpoints: the first pass with the rules of
+        # issue #3; when it finds no pipe, the second pass with the measured edge model
         min_len_px = 0.5 * tol.min_length / fp_s
         gap_px = max(3.0, width_px / stride)
-        segs = self._lines.detect(em.edges, min_len_px, gap_px, gray=em.height8)
-        lap("lines")
+        debug = self.debug
+        if debug is not None:
+            debug.clear()
+            debug.update(plane=plane, sigma=sigma, stride=stride, fit=fit, cands=[])
+        run = self._find(em.edges, em.height8, tol, False, z, plane, ground, stride, min_len_px, gap_px, lap)
+        if not run[0]:
+            tol2 = self._measured_tolerances(tol, sigma_raw, step_z, plane, fp)
+            run2 = self._find(em.steps, em.height8, tol2, True, z, plane, ground, stride, min_len_px, gap_px, lap)
+            if run2[0] or run2[1]:
+                run = run2
+        present, axes, rejected, n_cands, n_segs, _ = run
+        segments = []
+        if present:
+            t = run[5]
+            for a in axes:
+                score = float(np.clip(a.support, 0.0, 1.0) * math.exp(-0.5 * (a.rms / max(t.max_rms, 1e-9)) ** 2))
+                hmid = float(a.height_at(0.5 * (a.s0 + a.s1)))
+                segments.append(PipeSegment(a.endpoints.astype(np.float64), hmid, score))
+        reason = None
+        if not present:
+            if axes:
+                reason = f"visible pipe shorter than {m.min_visible_length} m"
+            elif rejected:
+                reason = "no pipe: " + rejected[0]
+            elif not n_cands:
+                reason = "no line pair at pipe spacing" if n_segs else "no straight boundaries"
+            else:
+                reason = "no pipe"
+        return PipelineDetection(index, present, plane=plane.copy(), segments=segments, reason=reason)
 
-        # ---- f) verification, g) endpoints
+    def _measured_tolerances(self, tol: Tolerances, sigma_raw: float, step_z: float, plane: np.ndarray,
+                             fp: float) -> Tolerances:
+        """The second pass's tolerances: every one from what is measured on the frame.
+
+        - noise ``sigma``: the ground residual, floored by the *measured* depth step (``depth_step``:
+          ``1 / depth_scale`` or the disparity step at range) over sqrt(12), not the unit alone;
+        - rim spacing ``D +- (2 footprints + spacing_tol D)``, widened in :func:`pair_lines` by the
+          standard error of the two rim lines from their measured lateral scatter (the rims are
+          sub-pixel half-height crossings, see :func:`lift_lines`);
+        - the tests beside, under and on the silhouette (extend_axis) follow the measured edge
+          reach (spacing off the diameter, edge blur) of each pair;
+        - the crown test runs when the measured step is finer than a quarter radius or the measured
+          noise dithers it (sigma >= step / 2), against a cylinder's curvature.
+        """
+        p, m = self.params, self.mission
+        r = m.pipe_diameter / 2.0
+        sigma = max(sigma_raw, step_z / math.sqrt(12.0))
+        lo = max(p.band_sigmas * sigma, r)
+        return replace(
+            tol, sigma=sigma, band=(lo, tol.band[1]),
+            spacing=(m.pipe_diameter - (2.0 * fp + p.spacing_tol * m.pipe_diameter),
+                     m.pipe_diameter + (2.0 * fp + p.spacing_tol * m.pipe_diameter)),
+            parallel=max(0.25 * m.pipe_diameter, 2.0 * fp),
+            radial=max(2.5 * sigma, fp, 0.2 * r),
+            clearance=max(p.clearance_radii * r, p.band_sigmas * sigma),
+            max_rms=p.max_rms_sigmas * sigma + 0.1 * r,
+            crown_test=step_z < 0.25 * r, crown_dithered=sigma >= 0.5 * step_z,
+            normal=np.asarray(plane[:3], dtype=np.float64), fx=float(self.camera.depth.fx), edge_model=True)
+
+    def _find(self, edges: np.ndarray, gray: np.ndarray | None, tol: Tolerances, profile: bool, z: np.ndarray, plane: np.ndarray,
+              ground: np.ndarray | None, stride: int, min_len_px: float, gap_px: float, lap: Any) -> tuple:
+        """Lines on ``edges``, lifted (``profile``: from measured edge profiles), paired, verified
+        under ``tol``; returns (present, axes, rejected reasons, #candidates, #segments, tol)."""
+        p, m, cam = self.params, self.mission, self.camera
+        r = m.pipe_diameter / 2.0
+        segs = self._lines.detect(edges, min_len_px, gap_px, gray=gray)
+        lap("lines")
         lines3 = lift_lines(segs, stride, z, cam, plane, tol.band, ground, chunk_px=max(6.0 * min_len_px * stride, 80.0),
-                            max_rms=r + 2.0 * sigma, max_slope=p.max_slope)  # a rim lies within ~r of its fit
+                            max_rms=r + 2.0 * tol.sigma, max_slope=p.max_slope, radius=r,
+                            profile=profile)  # a rim lies within ~r of its fit
         cands = pair_lines(lines3, tol)
         axes: list[Axis] = []
         rejected: list[str] = []
         debug = self.debug
         if debug is not None:
-            debug.clear()
-            debug.update(tol=tol, lines=lines3, cands=[], plane=plane, sigma=sigma, stride=stride, fit=fit,
-                         segments_px=segs)
+            debug.update(tol=tol, lines=lines3, segments_px=segs)
         queue = deque(cands)
         budget = p.max_candidates
         while queue and budget > 0:
@@ -382,24 +471,8 @@ class PipelineDetector:
         for i, a in enumerate(axes):
             chain_len[find(i)] = chain_len.get(find(i), 0.0) + a.length
         present = any(v >= m.min_visible_length for v in chain_len.values())
-        segments = []
-        if present:
-            for a in axes:
-                score = float(np.clip(a.support, 0.0, 1.0) * math.exp(-0.5 * (a.rms / max(tol.max_rms, 1e-9)) ** 2))
-                hmid = float(a.height_at(0.5 * (a.s0 + a.s1)))
-                segments.append(PipeSegment(a.endpoints.astype(np.float64), hmid, score))
         lap("verify")
-        reason = None
-        if not present:
-            if axes:
-                reason = f"visible pipe shorter than {m.min_visible_length} m"
-            elif rejected:
-                reason = "no pipe: " + rejected[0]
-            elif not cands:
-                reason = "no line pair at pipe spacing" if len(segs) else "no straight boundaries"
-            else:
-                reason = "no pipe"
-        return PipelineDetection(index, present, plane=plane.copy(), segments=segments, reason=reason)
+        return present, axes, rejected, len(cands), len(segs), tol
 
     def reset_plane(self) -> None:
         self._prev_plane = None

@@ -34,12 +34,15 @@ _SQUARE = np.ones((3, 3), np.uint8)
 class EdgeMaps:
     """``edges``: kept boundary pixels (uint8 0/255); ``band``: in-band foreground (uint8 0/255);
     ``canny``: raw Canny output on the height map (uint8 0/255); ``height8``: the height map in
-    its metric 8-bit unit (for the grey-level line detectors)."""
+    its metric 8-bit unit (for the grey-level line detectors); ``steps``: the Canny edges on or
+    next to the in-band region (the second pass's boundaries: a blurred step's edge lies inside
+    the band, more than a pixel from its rim, where ``edges`` loses it)."""
 
     edges: np.ndarray
     band: np.ndarray
     canny: np.ndarray
     height8: np.ndarray | None = None
+    steps: np.ndarray | None = None
 
 
 def height_edges(
@@ -86,4 +89,8 @@ def height_edges(
     cv2.subtract(inband, rim, dst=rim)
     near = cv2.dilate(canny, _SQUARE, dst=buf("near"))
     edges = cv2.bitwise_and(rim, near, dst=buf("edges"))
-    return EdgeMaps(edges=edges, band=inband, canny=canny, height8=h8)
+    # Canny edges on or next to the in-band region: a sharp step's edge may sit on the ground
+    # side, a blurred one's (mixed readings) inside the band, more than a pixel from its rim
+    grown = cv2.dilate(inband, _SQUARE, dst=buf("grown"))
+    steps = cv2.bitwise_and(canny, grown, dst=buf("steps"))
+    return EdgeMaps(edges=edges, band=inband, canny=canny, height8=h8, steps=steps)

@@ -173,24 +173,55 @@ class Tolerances:
     max_above: float = 0.25  # share of the run with something standing over it (a building face)
     min_crown: float = 0.1  # top-profile curvature, in 1/r (a cylinder gives ~0.6, a flat top 0)
     crown_test: bool = False  # only meaningful when the depth quantisation is finer than the crown
+    #: the depth levels are coarser than the crown but the measured noise dithers them: the top is
+    #: rejected only when significantly flatter than a cylinder's (a short noisy run cannot prove
+    #: its roundness, a flat wall top over a long run still shows)
+    crown_dithered: bool = False
+    normal: np.ndarray | None = None  # the ground plane's unit normal (camera frame), for the rims' slope
+    fx: float = 0.0  # focal length, pixels (footprints at a line's range)
+    #: second pass (see :mod:`onboard.perception.detector`): rims from the measured edge profiles,
+    #: the tests beside / under / on the silhouette follow the measured edge reach and blur, the
+    #: crown test against a cylinder's; False: the first pass, the tuned rules of issue #3
+    edge_model: bool = False
 
 
 # ---------------------------------------------------------------------------- lines in 3-D
 @dataclass
 class Lines3D:
-    """``N`` lifted lines: centroid, unit direction, extent (t0, t1) along it, mean height, samples."""
+    """``N`` lifted lines: centroid, unit direction, extent (t0, t1) along it, mean rim height above
+    the local ground, samples, and what was measured on each edge: ``spread`` (metres), the RMS
+    lateral scatter of the rim's sub-pixel positions about the 3-D line (edge localisation noise);
+    ``width`` (metres), the 20-80 % rise distance of the edge's height profiles (an edge blurred or
+    smeared by the sensor: 0 for a sharp step)."""
 
     c: np.ndarray
     d: np.ndarray
     t: np.ndarray
-    h: np.ndarray  # mean height above the local ground
+    h: np.ndarray  # mean rim (equator) height above the local ground
     n: np.ndarray
+    spread: np.ndarray | None = None
+    width: np.ndarray | None = None
+
+    def __post_init__(self) -> None:
+        if self.spread is None:
+            self.spread = np.zeros(self.c.shape[0])
+        if self.width is None:
+            self.width = np.zeros(self.c.shape[0])
 
     def __len__(self) -> int:
         return self.c.shape[0]
 
     def endpoints(self) -> tuple[np.ndarray, np.ndarray]:
         return self.c + self.t[:, :1] * self.d, self.c + self.t[:, 1:] * self.d
+
+    def take(self, idx: np.ndarray) -> Lines3D:
+        return Lines3D(self.c[idx], self.d[idx], self.t[idx], self.h[idx], self.n[idx], self.spread[idx],
+                       self.width[idx])
+
+    @staticmethod
+    def concat(a: Lines3D, b: Lines3D) -> Lines3D:
+        return Lines3D(*(np.concatenate([getattr(a, k), getattr(b, k)])
+                         for k in ("c", "d", "t", "h", "n", "spread", "width")))
 
 
 def _points_at(camera: CameraModel, z: np.ndarray, u: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -220,24 +251,41 @@ def _chunks(segs: np.ndarray, chunk_px: float) -> np.ndarray:
     return np.concatenate([a + f0[:, None] * (b - a), a + f1[:, None] * (b - a)], axis=1)
 
 
+#: half-width, full-resolution pixels, of the height profile sampled across every image line: the
+#: transition of an edge blurred by the sensor (mixed readings up to ~2 px each side of the step)
+#: plus one pixel of the object's top beyond it
+PROFILE_HALF_PX = 4
+
+
 def lift_lines(segs: np.ndarray, stride: int, z: np.ndarray, camera: CameraModel, plane: np.ndarray,
                band: tuple[float, float], ground: np.ndarray | None = None, min_samples: int = 6,
-               chunk_px: float = math.inf, max_rms: float = math.inf, max_slope: float = math.inf) -> Lines3D:
-    """3-D lines under the image segments ``(N, 4)`` (pixels of the stride-``stride`` image).
+               chunk_px: float = math.inf, max_rms: float = math.inf, max_slope: float = math.inf,
+               radius: float = 0.0, profile: bool = True) -> Lines3D:
+    """3-D rim lines under the image segments ``(N, 4)`` (pixels of the stride-``stride`` image).
 
-    Samples every full-resolution pixel along each segment, keeps valid points whose height above
-    the local ground (``ground``: full-resolution map of the ground above the plane, or None) is in
-    ``band``, and fits a line by PCA (batched over segments). A line detector may fuse a pipe's rim
-    with something collinear in the image (a hose converging on it), and one PCA over both fits
+    Beyond the thesis (which lifts the two Hough endpoints, the noisiest depth of the line, often
+    on the ground side of the step): the height profile across each line is sampled
+    (:data:`PROFILE_HALF_PX` each side, every full-resolution pixel along it) and each sample's
+    edge is placed where the height crosses half of the line's step, interpolated to sub-pixel --
+    the unbiased edge of a step blurred or mixed by the sensor, not the pixel a renderer's or
+    sensor's edge convention assigns to the object. The rim point is the ray through that position
+    at the height of a cylinder's equator of radius ``radius`` implied by the object-side heights
+    (see :func:`_lift`), so mixed depth readings on the edge itself never place it. A line is a
+    boundary of an in-band object when those heights lie in ``band`` (above the local ground
+    ``ground``, full-resolution map above the plane, or None). A line detector may fuse a pipe's
+    rim with something collinear in the image (a hose converging on it), and one PCA over both fits
     neither: a line whose points lie more than ``max_rms`` (metres, RMS) off its 3-D fit, or whose
-    fit climbs steeper than ``max_slope`` against the plane (the fit follows the change from one
-    object to the other; a pipe's rim runs along the ground), is lifted again in pieces of at most
-    ``chunk_px`` full-resolution pixels.
+    fit climbs steeper than ``max_slope`` against the plane, is lifted again in pieces of at most
+    ``chunk_px`` full-resolution pixels. ``profile=False``: the thesis-like lift of the first pass
+    (PCA of the in-band rim pixels' own 3-D points, no measured spread or blur).
     """
+    args = (z, camera, plane, band, ground, min_samples, radius) if profile else (z, camera, plane, band, ground,
+                                                                                  min_samples)
+    lift = _lift if profile else _lift_rims
     if segs.shape[0] == 0:
-        return _lift(np.zeros((0, 4)), z, camera, plane, band, ground, min_samples)[0]
+        return lift(np.zeros((0, 4)), *args)[0]
     full = segs.astype(np.float64) * stride
-    lines, rms, src = _lift(full, z, camera, plane, band, ground, min_samples)
+    lines, rms, src = lift(full, *args)
     length = np.hypot(full[:, 2] - full[:, 0], full[:, 3] - full[:, 1])
     vert = np.abs(lines.d @ np.asarray(plane[:3], dtype=np.float64))
     slope = vert / np.maximum(np.sqrt(np.maximum(1.0 - vert * vert, 0.0)), 1e-9)
@@ -245,16 +293,15 @@ def lift_lines(segs: np.ndarray, stride: int, z: np.ndarray, camera: CameraModel
     if bad.size == 0:
         return lines
     keep = ~np.isin(src, bad)
-    pieces, _, _ = _lift(_chunks(full[bad], chunk_px), z, camera, plane, band, ground, min_samples)
-    return Lines3D(np.concatenate([lines.c[keep], pieces.c]), np.concatenate([lines.d[keep], pieces.d]),
-                   np.concatenate([lines.t[keep], pieces.t]), np.concatenate([lines.h[keep], pieces.h]),
-                   np.concatenate([lines.n[keep], pieces.n]))
+    pieces, _, _ = lift(_chunks(full[bad], chunk_px), *args)
+    return Lines3D.concat(lines.take(keep), pieces)
 
 
-def _lift(s: np.ndarray, z: np.ndarray, camera: CameraModel, plane: np.ndarray, band: tuple[float, float],
+def _lift_rims(s: np.ndarray, z: np.ndarray, camera: CameraModel, plane: np.ndarray, band: tuple[float, float],
           ground: np.ndarray | None, min_samples: int) -> tuple[Lines3D, np.ndarray, np.ndarray]:
-    """:func:`lift_lines` on full-resolution segments; also each line's RMS distance to its fit and
-    the index of the segment it came from."""
+    """:func:`lift_lines` with ``profile=False`` (the first pass: the rim pixels' own 3-D points,
+    PCA-fitted) on full-resolution segments; also each line's RMS distance to its fit and the index
+    of the segment it came from."""
     empty = Lines3D(np.zeros((0, 3)), np.zeros((0, 3)), np.zeros((0, 2)), np.zeros(0), np.zeros(0, int))
     if s.shape[0] == 0:
         return empty, np.zeros(0), np.zeros(0, int)
@@ -302,6 +349,137 @@ def _lift(s: np.ndarray, z: np.ndarray, camera: CameraModel, plane: np.ndarray, 
     return Lines3D(mean[keep], d, np.stack([t0, t1], axis=1), hm, n[keep]), rms, keep
 
 
+def _group_mean(ids: np.ndarray, x: np.ndarray, ok: np.ndarray, m: int) -> np.ndarray:
+    """Per-group mean of the columns of ``x`` ``(N, K)`` over the rows where ``ok`` ``(N, K)``, ``(m, K)``."""
+    w = ok.astype(np.float64)
+    out = np.empty((m, x.shape[1]))
+    for k in range(x.shape[1]):
+        num = np.bincount(ids, np.where(ok[:, k], x[:, k], 0.0), m)
+        den = np.bincount(ids, w[:, k], m)
+        out[:, k] = np.where(den > 0, num / np.maximum(den, 1.0), np.nan)
+    return out
+
+
+def _lift(s: np.ndarray, z: np.ndarray, camera: CameraModel, plane: np.ndarray, band: tuple[float, float],
+          ground: np.ndarray | None, min_samples: int, radius: float = 0.0) -> tuple[Lines3D, np.ndarray, np.ndarray]:
+    """:func:`lift_lines` on full-resolution segments; also each line's RMS distance to its fit and
+    the index of the segment it came from.
+
+    Per line: the mean height profile across it gives the object side, the ground level ``G``
+    (the far ground-side sample) and the step; each sample's edge is the sub-pixel position where
+    its profile first rises through ``G + step / 2``; the rim point is the ray through it cut at
+    the equator height ``h_top - sqrt(r^2 - (r - delta)^2)`` of a cylinder whose silhouette edge
+    lies ``delta`` (metres) before the sample's highest object-side reading ``h_top``.
+    """
+    empty = Lines3D(np.zeros((0, 3)), np.zeros((0, 3)), np.zeros((0, 2)), np.zeros(0), np.zeros(0, int))
+    if s.shape[0] == 0:
+        return empty, np.zeros(0), np.zeros(0, int)
+    dpt = camera.depth
+    K = PROFILE_HALF_PX
+    m = len(s)
+    vec = s[:, 2:] - s[:, :2]
+    length = np.hypot(vec[:, 0], vec[:, 1])
+    ns = np.maximum(np.ceil(0.5 * length).astype(int) + 1, 2)  # a profile every 2 px along the line
+    ids = np.repeat(np.arange(m), ns)
+    start = np.concatenate([[0], np.cumsum(ns)[:-1]])
+    frac = (np.arange(ids.size) - start[ids]) / (ns[ids] - 1)
+    uc = s[ids, 0] + frac * vec[ids, 0]
+    vc = s[ids, 1] + frac * vec[ids, 1]
+    nrm = np.stack([-vec[:, 1], vec[:, 0]], axis=1) / np.maximum(length, 1e-9)[:, None]
+    off = np.arange(-K, K + 1, dtype=np.float64)
+    uf = uc[:, None] + off[None, :] * nrm[ids, 0][:, None]
+    vf = vc[:, None] + off[None, :] * nrm[ids, 1][:, None]
+    u = np.clip(np.rint(uf), 0, z.shape[1] - 1).astype(np.int64)
+    v = np.clip(np.rint(vf), 0, z.shape[0] - 1).astype(np.int64)
+    zz = z[v, u].astype(np.float64)
+    A, B, C, D = (float(c) for c in plane)
+    coef = A * (u - dpt.cx) / dpt.fx + B * (v - dpt.cy) / dpt.fy + C  # height per unit depth
+    g = ground[v, u] if ground is not None else 0.0
+    hl = zz * coef + D - g
+    ok = zz > 0
+    prof = _group_mean(ids, hl, ok, m)  # (m, 2K+1) mean profile per line
+    with np.errstate(invalid="ignore"):
+        flip = np.nanmean(prof[:, :K], axis=1) > np.nanmean(prof[:, K + 1:], axis=1)
+    fl = flip[ids]
+    hl = np.where(fl[:, None], hl[:, ::-1], hl)
+    ok = np.where(fl[:, None], ok[:, ::-1], ok)
+    zz = np.where(fl[:, None], zz[:, ::-1], zz)
+    coef = np.where(fl[:, None], coef[:, ::-1], coef)
+    g = np.where(fl[:, None], g[:, ::-1], g) if ground is not None else g
+    uf = np.where(fl[:, None], uf[:, ::-1], uf)
+    vf = np.where(fl[:, None], vf[:, ::-1], vf)
+    prof = np.where(flip[:, None], prof[:, ::-1], prof)
+    g_line = np.nanmin(prof[:, : K + 1], axis=1)  # ground side
+    t_line = np.nanmax(prof[:, K:], axis=1)  # object side
+    half = 0.5 * (g_line + t_line)
+    # per sample: first offset at or above the half level, with a valid reading below it before it
+    hs = np.where(ok, hl, -np.inf)
+    above = hs >= half[ids][:, None]
+    kc = np.argmax(above[:, 1:], axis=1) + 1
+    rows = np.arange(ids.size)
+    h1, h0 = hs[rows, kc], hs[rows, kc - 1]
+    # no reading just before the rise: a shadow or drop-out on the step's ground side, which ends
+    # at the object's silhouette -- taken as ground level there
+    h0 = np.where(np.isfinite(h0), h0, g_line[ids])
+    good = above[rows, kc] & ~above[rows, kc - 1] & np.isfinite(h0)
+    with np.errstate(invalid="ignore"):
+        xing = (kc - 1) + np.clip((half[ids] - h0) / np.maximum(h1 - h0, 1e-9), 0.0, 1.0)  # offset index
+    # the object-side top: highest valid reading from the crossing on
+    obj = np.where(np.arange(2 * K + 1)[None, :] >= kc[:, None], hs, -np.inf)
+    ktop = np.argmax(obj, axis=1)
+    htop = obj[rows, ktop]
+    fp = np.where(ok[rows, ktop], zz[rows, ktop], 1.0) / dpt.fx
+    delta = np.clip((ktop - xing) * fp, 0.0, radius) if radius > 0 else np.zeros_like(fp)
+    h_rim = htop - np.sqrt(np.maximum(radius * radius - (radius - delta) ** 2, 0.0))
+    good &= (htop >= band[0]) & (htop <= band[1]) & np.isfinite(htop)
+    stp = (t_line - g_line)[ids][:, None]
+    lvl = hs - g_line[ids][:, None]
+    rise = np.sum((lvl > 0.2 * stp) & (lvl < 0.8 * stp) & (np.arange(2 * K + 1)[None, :] <= ktop[:, None]), axis=1)
+    # the ray through the sub-pixel edge, cut at the rim height above the local ground
+    ue = uc + (xing - K) * nrm[ids, 0] * np.where(fl, -1.0, 1.0)
+    ve = vc + (xing - K) * nrm[ids, 1] * np.where(fl, -1.0, 1.0)
+    rx, ry = (ue - dpt.cx) / dpt.fx, (ve - dpt.cy) / dpt.fy
+    gk = g[rows, kc] if ground is not None else 0.0
+    den = A * rx + B * ry + C
+    t = (h_rim + gk - D) / np.where(np.abs(den) > 1e-9, den, 1e-9)
+    good &= t > 0
+    pts = np.stack([rx * t, ry * t, t], axis=1)
+    ids, pts, hrim = ids[good], pts[good], h_rim[good]
+    n = np.bincount(ids, minlength=m)
+    ok_line = n >= np.maximum(min_samples, 0.4 * ns)
+    if not ok_line.any():
+        return empty, np.zeros(0), np.zeros(0, int)
+    sel = ok_line[ids]
+    ids, pts, hrim = ids[sel], pts[sel], hrim[sel]
+    cnt = np.maximum(n, 1).astype(np.float64)
+    mean = np.stack([np.bincount(ids, pts[:, k], m) for k in range(3)], axis=1) / cnt[:, None]
+    q = pts - mean[ids]
+    cov = np.empty((m, 3, 3))
+    for a in range(3):
+        for b in range(a, 3):
+            cov[:, a, b] = cov[:, b, a] = np.bincount(ids, q[:, a] * q[:, b], m)
+    keep = np.flatnonzero(ok_line)
+    evals, vecs = np.linalg.eigh(cov[keep])
+    d = vecs[:, :, 2]
+    rms = np.sqrt(np.maximum(evals[:, 0] + evals[:, 1], 0.0) / n[keep])  # off-line spread
+    # lateral scatter: the spread along the in-plane normal of the line (the rim's localisation)
+    e_lat = cross(d, np.broadcast_to(np.array([A, B, C]), d.shape))
+    e_lat /= np.maximum(np.linalg.norm(e_lat, axis=1, keepdims=True), 1e-12)
+    spread = np.sqrt(np.maximum(np.einsum("ij,ijk,ik->i", e_lat, cov[keep], e_lat), 0.0) / n[keep])
+    # the edge's rise: per sample, the readings between 20 and 80 % of the step up to its top
+    # (a sharp step has none, a Gaussian blur of s px ~1.7 s), averaged over the line, in metres
+    width = (np.bincount(ids, rise[good][sel], m) / cnt)[keep] * mean[keep, 2] / dpt.fx
+    remap = np.full(m, -1)
+    remap[keep] = np.arange(keep.size)
+    j = remap[ids]
+    tt = np.einsum("ij,ij->i", q, d[j])
+    starts = np.concatenate(([0], np.cumsum(n[keep])[:-1]))
+    t0 = np.minimum.reduceat(tt, starts)
+    t1 = np.maximum.reduceat(tt, starts)
+    hm = np.bincount(j, hrim, keep.size) / n[keep]
+    return Lines3D(mean[keep], d, np.stack([t0, t1], axis=1), hm, n[keep], spread, width), rms, keep
+
+
 @dataclass
 class PairCandidate:
     """A centre line (Eq. 4-18) from a pair of rim lines: two 3-D endpoints and the pair's spacing."""
@@ -311,6 +489,13 @@ class PairCandidate:
     spacing: float
     pair: tuple[int, int] = (-1, -1)
     rim_heights: tuple[float, float] = (0.0, 0.0)  # above the local ground
+    #: measured reach (metres) of the sensor's edge model about the cylinder's silhouette: half
+    #: the pair's spacing off the diameter (edge fattening or thinning) plus half the blur; the
+    #: test beside the silhouette starts past it, the cylinder and crown fits stop short of it
+    edge: float = 0.0
+    #: the measured edge blur (metres): the smaller 20-80 % rise of the two rims (a sensor's blur
+    #: widens both, a wall's face seen obliquely only the far one)
+    blur: float = 0.0
 
     @property
     def length(self) -> float:  # Eq. 4-19
@@ -320,6 +505,15 @@ class PairCandidate:
     def direction(self) -> np.ndarray:
         v = self.p1 - self.p0
         return v / max(_norm(v), 1e-12)
+
+
+def _weighted_quantile(x: np.ndarray, w: np.ndarray, q: float) -> float:
+    """Quantile ``q`` of ``x`` weighted by ``w`` (0 for an empty array)."""
+    if x.size == 0:
+        return 0.0
+    o = np.argsort(x)
+    cw = np.cumsum(w[o].astype(np.float64))
+    return float(x[o][min(int(np.searchsorted(cw, q * cw[-1])), x.size - 1)])
 
 
 def pair_lines(lines: Lines3D, tol: Tolerances) -> list[PairCandidate]:
@@ -347,15 +541,21 @@ def pair_lines(lines: Lines3D, tol: Tolerances) -> list[PairCandidate]:
     tb, db = along_and_dist(b)
     spacing = 0.5 * (da + db)
     par = np.abs(da - db)
+    # measured on the two edges: the standard error, at a line's end, of a line fitted to n
+    # samples of scatter ``spread`` (offset s / sqrt(n), slope sqrt(12 / n) s / L: 2 s / sqrt(n) at
+    # its ends), three of them for the pair
+    se2 = 4.0 * lines.spread**2 / np.maximum(lines.n, 1)
+    spread = 3.0 * np.sqrt(se2[:, None] + se2[None, :])
+    blur = 0.0
     # overlap of j's projection on i with i's extent
     lo = np.maximum(np.minimum(ta, tb), lines.t[:, :1])
     hi = np.minimum(np.maximum(ta, tb), lines.t[:, 1:])
     overlap = hi - lo
     ok = (
         (cosang >= math.cos(tol.angle))
-        & (spacing >= tol.spacing[0])
-        & (spacing <= tol.spacing[1])
-        & (par <= tol.parallel)
+        & (spacing >= tol.spacing[0] - spread - blur)
+        & (spacing <= tol.spacing[1] + spread + blur)
+        & (par <= tol.parallel + spread + blur)
         & (overlap >= 0.25 * tol.min_length)
     )
     # judge each pair from its longer line (the better direction): the short line's ends are
@@ -368,6 +568,18 @@ def pair_lines(lines: Lines3D, tol: Tolerances) -> list[PairCandidate]:
     # and its top, one radius above the rims, is below the maximum height (a rim at the band's
     # upper limit is where a tall object's face leaves the band, not a pipe)
     rim_ok = (lines.h >= 0.75 * (tol.clearance + tol.radius)) & (lines.h <= tol.top - tol.radius)
+    # rims climbing at three times the admissible axis slope (a boom, a ramp, a building's
+    # corner): extend_axis rejects such a pair's centre line before its fit; judged here on the
+    # lines already, so that they cost no strip
+    vert = np.abs(d @ tol.normal) if tol.normal is not None else np.zeros(m)
+    rim_ok &= vert <= 3.0 * tol.max_slope * np.sqrt(np.maximum(1.0 - vert * vert, 0.0))
+    # the frame's edge blur: the lower quartile of the rise of all its lifted edges, weighted by
+    # their samples (a sensor blurs every edge alike; an obliquely seen face, a ramp or a post
+    # widens only its own). A rim rising more slowly than that by over two pixels at its range is
+    # a face's edge, not a pipe's
+    blur_f = _weighted_quantile(lines.width, lines.n, 0.25)
+    fp_l = np.abs(lines.c[:, 2]) / tol.fx if tol.fx > 0 else np.zeros(m)
+    rim_ok &= lines.width <= max(blur_f, 0.0) + 2.0 * fp_l + (math.inf if not tol.edge_model else 0.0)
     ok &= rim_ok[:, None] & rim_ok[None, :]
     pi, pj = np.nonzero(np.triu(ok, 1))  # row-major, as triu_indices would order them
     if pi.size == 0:
@@ -394,8 +606,15 @@ def pair_lines(lines: Lines3D, tol: Tolerances) -> list[PairCandidate]:
     for k in order.tolist():  # greedy duplicate removal, longest first
         if not kept or not dup[kept, k].any():
             kept.append(k)
+    # a sensor's blur widens both rims of a pipe, a wall's face seen obliquely only the far one
+    blur_p = np.minimum(lines.width[pi], lines.width[pj]) if tol.edge_model else np.zeros(pi.size)
+    excess = np.abs(spacing[pi, pj] - 2.0 * tol.radius) * 0.5 + 0.5 * blur_p
+    if not tol.edge_model:
+        excess[:] = 0.0
     return [PairCandidate(c[k] - half[k] * dc[k], c[k] + half[k] * dc[k], float(spacing[pi[k], pj[k]]),
-                          (int(pi[k]), int(pj[k])), (float(lines.h[pi[k]]), float(lines.h[pj[k]]))) for k in kept]
+                          (int(pi[k]), int(pj[k])), (float(lines.h[pi[k]]), float(lines.h[pj[k]])), float(excess[k]),
+                          float(blur_p[k]))
+            for k in kept]
 
 
 # ---------------------------------------------------------------------------- cylinder axis
@@ -828,6 +1047,12 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     hl = hh - gl  # above the local ground
     # seed: the pair's extent; initial axis from the in-band points there
     sc0, sc1 = sorted((float((cand.p0 - o) @ es), float((cand.p1 - o) @ es)))
+    # rays through the silhouette short of the measured edge reach (mixed or fattened readings)
+    # the sensor's measured edge reach and blur count where they exceed the pixel footprint at the
+    # pipe (below it the silhouette is as sharp as the pixel grid can tell)
+    edge = cand.edge if cand.edge > fp_pipe else 0.0
+    blur = cand.blur if cand.blur > fp_pipe else 0.0
+    fit_reach = max(r - edge, 0.5 * r) if edge > 0 else r + fp_pipe
     in_seed = ok & (s >= sc0) & (s <= sc1) & (np.abs(lat) <= r + 2 * tol.footprint) & (hl >= tol.band[0])
     in_seed &= hl <= tol.band[1]
     if np.count_nonzero(in_seed) < 8:
@@ -881,7 +1106,7 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
         # an object lying across the pipe (a bucket, an arm) shows on both sides of the silhouette
         # reaching at least the pipe's bottom; a post or an object beside the pipe shows on one
         # side only, a wall or hose passing under it stays below its bottom
-        beside = ok & (ard > r + 0.5 * fp_pipe) & (ard <= r + beside_px * fp_pipe)
+        beside = ok & (ard > r + 0.5 * fp_pipe + edge) & (ard <= r + beside_px * fp_pipe + edge)
         beside &= dh >= -(r + max(3.0 * tol.sigma, 0.25 * r))
         left = _row_sum(beside & (rd > 0)) > 0
         if left.any():  # both sides needed: skip the right-hand side and the dilations otherwise
@@ -897,6 +1122,8 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
         j0, j1 = run
         # known-radius cylinder fit on the whole run, then follow again from it
         fs = ok[j0 : j1 + 1] & (rho[j0 : j1 + 1] <= r + 3 * tol.radial)
+        if edge > 0:  # the fit sees the cylinder, not the sensor's edge readings
+            fs &= ard[j0 : j1 + 1] <= fit_reach
         if np.count_nonzero(fs) < 8:
             return Axis(o, es, el, n, axis.coef, meta={"reason": "too few inliers"})
         old_coef = axis.coef
@@ -925,6 +1152,8 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
         a0_, a1_, b0_, b1_ = (float(c) for c in axis.coef)
         fs = ok[k0 : k1 + 1] & (_hypot(lat[k0 : k1 + 1] - (a0_ + a1_ * s[k0 : k1 + 1]),
                                           hh[k0 : k1 + 1] - (b0_ + b1_ * s[k0 : k1 + 1])) <= r + 3 * tol.radial)
+        if edge > 0:
+            fs &= ard[k0 : k1 + 1] <= fit_reach
         if np.count_nonzero(fs) >= 8:
             axis.coef, rms, _ = fit_axis(*_even_points(coords, fs, k0, 400), r, tol.sigma, axis.coef, warm=True)
             a0_, a1_, b0_, b1_ = (float(c) for c in axis.coef)
@@ -969,8 +1198,11 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     dl_r = dl[lo_r[0] : lo_r[1]]
     dh_r = dh[lo_r[0] : lo_r[1]]
     near = ok[lo_r[0] : lo_r[1]] & (np.abs(dl_r) <= r + tol.footprint)
+    # mixed readings of a blurred edge lie along the rays through the silhouette, within the
+    # measured edge reach of it: not solid matter under the pipe
+    under = near & (np.abs(dl_r) <= (r + tol.footprint if blur <= 0 else max(r - blur, 0.5 * r)))
     margin = max(3.0 * tol.sigma, 0.25 * r)
-    solid = near & (hl[lo_r[0] : lo_r[1]] >= tol.band[0]) & (dh_r < -(r + margin))
+    solid = under & (hl[lo_r[0] : lo_r[1]] >= tol.band[0]) & (dh_r < -(r + margin))
     below = float(np.count_nonzero(_row_sum(solid))) / solid.shape[0]
     # something standing over the pipe (a face rising above it); a real pipe has open sky
     tall = near & (dh_r > r + max(margin, r))
@@ -979,11 +1211,14 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     axis.meta["above"] = above
     # cross-section profile: a round top drops towards its shoulders, a flat (wall) top does not;
     # curvature of a least-squares parabola over the top, relative to the pipe's (about 0.6 / r)
-    top = near & (np.abs(dl_r) <= 0.9 * r) & (dh_r > -0.3 * r) & (dh_r < 1.5 * r)
-    crown, crown_sd = math.nan, math.inf
+    top = near & (np.abs(dl_r) <= min(0.9 * r, fit_reach)) & (dh_r > -0.3 * r) & (dh_r < 1.5 * r)
+    crown, crown_sd, crown_cyl = math.nan, math.inf, math.nan
     if np.count_nonzero(top) >= 20:
-        curv, curv_sd = _parabola(dl_r[top].astype(np.float64) / r, dh_r[top].astype(np.float64) / r)
+        xs = dl_r[top].astype(np.float64) / r
+        curv, curv_sd = _parabola(xs, dh_r[top].astype(np.float64) / r)
         crown, crown_sd = -curv, curv_sd
+        # what a cylinder gives with the same lateral sampling
+        crown_cyl = -_parabola(xs, np.sqrt(np.maximum(1.0 - xs * xs, 0.0)))[0]
     axis.meta["crown"] = crown
     axis.meta["crown_sd"] = crown_sd
     axis.meta["height"] = h_c
@@ -1003,8 +1238,14 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
         reason = f"solid below ({100 * below:.0f} % of the run)"
     elif above > tol.max_above:
         reason = f"under a taller object ({100 * above:.0f} % of the run)"
-    elif tol.crown_test and not crown >= max(tol.min_crown, 2.5 * crown_sd):
+    elif not tol.edge_model and tol.crown_test and not crown >= max(tol.min_crown, 2.5 * crown_sd):
         reason = f"flat top, not round (curvature {crown:.2f} +- {crown_sd:.2f})"
+    elif tol.edge_model and (tol.crown_test or tol.crown_dithered) and not crown >= max(tol.min_crown,
+                                                                                       crown_cyl - 2.5 * crown_sd):
+        # flatter than a cylinder by more than 2.5 standard errors of the measured curvature (the
+        # thesis has no such test; before, a top had to prove its roundness, crown >= 2.5 sd,
+        # which a short or noisy run cannot), and never below min_crown
+        reason = f"flat top, not round (curvature {crown:.2f} +- {crown_sd:.2f}, a cylinder {crown_cyl:.2f})"
     elif rms > tol.max_rms:
         reason = f"not a cylinder (rms {rms * 1000:.1f} mm)"
     if reason:
@@ -1026,7 +1267,7 @@ def leftovers(cand: PairCandidate, axis: Axis, min_length: float) -> list[PairCa
             t0, t1 = (u0 - sa) / (sb - sa), (u1 - sa) / (sb - sa)
             q0 = cand.p0 + t0 * (cand.p1 - cand.p0)
             q1 = cand.p0 + t1 * (cand.p1 - cand.p0)
-            out.append(PairCandidate(q0, q1, cand.spacing, cand.pair, cand.rim_heights))
+            out.append(PairCandidate(q0, q1, cand.spacing, cand.pair, cand.rim_heights, cand.edge, cand.blur))
     return out
 
 

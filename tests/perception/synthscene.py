@@ -194,16 +194,61 @@ def camera_pose(position: tuple[float, float, float], yaw: float = 0.0, roll: fl
     return Pose.from_matrix(R, np.asarray(position, dtype=float))
 
 
+@dataclass
+class EdgeModel:
+    """How a sensor other than our simulator treats depth edges and noise (all off by default).
+
+    ``shift_px``: the near side of every depth discontinuity grows by this many pixels (stereo
+    "edge fattening"; negative: it shrinks, as an eroding post-filter does); ``blur_px``: Gaussian
+    sigma, pixels, of mixed readings across discontinuities (time-of-flight "flying pixels"), the
+    rest of the image untouched; ``stereo``: active-stereo noise instead of structured light,
+    ``sigma_z = subpixel z^2 / (fx baseline)`` with spatially correlated (3x3 box-filtered)
+    noise and disparity steps of ``subpixel / 4``; ``half_pixel``: rays through pixel corners
+    instead of centres (another renderer's convention: everything moves by half a pixel).
+    """
+
+    shift_px: int = 0
+    blur_px: float = 0.0
+    stereo: bool = False
+    subpixel: float = 0.08
+    baseline: float = 0.05
+    half_pixel: bool = False
+
+
+def _apply_edge_model(z: np.ndarray, em: EdgeModel) -> np.ndarray:
+    """True depth ``z`` (metres, 0 = none) with ``em``'s edge placement applied (no noise)."""
+    import cv2
+
+    z = z.astype(np.float32)
+    big = np.where(z > 0, z, np.float32(1e3)).astype(np.float32)
+    jump = 0.02 * float(np.median(z[z > 0]))
+    if em.shift_px:
+        k = np.ones((2 * abs(em.shift_px) + 1, 2 * abs(em.shift_px) + 1), np.uint8)
+        moved = cv2.erode(big, k) if em.shift_px > 0 else cv2.dilate(big, k)
+        edge = np.abs(moved - big) > jump  # only across discontinuities, the ground stays put
+        big = np.where(edge, moved, big)
+    if em.blur_px > 0:
+        blurred = cv2.GaussianBlur(big, (0, 0), em.blur_px)
+        spread = cv2.dilate(big, np.ones((3, 3), np.uint8)) - cv2.erode(big, np.ones((3, 3), np.uint8))
+        mix = cv2.dilate((spread > jump).astype(np.uint8), np.ones((3, 3), np.uint8)) > 0
+        big = np.where(mix, blurred, big)
+    return np.where(big < 1e2, big, 0.0).astype(np.float64)
+
+
 def render(scene: Scene, pose: Pose, cam: CameraModel = VGA, *, noise: bool = True, holes: float = 0.0,
-           seed: int = 0, min_visible_length: float = 0.3, rgb: bool = True, noise_scale: float = 1.0) -> Rendered:
+           seed: int = 0, min_visible_length: float = 0.3, rgb: bool = True, noise_scale: float = 1.0,
+           edges: EdgeModel | None = None) -> Rendered:
     """Ray-cast ``scene`` from the depth camera at ``pose`` (camera in world).
 
     ``noise_scale`` divides the structured-light coefficients (1/50 for a full-scale sensor seeing
     the same image as the rig at 50 times the range). Discontinuity drop-outs scale with it.
+    ``edges``: another sensor's edge placement and noise (:class:`EdgeModel`).
     """
     rng = np.random.default_rng(seed)
     d = cam.depth
     rays = cam.pixel_rays.reshape(-1, 3).astype(np.float64)
+    if edges is not None and edges.half_pixel:
+        rays = rays + np.array([0.5 / d.fx, 0.5 / d.fy, 0.0])
     R = pose.R
     o = pose.t
     dw = rays @ R.T
@@ -252,7 +297,21 @@ def render(scene: Scene, pose: Pose, cam: CameraModel = VGA, *, noise: bool = Tr
     z = np.where(np.isfinite(best), best, 0.0).reshape(d.height, d.width)
     ids = ids.reshape(d.height, d.width)
     z_true = z.copy()
-    if noise:
+    if edges is not None:
+        z = _apply_edge_model(z, edges)
+    if noise and edges is not None and edges.stereo:
+        import cv2
+
+        valid = z > 0
+        k = edges.subpixel / (d.fx * edges.baseline) / noise_scale  # sigma_z / z^2, 1/m
+        white = rng.normal(0, 1, z.shape).astype(np.float32)
+        corr = cv2.blur(white, (3, 3)) * 3.0  # 3x3 matching window: correlated, unit variance
+        zn = z + corr * k * z**2
+        delta = 0.25 * k  # disparity steps of a quarter of the sub-pixel noise
+        with np.errstate(divide="ignore"):
+            zq = 1.0 / (np.round(1.0 / (np.where(valid, zn, 1.0) * delta)) * delta)
+        z = np.where(valid, zq, 0.0)
+    elif noise:
         valid = z > 0
         zn = z + rng.normal(0, 1, z.shape) * 1.425e-3 / noise_scale * z**2
         delta = 2.85e-3 / noise_scale
