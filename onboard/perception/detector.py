@@ -369,8 +369,8 @@ class PipelineDetector:
         if not run[0]:
             tol2 = self._measured_tolerances(tol, sigma_raw, step_z, plane, fp)
             run2 = self._find(em.steps, em.height8, tol2, True, z, plane, ground, stride, min_len_px, gap_px, lap)
-            if run2[0] or run2[1]:
-                run = run2
+            if run2[0] or run2[1] or run2[2] or not run[2]:
+                run = run2  # its verdict is the more informative one
         present, axes, rejected, n_cands, n_segs, _ = run
         segments = []
         if present:
@@ -409,8 +409,12 @@ class PipelineDetector:
         r = m.pipe_diameter / 2.0
         sigma = max(sigma_raw, step_z / math.sqrt(12.0))
         lo = max(p.band_sigmas * sigma, r)
+        # the pipe's top is at most mission.json's pipe_max_height, plus the measured noise (the
+        # first pass allows a diameter more for terrain dips between supports; a face leaving the
+        # band at that height is then taken for a rim)
+        top = m.pipe_max_height + 3.0 * sigma
         return replace(
-            tol, sigma=sigma, band=(lo, tol.band[1]),
+            tol, sigma=sigma, band=(lo, top), top=top,
             spacing=(m.pipe_diameter - (2.0 * fp + p.spacing_tol * m.pipe_diameter),
                      m.pipe_diameter + (2.0 * fp + p.spacing_tol * m.pipe_diameter)),
             parallel=max(0.25 * m.pipe_diameter, 2.0 * fp),

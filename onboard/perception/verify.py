@@ -606,8 +606,10 @@ def pair_lines(lines: Lines3D, tol: Tolerances) -> list[PairCandidate]:
     for k in order.tolist():  # greedy duplicate removal, longest first
         if not kept or not dup[kept, k].any():
             kept.append(k)
-    # a sensor's blur widens both rims of a pipe, a wall's face seen obliquely only the far one
-    blur_p = np.minimum(lines.width[pi], lines.width[pj]) if tol.edge_model else np.zeros(pi.size)
+    # a sensor's blur widens both rims of a pipe, a wall's face seen obliquely only the far one,
+    # and it is the sensor's: no more than the frame's own (the lower quartile over its edges)
+    blur_p = (np.minimum(np.minimum(lines.width[pi], lines.width[pj]), blur_f) if tol.edge_model
+              else np.zeros(pi.size))
     excess = np.abs(spacing[pi, pj] - 2.0 * tol.radius) * 0.5 + 0.5 * blur_p
     if not tol.edge_model:
         excess[:] = 0.0

@@ -207,3 +207,64 @@ def test_steep_rim_pairs_are_rejected_before_the_cylinder_fit(rig_render) -> Non
     again = verify.extend_axis(cand, z, VGA, plane, tol)
     assert again is not None and "reason" not in again.meta
     np.testing.assert_allclose(again.coef, axis.coef, atol=1e-9)  # the detector's own fit (its ends move to the bend)
+
+
+# ---------------------------------------------------------------- measured tolerances (issue #14)
+_CAM5000 = CameraModel(depth=DepthIntrinsics(640, 480, 600.0, 600.0, 325.0, 236.0, 5000.0, 0.3, 5.0),
+                       rgb=Intrinsics(640, 480, 600.0, 600.0, 325.0, 236.0))
+
+
+@pytest.mark.parametrize("seed", [1, 2])
+def test_fattened_active_stereo_pipe_is_found_by_the_measured_tolerances(seed) -> None:
+    """Another sensor: 600 px focal length, 5000 units/m, active-stereo noise (correlated, z^2 /
+    (f b)), every depth edge fattened by a pixel. The first pass (the fixed rules of issue #3)
+    finds no pipe; the second, whose rim spacing, edge zones and crown test follow what it
+    measures on the frame, finds both arms of the bend to under a centimetre."""
+    from synthscene import EdgeModel
+
+    scene = Scene(pipes=[Pipe([(-1.5, 0.02), (0.05, 0.0), (1.0, 0.4)], height=0.045)], slope=math.radians(3))
+    r = render(scene, camera_pose((0.0, 0.0, 1.05), yaw=0.4 + seed, roll=math.radians(3)), _CAM5000, holes=0.02,
+               seed=seed, rgb=False, edges=EdgeModel(shift_px=1, stereo=True))
+    det = PipelineDetector(_CAM5000, Mission())
+    det.debug = {}
+    res = det.detect(r.depth)
+    assert res.pipeline, res.reason
+    assert det.debug["tol"].edge_model  # found by the second pass: the first one missed it
+    ev = evaluate([res], [{"frame": 0, **r.label}], Mission(), _CAM5000)
+    assert ev.matched_segments == 2 and ev.spurious_segments == 0
+    assert max(abs(v) for v in ev.endpoints.mean[:2]) + max(ev.endpoints.std[:2]) < 0.01
+    assert abs(ev.segment_height_error[0]) < 0.005
+
+
+@pytest.mark.parametrize("seed", [5, 6])
+def test_baits_stay_rejected_with_another_sensors_noise(seed) -> None:
+    """Hoses of 12 and 16 mm on the ground, the 7.6 mm coping, a 3 cm wall, a curb of the pipe's own
+    12 mm width and 3 cm height, a building edge; active-stereo noise at 5000 units/m, where the
+    second pass runs (the first finds nothing)."""
+    from synthscene import Box, EdgeModel
+
+    scene = Scene(
+        pipes=[Pipe([(-0.6, 0.05), (0.6, -0.02)], diameter=0.012, lying=True),
+               Pipe([(-0.5, -0.2), (0.4, -0.3)], diameter=0.016, lying=True)],
+        boxes=[Box((0.1, 0.25), (0.6, 0.0076, 0.022), 0.05), Box((-0.1, -0.35), (0.5, 0.03, 0.04), 0.3),
+               Box((0.3, 0.1), (0.6, 0.012, 0.03), -0.2), Box((0.45, 0.55), (0.5, 0.5, 0.3), 0.2)],
+        slope=np.radians(4.0))
+    r = render(scene, camera_pose((0.0, 0.0, 1.1), roll=np.radians(3), yaw=seed), _CAM5000, holes=0.02, seed=seed,
+               rgb=False, edges=EdgeModel(stereo=True))
+    res = PipelineDetector(_CAM5000, Mission()).detect(r.depth)
+    assert not res.pipeline and res.segments == [], res.segments
+
+
+def test_depth_step_is_measured_not_assumed() -> None:
+    """The quantisation step at range comes from the readings: the unit at 5000 units/m, the
+    disparity step (2.85e-3 z^2) of a Kinect-like sensor even though its unit is 1 mm."""
+    from onboard.perception.detector import depth_step
+
+    rng = np.random.default_rng(0)
+    z = 1.0 + 0.01 * rng.standard_normal(5000)
+    fine = np.round(z * 5000.0).astype(np.float32) / 5000.0
+    assert depth_step(fine, 1.0, 1 / 5000.0) == pytest.approx(2e-4, rel=0.01)
+    delta = 2.85e-3
+    kinect = (1.0 / (np.round(1.0 / (z * delta)) * delta)).astype(np.float32)
+    kinect = np.round(kinect * 1000.0).astype(np.float32) / 1000.0
+    assert depth_step(kinect, 1.0, 1e-3) == pytest.approx(2.85e-3, abs=1.1e-3)
