@@ -22,7 +22,8 @@ Factors (drawn independently per flight, ranges of issue #14):
   only baits, so specificity is measured), diameter 10-16 mm (``mission.json`` gets it: the
   operator knows the pipe), centre-line height from max(2.5 cm, d) to
   ``pipe_max_height - d/2 - margin`` (8 cm rig mission), on posts or without visible supports,
-  albedo 0.1-0.85, one bend of 0-90 deg inside the flown stretch, ground slope 0-10 deg in any
+  albedo 0.15-0.85 (above the dark-dropout threshold of every sensor: a pipe is never mostly
+  lost to low signal), one bend of 0-90 deg inside the flown stretch, ground slope 0-10 deg in any
   direction, bumps (kept off the pipe's line so the pipe's height stays in the mission's range)
   and ruts, grass / stubble height texture, partial occlusion by vehicles (an excavator's boom
   over the pipe, a tall vehicle right beside it), third-party intruders in and out of the
@@ -63,7 +64,7 @@ __all__ = ["FlightFactors", "Randomization", "SceneFactors", "SensorFactors", "d
 log = logging.getLogger(__name__)
 
 #: Bump when a change to the generator changes what a seed renders (invalidates bench caches).
-GENERATOR_VERSION = 1
+GENERATOR_VERSION = 3
 
 #: Depth modes of real sensors (Kinect / Xtion QVGA / VGA, RealSense D4xx, Kinect v2 ToF, 720p).
 RESOLUTIONS: tuple[tuple[int, int], ...] = ((320, 240), (424, 240), (480, 270), (512, 424), (640, 360), (640, 480),
@@ -180,7 +181,8 @@ def draw_noise(rng: np.random.Generator, kind: str, width_px: int) -> NoiseModel
 
     Structured light: projector 6.5-8 cm (Kinect / Xtion 7.5 cm), disparity noise 0.04-0.1 px,
     1/8 px steps. Active stereo: baseline 5-9.5 cm (D435 5 cm, D415 5.5, D455 9.5), sub-pixel
-    0.05-0.1 px, 1/32 px steps, fattening 0-2 px. ToF: 1-3 mm at 1 m, emitter 1-2.5 cm off the
+    0.05-0.1 px, 1/32 px steps, fattening 0-2 px. ToF: 0.8-2.5 mm at 1 m on albedo 0.5 (Kinect v2
+    and Azure Kinect centre figures; more on dark ground and in the corners), emitter 1-2.5 cm off the
     lens, flying pixels on 30-90 % of the edge pixels, multipath 0.5-3 mm. The side of the
     shadow (sign of the baseline) is drawn. Hole sizes scale with the image width.
     """
@@ -189,7 +191,7 @@ def draw_noise(rng: np.random.Generator, kind: str, width_px: int) -> NoiseModel
     common = dict(
         edge_dropout_prob=_u(rng, 0.05, 0.5, 3), edge_dropout_px=int(rng.integers(1, 3)),
         hole_fraction=_u(rng, 0.0, 0.02, 4), hole_size_px=_u(rng, 3.0, 10.0, 2) * px,
-        dark_albedo=_u(rng, 0.05, 0.15, 3), dark_dropout_prob=_u(rng, 0.1, 0.8, 3),
+        dark_albedo=_u(rng, 0.03, 0.12, 3), dark_dropout_prob=_u(rng, 0.1, 0.6, 3),
     )
     if kind == "structured_light":
         return NoiseModel(kind=kind, baseline_m=side * _u(rng, 0.065, 0.08), disparity_sigma_px=_u(rng, 0.04, 0.1, 4),
@@ -201,7 +203,7 @@ def draw_noise(rng: np.random.Generator, kind: str, width_px: int) -> NoiseModel
                           disparity_step_px=1.0 / 32.0, correlation_px=_u(rng, 0.5, 1.5, 3),
                           fattening_px=int(rng.integers(0, 3)), speckle_fraction=_u(rng, 0.0, 0.004, 5),
                           speckle_size_px=int(rng.integers(2, 5)), speckle_rel=_u(rng, 0.02, 0.08, 4), **common)
-    return NoiseModel(kind="tof", baseline_m=side * _u(rng, 0.01, 0.025), tof_sigma_1m_m=_u(rng, 0.001, 0.003, 6),
+    return NoiseModel(kind="tof", baseline_m=side * _u(rng, 0.01, 0.025), tof_sigma_1m_m=_u(rng, 0.0008, 0.0025, 6),
                       tof_vignetting=_u(rng, 0.3, 1.0, 3), flying_fraction=_u(rng, 0.3, 0.9, 3),
                       multipath_bias_m=_u(rng, 0.0005, 0.003, 6), multipath_height_m=_u(rng, 0.02, 0.05),
                       multipath_radius_m=_u(rng, 0.03, 0.08), **common)
@@ -215,13 +217,13 @@ def draw_scene(rng: np.random.Generator) -> SceneFactors:
     rut_depth = _u(rng, 0.003, 0.012) if ruts else 0.0
     h_hi = PIPE_MAX_HEIGHT - d / 2 - 0.004 - rut_depth
     h = _u(rng, max(0.025, d), h_hi)
-    baits = [b for b in BAITS if rng.random() < 0.4]
+    baits = [b for b in BAITS if rng.random() < 0.3]
     if not pipe and not baits:
         baits = [BAITS[int(rng.integers(len(BAITS)))]]
     grass = rng.random() < 0.5
     return SceneFactors(
         pipe=pipe, pipe_diameter_m=d, pipe_height_m=h, supports="posts" if rng.random() < 0.6 else "none",
-        post_spacing_m=_u(rng, 0.2, 0.35), pipe_albedo=_u(rng, 0.1, 0.85, 3),
+        post_spacing_m=_u(rng, 0.2, 0.35), pipe_albedo=_u(rng, 0.15, 0.85, 3),
         bend_deg=round(float(rng.uniform(0, 90)) * (1 if rng.random() < 0.5 else -1), 2),
         pipe_extends_m=(_u(rng, -0.1, 0.4), _u(rng, -0.1, 0.4)),
         slope_deg=_u(rng, 0.0, 10.0, 3), slope_azimuth_deg=_u(rng, 0.0, 360.0, 2),
