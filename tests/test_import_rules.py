@@ -2,7 +2,8 @@
 
 The aircraft's companion computer installs only numpy, OpenCV, pymavlink and pydantic: a module
 of ``onboard`` that imports the ground station, FastAPI/Starlette, SQLAlchemy, Alembic or viser
-(directly or through another onboard module) breaks the agent there, and fails this test here.
+(directly or through another onboard module) breaks the agent there, and fails this test here;
+so does matplotlib (plots are drawn with OpenCV).
 """
 
 from __future__ import annotations
@@ -25,7 +26,7 @@ def test_onboard_agent_imports_without_the_ground_station_stack() -> None:
     """The same rule at run time: importing the agent's entry points pulls in none of them."""
     code = ("import sys; import onboard.cli, onboard.agent, onboard.link.sender, onboard.perception.detector; "
             "bad = sorted(m for m in sys.modules if m.split('.')[0] in "
-            "{'gcs', 'fastapi', 'starlette', 'uvicorn', 'sqlalchemy', 'alembic', 'viser'}); print(bad)")
+            "{'gcs', 'fastapi', 'starlette', 'uvicorn', 'sqlalchemy', 'alembic', 'viser', 'matplotlib'}); print(bad)")
     r = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
     assert r.stdout.strip() == "[]"

@@ -226,7 +226,7 @@ def fly_main(argv: list[str]) -> int:
         print(f"report: {paths['report']}\nframes: {paths['csv']}\nplot:   {paths['png']}")
         if "state_csv" in paths:
             print(f"state:  {paths['state_csv']}" + (f"\nfollow: {paths['follow_png']}" if "follow_png" in paths else
-                                                     " (no follow plot: matplotlib not installed)"))
+                                                     " (no follow plot: no pipe was scored)"))
         if report.get("vision_state"):
             from onboard.perception.evaluate import format_state_tables
 

@@ -132,34 +132,60 @@ def draw_course_plot(path: str | Path, route: np.ndarray, cross_follow: float, t
 
 
 def write_follow_plot(path: str | Path, t: np.ndarray, est: np.ndarray, truth: np.ndarray, desired_cf: float,
-                      title: str = "") -> bool:
+                      title: str = "", width: int = 990, panel: int = 270) -> bool:
     """Figure 7-16: forward-follow ``d_ff`` and cross-follow ``d_cf`` distances over time (PNG).
 
     ``est`` / ``truth`` ``(M, 2)`` columns (d_ff, d_cf) in metres, NaN where no pipe segment was
-    scored; ``t`` seconds. Drawn with matplotlib when it is importable (the dev extras), else
-    nothing is written and False returned -- the aircraft does not need it.
+    scored; ``t`` seconds since take-off. Two panels sharing the time axis: truth as a grey line,
+    the vision estimate as blue dots, the desired cross-follow distance dashed green. Drawn with
+    OpenCV like :func:`draw_course_plot` (the agent never imports matplotlib: it cost the agent
+    ~45 MB at the end of every flight). Returns False when there is nothing to draw.
     """
-    try:
-        import matplotlib
-
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError:
+    t = np.asarray(t, dtype=np.float64).reshape(-1)
+    est, truth = (np.asarray(a, dtype=np.float64).reshape(-1, 2) for a in (est, truth))
+    if len(t) < 2 or not np.isfinite(truth).any():
         return False
-    fig, axes = plt.subplots(2, 1, figsize=(9, 5.5), sharex=True)
-    for ax, k, name in ((axes[0], 0, "forward-follow $d_{ff}$"), (axes[1], 1, "cross-follow $d_{cf}$")):
-        ax.plot(t, 100 * truth[:, k], color="0.6", lw=2.5, label="truth (labels)")
-        ax.plot(t, 100 * est[:, k], ".", ms=3, color="tab:blue", label="estimated (vision)")
+    left, top, gap = 80, 34, 40
+    img = np.full((top + 2 * panel + gap + 40, width, 3), 255, np.uint8)
+    t0, t1 = float(t.min()), float(max(t.max(), t.min() + 1e-6))
+    xs = left + (t - t0) / (t1 - t0) * (width - left - 20)
+    names = ("forward-follow d_ff", "cross-follow d_cf")
+    for k in range(2):
+        y0 = top + k * (panel + gap)
+        vals = np.concatenate([100 * est[:, k], 100 * truth[:, k], [100 * desired_cf] if k == 1 else []])
+        vals = vals[np.isfinite(vals)]
+        lo, hi = (float(vals.min()), float(vals.max())) if len(vals) else (0.0, 1.0)
+        pad = 0.08 * (hi - lo) + 1e-3
+        lo, hi = lo - pad, hi + pad
+
+        def py(v_cm: np.ndarray, y0: int = y0, lo: float = lo, hi: float = hi) -> np.ndarray:
+            return y0 + panel - (v_cm - lo) / (hi - lo) * panel
+
+        cv2.rectangle(img, (left, y0), (width - 20, y0 + panel), (200, 200, 200), 1)
+        for frac in (0.0, 0.5, 1.0):
+            v = lo + frac * (hi - lo)
+            cv2.putText(img, f"{v:.1f}", (8, int(py(np.array(v)) + 4)), cv2.FONT_HERSHEY_SIMPLEX, 0.4, (90, 90, 90), 1,
+                        cv2.LINE_AA)
+        cv2.putText(img, f"{names[k]}, cm", (left + 6, y0 + 16), cv2.FONT_HERSHEY_SIMPLEX, 0.5, (40, 40, 40), 1,
+                    cv2.LINE_AA)
+        ok = np.isfinite(truth[:, k])
+        pts = np.column_stack([xs[ok], py(100 * truth[ok, k])]).round().astype(np.int32)
+        if len(pts) > 1:
+            cv2.polylines(img, [pts], False, (150, 150, 150), 3, cv2.LINE_AA)
         if k == 1:
-            ax.axhline(100 * desired_cf, color="tab:green", ls="--", lw=1, label=f"desired {100 * desired_cf:g} cm")
-        ax.set_ylabel(f"{name}, cm")
-        ax.grid(alpha=0.3)
-        ax.legend(loc="upper right", fontsize=8)
-    axes[1].set_xlabel("time since take-off, s")
+            yd = int(py(np.array(100 * desired_cf)))
+            for x in range(left, width - 20, 14):
+                cv2.line(img, (x, yd), (min(x + 7, width - 20), yd), (60, 170, 60), 1)
+        ok = np.isfinite(est[:, k])
+        for x, y in np.column_stack([xs[ok], py(100 * est[ok, k])]).round().astype(int):
+            cv2.circle(img, (int(x), int(y)), 2, (200, 90, 20), -1)
+    yb = top + 2 * panel + gap + 22
+    cv2.putText(img, f"time since take-off, s: {t0:.1f} .. {t1:.1f}   grey: truth (labels)   blue: vision estimate"
+                     f"   green: desired {100 * desired_cf:g} cm", (left, yb), cv2.FONT_HERSHEY_SIMPLEX, 0.45,
+                (40, 40, 40), 1, cv2.LINE_AA)
     if title:
-        axes[0].set_title(title)
-    fig.tight_layout()
+        cv2.putText(img, title, (left, 22), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (20, 20, 20), 1, cv2.LINE_AA)
     Path(path).parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(str(path), dpi=110)
-    plt.close(fig)
+    if not cv2.imwrite(str(path), img):
+        raise OSError(f"{path}: cannot write PNG")
     return True
