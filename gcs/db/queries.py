@@ -386,6 +386,9 @@ def change_status(session: Session, alert_id: int, status: str | None, note: str
         a.status_at = now
     if note is not None:
         a.status_note = note
+    # the row's version: a client keeps the alert with the newest updated_at, so an event read
+    # before this change (published after it) cannot undo it on the dashboard
+    a.updated_at = max(float(a.updated_at or 0.0), now)
     session.commit()
     session.refresh(a)
     return a, change

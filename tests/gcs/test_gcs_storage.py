@@ -125,3 +125,27 @@ def test_writer_batches_off_the_caller_thread(tmp_path: Path) -> None:
     assert submit_s < 0.05  # submit never waits for the database
     assert len(seen) == 200 and caller not in seen
     assert w.m_batches.total() < 50  # batched: far fewer transactions than operations
+
+
+def test_status_change_is_a_newer_row_version(tmp_path: Path) -> None:
+    """An operator's change bumps ``updated_at``: the dashboard keeps the newest version of an
+    alert, so an ``alert.update`` read from the row before the change and published after it
+    cannot turn an acknowledged alert back into a new one on screen."""
+    from gcs.db.queries import alert_to_dict, change_status
+
+    engine = make_engine(f"sqlite:///{tmp_path / 'v.db'}")
+    upgrade(engine)
+    w = DBWriter(engine, tmp_path, DBSettings(flush_ms=1))
+    w.start()
+    w.submit(Op("flight", {"vehicle_id": "uav1", "key": "f1", "started_at": 100.0, "last_frame_at": 100.0,
+                           "frames": 1}))
+    w.submit(Op("alert", _alert("k1", _first=True, updated_at=time.time() - 5.0)))  # last observation 5 s ago
+    assert w.flush()
+    w.stop()
+    with Session(engine) as s:
+        a = s.execute(select(Alert)).scalar_one()
+        stale = alert_to_dict(a)  # what a concurrent alert.update event carries
+        a, _ = change_status(s, a.id, "acknowledged", None, "alice")
+        fresh = alert_to_dict(a)
+    assert stale["status"] == "new" and fresh["status"] == "acknowledged"
+    assert fresh["updated_at"] > stale["updated_at"]  # ISO 8601 UTC strings order as times

@@ -64,6 +64,7 @@ export class AlertsPanel {
     this.list = $('#alert-list');
     this.dialog = $('#alert-dialog');
     this.detailId = null;
+    this.versions = new Map();  // alert id -> newest updated_at seen (ms): older events are stale
     this.pendingEvents = null;
     this.bind();
   }
@@ -149,6 +150,10 @@ export class AlertsPanel {
       const news = await api('/alerts?status=new&limit=1000&sort=-first_seen');
       if (this.pendingEvents !== pending) return;  // a newer reload superseded this one
       this.alerts = new Map((res.items || []).map((a) => [String(a.id), a]));
+      for (const [id, a] of this.alerts) {
+        const v = parseTime(a.updated_at);
+        if (v !== null && v > (this.versions.get(id) ?? -Infinity)) this.versions.set(id, v);
+      }
       this.newIds = new Set((news.items || []).map((a) => String(a.id)));
       this.pendingEvents = null;
       for (const [type, data] of pending) this.onEvent(type, data);
@@ -165,6 +170,11 @@ export class AlertsPanel {
     const a = type === 'alert.status' ? data && data.alert : data;
     if (!a || a.id === undefined) return;
     const id = String(a.id);
+    // Events of one alert can arrive out of order (the station reads a row, an operator's change
+    // commits, then the station's event goes out): the newest row version wins, never the last event.
+    const version = parseTime(a.updated_at);
+    if (version !== null && version < (this.versions.get(id) ?? -Infinity)) return;
+    if (version !== null) this.versions.set(id, version);
     const isNew = type === 'alert.new' && !this.alerts.has(id);
     if (a.status === 'new') this.newIds.add(id); else this.newIds.delete(id);
     if (this.matches(a)) this.alerts.set(id, a); else this.alerts.delete(id);
