@@ -3,17 +3,28 @@
 Each in-right-of-way object of a frame (:class:`~gcs.detect.types.Intruder`) is associated
 with a track by greedy nearest-neighbour assignment inside a gate:
 
-- **world mode** (the frame has a pose): horizontal distance between the objects' footprint
-  centres in the world frame; the gate is ``0.75 x`` the larger footprint length (an object
-  coming into view grows from the border, its centre moves by up to half its length) plus an
-  allowance for moving objects;
+- **world mode** (the frame has a pose): horizontal distance between the object's footprint
+  centre in the world frame and the track's -- the nearer of its position estimate and its
+  last observation (frame-to-frame continuity); the gate is ``0.75 x`` the larger footprint
+  length (an object coming into view grows from the border, its centre moves by up to half
+  its length) plus an allowance for moving objects;
 - **camera mode** (no pose): 3D distance of the centroids in the camera frame, with a gate
   that also grows with the time since the track was last seen (the aircraft moves).
 
 A track becomes an alert once it has ``confirm_frames`` observations within
 ``confirm_window_s`` (single-frame noise never raises an alert). It *ends* when unseen for
 ``end_after_s``; an ended track that is seen again within ``reassociate_s`` and
-``reassociate_m`` (world mode) re-opens the same alert. The tracker is pure: it returns
+``reassociate_m`` (world mode) re-opens the same alert.
+
+The position estimate weighs each footprint centre by how much of the object it saw: a
+footprint cut by the image border is biased towards the visible part by up to half the
+object's length, a whole one only by depth noise, so border-cut centres count
+:data:`BORDER_WEIGHT` of a whole one and the first whole view replaces an estimate made of
+cut ones. (A plain running mean let the cut views of one pass -- an object leaving the image
+-- and of the next -- the object entering it from the other side -- differ by up to the
+object's length: the second frame of the new pass then fell outside the gate and made a
+second alert, as after a ground-station restart with an intruder half in view.)
+The tracker is pure: it returns
 :class:`TrackEvent` s and does no I/O; :mod:`gcs.alerts.service` stores and publishes them.
 """
 
@@ -32,6 +43,13 @@ __all__ = ["AlertTracker", "Track", "TrackEvent"]
 
 #: Objects may move (a car driving through the right-of-way): allowance in full-scale m/s.
 MOVING_OBJECT_MPS = 3.0
+#: Weight of a border-cut footprint centre in the position estimate, relative to a whole one:
+#: its bias is up to half the object's length (9 cm for a 1:50 truck) against a few mm of depth
+#: noise for a whole footprint, so ten cut views count as one whole view.
+BORDER_WEIGHT = 0.1
+#: Cap of the position estimate's weight (in whole views): the newest ~20 views dominate, so a
+#: slowly moving object stays followed.
+MAX_POSITION_WEIGHT = 20.0
 
 
 @dataclass
@@ -67,6 +85,9 @@ class Track:
     last_obs_t: float = -np.inf
     distance_min: float | None = None
     recent_hits: list[float] = field(default_factory=list)
+    last_world: np.ndarray | None = None  # footprint centre of the last observation, world frame
+    position_weight: float = 0.0  # weight of ``world_pos`` in whole views (see the module doc)
+    whole_seen: bool = False  # has ``world_pos`` a view of the whole object in it
 
     @property
     def class_name(self) -> str:
@@ -117,6 +138,10 @@ class AlertTracker:
         """Add a track loaded from storage (after a restart): confirmed, ended until seen again."""
         track.confirmed = True
         track.ended = True
+        if track.world_pos is not None:
+            track.last_world = track.world_pos
+            track.position_weight = max(track.position_weight, min(float(track.hits), MAX_POSITION_WEIGHT))
+            track.whole_seen = True  # what was reported: a later whole view refines it, never replaces it
         self.tracks.append(track)
 
     # --------------------------------------------------------------- update
@@ -130,10 +155,27 @@ class AlertTracker:
 
     @staticmethod
     def _distance(tr: Track, obj: Intruder, world: bool) -> float:
+        """World mode: horizontal metres from the object's footprint centre to the nearer of the
+        track's position estimate and its last observation; camera mode: 3D centroid distance."""
         if world and tr.world_pos is not None and obj.world_position is not None:
-            d = tr.world_pos[:2] - obj.world_position[:2]
-            return float(np.hypot(d[0], d[1]))
+            refs = [tr.world_pos] if tr.last_world is None else [tr.world_pos, tr.last_world]
+            return min(float(np.hypot(*(r[:2] - obj.world_position[:2]))) for r in refs)
         return float(np.linalg.norm(tr.camera_pos - obj.position))
+
+    @staticmethod
+    def _update_position(tr: Track, obj: Intruder) -> None:
+        """Fold the object's footprint centre into the track's weighted estimate (module doc)."""
+        if obj.world_position is None:
+            return
+        w_pos = np.asarray(obj.world_position, dtype=np.float64)
+        tr.last_world = w_pos
+        whole = not obj.touches_border
+        if tr.world_pos is None or (whole and not tr.whole_seen):
+            tr.world_pos, tr.position_weight, tr.whole_seen = w_pos, (1.0 if whole else BORDER_WEIGHT), whole
+            return
+        w = 1.0 if whole else BORDER_WEIGHT
+        tr.position_weight = min(tr.position_weight + w, MAX_POSITION_WEIGHT)
+        tr.world_pos = tr.world_pos + (w_pos - tr.world_pos) * (w / tr.position_weight)
 
     def update(self, objects: list[Intruder], t: float, wall: float, frame: int) -> list[TrackEvent]:
         """Associate this frame's intruders (in the right-of-way); returns the track events."""
@@ -181,8 +223,7 @@ class AlertTracker:
             tr = Track(
                 key=f"{self.key_prefix}{uuid.uuid4().hex[:16]}",
                 first_t=t, last_t=t, first_wall=wall, last_wall=wall,
-                camera_pos=np.asarray(obj.position, dtype=np.float64),
-                world_pos=None if obj.world_position is None else np.asarray(obj.world_position, dtype=np.float64),
+                camera_pos=np.asarray(obj.position, dtype=np.float64), world_pos=None,
                 length=float(max(obj.size[0], obj.size[1])), hits=0,
             )
             self.tracks.append(tr)
@@ -195,10 +236,7 @@ class AlertTracker:
         tr.hits += 1
         tr.last_t, tr.last_wall, tr.last_frame = t, wall, frame
         tr.camera_pos = np.asarray(obj.position, dtype=np.float64)
-        if obj.world_position is not None:
-            w = np.asarray(obj.world_position, dtype=np.float64)
-            # running mean: the footprint centre settles as more of the object comes into view
-            tr.world_pos = w if tr.world_pos is None else tr.world_pos + (w - tr.world_pos) / min(tr.hits, 20)
+        self._update_position(tr, obj)
         tr.length = max(tr.length, float(max(obj.size[0], obj.size[1])))
         tr.class_votes[obj.class_name] = tr.class_votes.get(obj.class_name, 0.0) + float(obj.score)
         tr.score_max = max(tr.score_max, float(obj.score))

@@ -163,7 +163,19 @@ class DBWriter:
 
     # ------------------------------------------------------------- control
     def start(self) -> None:
+        """Replay the journal once, here, then start the writer thread.
+
+        The replay comes first so that nothing reads the database before it: the station looks up
+        the flight to resume and its recent alerts on the first frame after a restart, and an
+        alert journaled during an outage before a crash, still in the journal while the writer
+        thread replays it, was missed there and raised a second time. (A database still down is
+        retried by the thread as before.)
+        """
         if self._thread is None:
+            try:
+                self._replay_spool()
+            except Exception:  # noqa: BLE001 - the thread retries; start-up must not fail on it
+                log.exception("database writer: journal replay at start failed")
             self._thread = threading.Thread(target=self._run, name="gcs-db-writer", daemon=True)
             self._thread.start()
 

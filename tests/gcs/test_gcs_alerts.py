@@ -143,3 +143,25 @@ def test_metrics_render_prometheus_text() -> None:
     assert 'gcs_test_seconds_bucket{le="0.01"} 1' in text and 'gcs_test_seconds_bucket{le="+Inf"} 3' in text
     assert "gcs_test_seconds_count 3" in text and "gcs_test_gauge 3" in text
     assert h.quantile(0.5) == 0.05
+
+
+def test_seen_leaving_then_entering_cut_by_the_border_is_one_alert() -> None:
+    """The SIGKILL-restart duplicate (issue 15): a truck first seen only as it leaves the image
+    (cut by the border: centres biased towards its far end), then, on the next pass, entering
+    from the other side (biased the other way, up to its length apart) -- one alert."""
+    tr = AlertTracker(AlertSettings(end_after_s=5.0), scale=0.02, row_distance=0.15)
+    kinds: list[str] = []
+    t = 0.0
+    for i, n in enumerate(np.linspace(3.15, 3.19, 6)):  # leaving: the visible part shrinks to its north end
+        t = i / 15
+        kinds += [ev.kind for ev in tr.update([_obj(n, 0.09, "truck", border=True)], t, t, i)]
+    for k in range(1, 120):  # 8 s out of view
+        kinds += [ev.kind for ev in tr.update([], t + k / 15, t + k / 15, 0)]
+    t0 = t + 8.0
+    entering = [*np.linspace(3.02, 3.07, 8), *[3.1] * 10]  # cut by the top border, then whole
+    for i, n in enumerate(entering):
+        obj = _obj(float(n), 0.09, "truck", border=i < 8)
+        kinds += [ev.kind for ev in tr.update([obj], t0 + i / 15, t0 + i / 15, 200 + i)]
+    assert kinds.count("new") == 1 and kinds.count("reopen") == 1, kinds
+    (track,) = tr.active
+    assert abs(track.world_pos[0] - 3.1) < 0.01  # the whole view replaced the cut ones
