@@ -492,6 +492,7 @@ class GroundStation:
         self.m_intruders.inc(len(result.intruders), vehicle=st.vehicle_id)
         with st.track_lock:
             events = st.tracker.update(result.intruders, t_sensor, now, int(frame.frame))
+            self._keep_evidence(st, frame, result)
             for ev in events:
                 self._emit(st, ev, frame)
         st.last_result = result
@@ -544,19 +545,42 @@ class GroundStation:
                 d.update(lat=float(lat), lon=float(lon), alt=float(alt))
         return d
 
+    def _keep_evidence(self, st: VehicleState, frame: FrameLike, result: FrameInterference) -> None:
+        """Keep, with each track whose best observation is from this frame, this frame's image
+        and its pipe / right-of-way overlay: the snapshot is drawn on the image the box was
+        measured on, whenever it is written (an alert is confirmed frames after its best view).
+
+        The image is the decoded array itself (no copy); the track drops it once the snapshot
+        is handed to the writer, so only tentative tracks hold one for long (<= the confirm window).
+        """
+        rgb = getattr(frame, "rgb", None)
+        if rgb is None or st.tracker is None or not result.intruders:
+            return
+        mine = {id(o) for o in result.intruders}
+        overlay: tuple[list, list] | None = None
+        for tr in st.tracker.tracks:
+            best = tr.best_intruder
+            if best is None or best is tr.best_image_of or id(best) not in mine:
+                continue
+            if overlay is None:
+                overlay = overlay_px(st.camera, getattr(frame, "detection", None), st.mission)
+            tr.best_image, tr.best_image_of = (rgb, *overlay), best
+
     def _emit(self, st: VehicleState, ev: TrackEvent, frame: FrameLike | None) -> None:
         tr = ev.track
         active = ev.kind != "end"
         data = self._alert_data(st, tr, active)
         image = None
-        if ev.snapshot and frame is not None and tr.best_intruder is not None:
-            rgb = getattr(frame, "rgb", None)
-            if rgb is not None:
+        if ev.snapshot and tr.best_intruder is not None:
+            if tr.best_image is not None and tr.best_image_of is tr.best_intruder:
+                rgb, pipe_px, row_px = tr.best_image
+                tr.best_image = None  # handed to the writer
                 a = self.settings.alerts
                 safe_key = tr.key.replace(":", "_").replace("/", "_")
                 image = SnapshotImage(rgb=rgb, bbox=tr.best_intruder.bbox,
                                       relpath=f"snapshots/{_safe(st.vehicle_id)}/{_safe(st.flight_key)}/{safe_key}",
-                                      quality=a.snapshot_quality, thumb_px=a.thumbnail_px)
+                                      quality=a.snapshot_quality, thumb_px=a.thumbnail_px,
+                                      pipe_px=pipe_px, row_px=row_px)
                 data.update(frame=tr.best_frame, bbox=[int(v) for v in tr.best_intruder.bbox],
                             snapshot_score=tr.best_quality)
             elif ev.kind == "new":
@@ -771,10 +795,36 @@ class GroundStation:
                 "track": [[round(v, 3) for v in p] for p in list(st.track)], "alerts": alerts}
 
 
+def overlay_px(cam: CameraModel | None, det: PipelineDetection | None,
+               mission: Mission | None) -> tuple[list, list]:
+    """``(pipe, row)`` overlay of a frame in RGB pixels: the visible pipe centre lines
+    (``[[u, v], [u, v]]`` each) and, with a ground plane and a mission, the right-of-way
+    quadrilateral of each (``row_distance`` either side of the centre line dropped onto the plane)."""
+    pipe: list = []
+    polys: list = []
+    if cam is None or det is None or not det.segments:
+        return pipe, polys
+    segs = np.stack([s.endpoints for s in det.segments])
+    uv = cam.project_to_rgb(segs.reshape(-1, 3)).reshape(-1, 2, 2)
+    pipe = [[[round(float(a), 1) for a in p] for p in s] for s in uv if np.all(np.isfinite(s))]
+    if det.plane is not None and mission is not None:
+        n = np.asarray(det.plane[:3], dtype=np.float64)
+        for s in segs:
+            side = np.cross(n, s[1] - s[0])
+            norm = np.linalg.norm(side)
+            if norm <= 0:
+                continue
+            side = side / norm * mission.row_distance
+            ground = s - (s @ n + det.plane[3])[:, None] * n  # centre line dropped onto the plane
+            q = cam.project_to_rgb(np.array([ground[0] + side, ground[1] + side, ground[1] - side, ground[0] - side]))
+            if np.all(np.isfinite(q)):
+                polys.append([[round(float(a), 1) for a in p] for p in q])
+    return pipe, polys
+
+
 def frame_event_data(st: VehicleState, frame: FrameLike, result: FrameInterference | None) -> dict[str, Any]:
     """The ``frame`` event: overlay geometry in RGB pixels (docs/api.md)."""
     det = getattr(frame, "detection", None)
-    cam = st.camera
     rgb = getattr(frame, "rgb", None)
     d: dict[str, Any] = {
         "vehicle_id": st.vehicle_id, "flight_id": st.flight_id, "frame": int(frame.frame),
@@ -784,26 +834,7 @@ def frame_event_data(st: VehicleState, frame: FrameLike, result: FrameInterferen
         "pipeline": bool(det.pipeline) if det is not None else False, "segments_px": [], "row_px": [],
         "intruders": [], "stale": False, "complete": bool(getattr(frame, "complete", True)),
     }
-    if cam is not None and det is not None and det.segments:
-        segs = np.stack([s.endpoints for s in det.segments])
-        uv = cam.project_to_rgb(segs.reshape(-1, 3)).reshape(-1, 2, 2)
-        d["segments_px"] = [[[round(float(a), 1) for a in p] for p in s] for s in uv if np.all(np.isfinite(s))]
-        if det.plane is not None and st.mission is not None:
-            n = np.asarray(det.plane[:3], dtype=np.float64)
-            polys = []
-            for s in segs:
-                axis = s[1] - s[0]
-                side = np.cross(n, axis)
-                norm = np.linalg.norm(side)
-                if norm <= 0:
-                    continue
-                side = side / norm * st.mission.row_distance
-                ground = s - (s @ n + det.plane[3])[:, None] * n  # centre line dropped onto the plane
-                quad = np.array([ground[0] + side, ground[1] + side, ground[1] - side, ground[0] - side])
-                q = cam.project_to_rgb(quad)
-                if np.all(np.isfinite(q)):
-                    polys.append([[round(float(a), 1) for a in p] for p in q])
-            d["row_px"] = polys
+    d["segments_px"], d["row_px"] = overlay_px(st.camera, det, st.mission)
     if result is not None and st.tracker is not None:
         for obj in result.intruders:
             tr = _track_of(st.tracker, obj)

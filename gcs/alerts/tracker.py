@@ -32,7 +32,7 @@ from __future__ import annotations
 
 import uuid
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Any, Literal
 
 import numpy as np
 
@@ -88,6 +88,11 @@ class Track:
     last_world: np.ndarray | None = None  # footprint centre of the last observation, world frame
     position_weight: float = 0.0  # weight of ``world_pos`` in whole views (see the module doc)
     whole_seen: bool = False  # has ``world_pos`` a view of the whole object in it
+    #: the evidence of ``best_intruder``: the image its box was measured on and the pipe /
+    #: right-of-way overlay of that frame (set by the station, which owns the frames; the
+    #: tracker never reads it). Dropped once the snapshot is handed to the writer.
+    best_image: Any = None
+    best_image_of: Intruder | None = None  # the observation ``best_image`` belongs to
 
     @property
     def class_name(self) -> str:

@@ -55,13 +55,20 @@ SNAPSHOT_COLUMNS = ("frame", "bbox", "snapshot_path", "thumbnail_path", "snapsho
 
 @dataclass
 class SnapshotImage:
-    """An RGB frame and the object's box (RGB pixels) to store as the alert's best snapshot."""
+    """An RGB frame and the object's box (RGB pixels) to store as the alert's best snapshot.
+
+    ``rgb`` must be the image the box was measured on (the station keeps it with the track's
+    best observation). ``pipe_px`` / ``row_px``: the pipe centre lines and right-of-way
+    polygons of that frame, RGB pixels, drawn as the overlay (empty: none known).
+    """
 
     rgb: np.ndarray
     bbox: tuple[int, int, int, int]
     relpath: str  # under the data directory, without extension
     quality: int = 88
     thumb_px: int = 160
+    pipe_px: list = field(default_factory=list)
+    row_px: list = field(default_factory=list)
 
 
 @dataclass
@@ -103,21 +110,59 @@ def _dialect_insert(conn: Connection, table: Table):  # noqa: ANN202 - dialect I
     return None
 
 
+#: Overlay colours (BGR): the box, the pipe centre line, the right-of-way outline.
+BOX_BGR, PIPE_BGR, ROW_BGR = (0, 0, 255), (0, 220, 255), (80, 220, 80)
+
+
+def draw_overlay(img: np.ndarray, snap: SnapshotImage) -> np.ndarray:
+    """A copy of ``img`` with the right-of-way outline, the pipe centre lines and the box drawn."""
+    out = img.copy()
+    for poly in snap.row_px:
+        pts = np.round(np.asarray(poly, dtype=np.float64)).astype(np.int32).reshape(-1, 1, 2)
+        if len(pts) >= 3:
+            cv2.polylines(out, [pts], True, ROW_BGR, 2, cv2.LINE_AA)
+    for seg in snap.pipe_px:
+        (a, b) = np.round(np.asarray(seg, dtype=np.float64)).astype(np.int32)
+        cv2.line(out, (int(a[0]), int(a[1])), (int(b[0]), int(b[1])), PIPE_BGR, 2, cv2.LINE_AA)
+    u, v, w, h = (int(x) for x in snap.bbox)
+    cv2.rectangle(out, (u - 1, v - 1), (u + w, v + h), BOX_BGR, 1 if max(w, h) < 24 else 2)
+    return out
+
+
+def thumbnail(img: np.ndarray, snap: SnapshotImage) -> np.ndarray:
+    """The object and its surroundings, cropped from the full-resolution image.
+
+    The crop is square, three times the box's larger side (the ground around an object is what
+    an operator judges it by) and at least ``thumb_px / 4`` pixels (a 4 px person still shows
+    its surroundings); it is scaled to ``thumb_px`` with cubic interpolation when enlarged.
+    The box is drawn on it, one pixel wide at thumbnail scale.
+    """
+    H, W = img.shape[:2]
+    u, v, w, h = (int(x) for x in snap.bbox)
+    side = int(min(max(3 * max(w, h), snap.thumb_px // 4, 8), max(H, W)))
+    cu, cv_ = u + w / 2, v + h / 2
+    x0 = int(np.clip(round(cu - side / 2), 0, max(W - side, 0)))
+    y0 = int(np.clip(round(cv_ - side / 2), 0, max(H - side, 0)))
+    crop = img[y0:y0 + side, x0:x0 + side]
+    if crop.size == 0:
+        crop, x0, y0 = img, 0, 0
+    s = snap.thumb_px / max(crop.shape[:2])
+    thumb = cv2.resize(crop, (max(1, round(crop.shape[1] * s)), max(1, round(crop.shape[0] * s))),
+                       interpolation=cv2.INTER_AREA if s < 1 else cv2.INTER_CUBIC)
+    p0 = (int(round((u - x0) * s)) - 1, int(round((v - y0) * s)) - 1)
+    p1 = (int(round((u + w - x0) * s)), int(round((v + h - y0) * s)))
+    cv2.rectangle(thumb, p0, p1, BOX_BGR, 1)
+    return thumb
+
+
 def write_snapshot(data_dir: Path, snap: SnapshotImage) -> tuple[str, str]:
-    """Write ``relpath.jpg`` (frame with the box drawn) and ``relpath_thumb.jpg``; returns both paths."""
+    """Write ``relpath.jpg`` (the frame with the overlay and the box) and ``relpath_thumb.jpg``
+    (:func:`thumbnail`); returns both paths relative to ``data_dir``."""
     img = np.ascontiguousarray(snap.rgb)
     if img.ndim == 2:
         img = cv2.cvtColor(img, cv2.COLOR_GRAY2BGR)
-    u, v, w, h = (int(x) for x in snap.bbox)
-    full = img.copy()
-    cv2.rectangle(full, (u, v), (u + w - 1, v + h - 1), (0, 0, 255), 2)
-    pad = max(8, int(0.25 * max(w, h)))
-    crop = img[max(0, v - pad): v + h + pad, max(0, u - pad): u + w + pad]
-    if crop.size == 0:
-        crop = img
-    s = snap.thumb_px / max(crop.shape[:2])
-    thumb = cv2.resize(crop, (max(1, round(crop.shape[1] * s)), max(1, round(crop.shape[0] * s))),
-                       interpolation=cv2.INTER_AREA if s < 1 else cv2.INTER_LINEAR)
+    full = draw_overlay(img, snap)
+    thumb = thumbnail(img, snap)
     rel_full, rel_thumb = snap.relpath + ".jpg", snap.relpath + "_thumb.jpg"
     path = data_dir / rel_full
     path.parent.mkdir(parents=True, exist_ok=True)
