@@ -6,8 +6,9 @@ Starts, each in its own process group:
    dashboard and 3D view) with a fresh data directory;
 2. the aircraft: the onboard agent flying the thesis scenario with intruders in closed loop
    (``python -m onboard fly --sim --scenario flight5 --gcs HOST:PORT --key-file K``): it
-   starts the simulated autopilot (its own child), takes off, finds the pipe, follows it and
-   loiters at its end until stopped, streaming every frame with its MAVLink telemetry and
+   starts the simulated autopilot (its own child), takes off, finds the pipe, follows it,
+   holds ``--end-hold`` s at its end and lands there; the demo then flies it again, and again,
+   until Ctrl-C (``--end-hold inf``: one flight that holds at the end until stopped), streaming every frame with its MAVLink telemetry and
    navigator state to the ground station over the authenticated UDP link and obeying the
    dashboard's commands (loiter, resume, RTL, offset); its report is written on exit to
    ``DATA_DIR/flight/report.json`` (CSV and plot beside it);
@@ -24,6 +25,7 @@ import argparse
 import contextlib
 import json
 import logging
+import math
 import os
 import signal
 import subprocess
@@ -155,15 +157,24 @@ def first_alert(http: str) -> dict[str, object] | None:
     return items[0] if isinstance(items, list) and items and isinstance(items[0], dict) else None
 
 
-def aircraft_argv(py: str, scenario: str, udp: str, key_file: Path, data_dir: Path, extra: list[str]) -> list[str]:
+def aircraft_argv(py: str, scenario: str, udp: str, key_file: Path, data_dir: Path, extra: list[str],
+                  end_hold: float = math.inf) -> list[str]:
     """The aircraft: ``onboard fly`` in closed loop on the simulator, streaming to ``udp``.
 
-    It holds at the end of the pipeline until stopped (``--end-hold inf``) so the operator can
-    keep commanding it; ``extra`` (``--aircraft-arg``) comes last and so overrides.
+    It holds ``end_hold`` s at the end of the pipeline (``inf``: until stopped, so the operator
+    can keep commanding it); ``extra`` (``--aircraft-arg``) comes last and so overrides.
     """
     return [py, "-m", "onboard", "fly", "--sim", "--scenario", scenario, "--gcs", udp, "--key-file", str(key_file),
-            "--end-hold", "inf", "--max-duration", "inf", "--report", str(data_dir / "flight" / "report.json"),
+            "--end-hold", str(end_hold), "--max-duration", "inf", "--report", str(data_dir / "flight" / "report.json"),
             "--sim-log", str(data_dir / "logs" / "autopilot.log"), *extra]
+
+
+def flight_completed(report: Path) -> bool:
+    """True when the aircraft's report says it flew the route to the end (not RTL, not stopped)."""
+    try:
+        return bool(json.loads(report.read_text()).get("completed"))
+    except (OSError, ValueError, AttributeError):
+        return False
 
 
 def _make_key(path: Path, vehicle: str) -> Path:
@@ -184,6 +195,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("--data-dir", type=Path, default=None, help="ground station data (default: a new temporary dir)")
     p.add_argument("--duration", type=float, default=0.0, help="stop after this many seconds (0 = until Ctrl-C)")
     p.add_argument("--aircraft-arg", action="append", default=[], help="extra argument for the aircraft command")
+    p.add_argument("--end-hold", type=float, default=10.0,
+                   help="seconds the aircraft holds at the end of the pipe before the demo flies it again "
+                        "(default %(default)s; inf = one flight, holding until Ctrl-C)")
     return p
 
 
@@ -213,7 +227,8 @@ def demo_main(argv: list[str]) -> int:
             print(f"demo: the ground station did not start; see {gcs.log_path}", file=sys.stderr)
             return 1
         t_gcs = time.monotonic() - t0
-        group.start("aircraft", aircraft_argv(py, args.scenario, args.udp, key, data_dir, args.aircraft_arg), logs)
+        air_argv = aircraft_argv(py, args.scenario, args.udp, key, data_dir, args.aircraft_arg, args.end_hold)
+        group.start("aircraft", air_argv, logs)
         cfg = _get_json(f"http://{args.http}/ui/config.json")
         port = cfg.get("viz3d_port") if isinstance(cfg, dict) else None
         host = args.http.rpartition(":")[0] or "127.0.0.1"
@@ -226,8 +241,14 @@ def demo_main(argv: list[str]) -> int:
         alert_seen = False
         air = group.children[-1]
         air_done = False
+        flights = 1
         while not stop["now"]:
             if not air_done and air.proc is not None and air.proc.poll() is not None:
+                if math.isfinite(args.end_hold) and flight_completed(data_dir / "flight" / "report.json"):
+                    flights += 1
+                    print(f"  flight {flights - 1} completed; flying the route again (flight {flights})", flush=True)
+                    air = group.start("aircraft", air_argv, logs)
+                    continue
                 air_done = True
                 print(f"  the aircraft finished (exit {air.proc.returncode}, see {air.log_path}); the ground station "
                       "keeps running for review -- Ctrl-C to stop", flush=True)

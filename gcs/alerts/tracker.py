@@ -12,7 +12,9 @@ with a track by greedy nearest-neighbour assignment inside a gate:
   that also grows with the time since the track was last seen (the aircraft moves).
 
 A track becomes an alert once it has ``confirm_frames`` observations within
-``confirm_window_s`` (single-frame noise never raises an alert). It *ends* when unseen for
+``confirm_window_s``, seen in consecutive processed frames with at most
+:data:`TENTATIVE_MAX_MISSES` frame missed in between (single-frame noise never raises an alert,
+nor does a blob that the detector reports now and then at one place: see the constant). It *ends* when unseen for
 ``end_after_s``; an ended track that is seen again within ``reassociate_s`` and
 ``reassociate_m`` (world mode) re-opens the same alert.
 
@@ -43,6 +45,13 @@ __all__ = ["AlertTracker", "Track", "TrackEvent"]
 
 #: Objects may move (a car driving through the right-of-way): allowance in full-scale m/s.
 MOVING_OBJECT_MPS = 3.0
+#: Processed frames a tentative track may go unseen before it is dropped. An intruder in view is
+#: detected in nearly every frame (per-frame sensitivity 94-99 % on the simulated flights, all
+#: phases), so two misses in a row are rare (< 1 %); the false alerts of RTL (issue 20: hoses seen
+#: from 1.58 m, where the depth noise reaches the smallest intruder height and blobs are 1-2 px)
+#: came from blobs reported in one frame of 5-12 at the same place, and confirmed because two such
+#: frames fell within ``confirm_window_s``.
+TENTATIVE_MAX_MISSES = 1
 #: Weight of a border-cut footprint centre in the position estimate, relative to a whole one:
 #: its bias is up to half the object's length (9 cm for a 1:50 truck) against a few mm of depth
 #: noise for a whole footprint, so ten cut views count as one whole view.
@@ -86,6 +95,7 @@ class Track:
     distance_min: float | None = None
     recent_hits: list[float] = field(default_factory=list)
     last_world: np.ndarray | None = None  # footprint centre of the last observation, world frame
+    misses: int = 0  # processed frames in a row without an observation (tentative tracks)
     position_weight: float = 0.0  # weight of ``world_pos`` in whole views (see the module doc)
     whole_seen: bool = False  # has ``world_pos`` a view of the whole object in it
     #: the evidence of ``best_intruder``: the image its box was measured on and the pipe /
@@ -205,6 +215,9 @@ class AlertTracker:
             used_t.add(i)
             used_o.add(j)
             events.extend(self._observe(live[i], objects[j], t, wall, frame))
+        for i, tr in enumerate(live):
+            if i not in used_t and not tr.confirmed:
+                tr.misses += 1
         for j, obj in enumerate(objects):
             if j in used_o:
                 continue
@@ -239,6 +252,7 @@ class AlertTracker:
     def _observe(self, tr: Track, obj: Intruder, t: float, wall: float, frame: int) -> list[TrackEvent]:
         s = self.settings
         tr.hits += 1
+        tr.misses = 0
         tr.last_t, tr.last_wall, tr.last_frame = t, wall, frame
         tr.camera_pos = np.asarray(obj.position, dtype=np.float64)
         self._update_position(tr, obj)
@@ -283,7 +297,7 @@ class AlertTracker:
         for tr in self.tracks:
             age = t - tr.last_t
             if not tr.confirmed:
-                if age <= s.confirm_window_s:
+                if age <= s.confirm_window_s and tr.misses <= TENTATIVE_MAX_MISSES:
                     keep.append(tr)
                 continue
             if not tr.ended and age > s.end_after_s:

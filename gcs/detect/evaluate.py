@@ -17,6 +17,11 @@ satisfy exactly these: 22 / (22 + 177) = 11.06 %). Processing rate = 1000 / mean
 Class accuracy: detected intruders are matched to labelled objects by RGB box overlap; among
 those matched to a third-party object, the fraction whose class is right (``unknown`` is wrong).
 
+Phases: a recording of a flight phase (``python -m onboard.sim record --phase``: take-off,
+loiter, RTL, landing, hover at the end) labels each frame with its ``phase`` (frames without
+one are ``follow``); every figure is also counted per phase (a frame's counts go to its phase,
+an alert to the phase of the frame that confirmed it) and the report ends with a per-phase table.
+
 Alerts: the detections are replayed through :class:`gcs.alerts.tracker.AlertTracker` (world
 positions from ``local_ned``), each alert is attributed to the labelled object most of its
 observations matched, and we count alerts per in-ROW intruder (the simulated flights pass over
@@ -42,7 +47,7 @@ from onboard.camera import CameraModel, load_camera
 from onboard.dataset import read_labels, read_list
 from onboard.mission import mission_for_flight
 
-__all__ = ["Evaluation", "evaluate_flight", "format_report", "merge"]
+__all__ = ["Evaluation", "evaluate_flight", "format_phases", "format_report", "merge"]
 
 
 @dataclass
@@ -66,6 +71,31 @@ class Evaluation:
     false_alerts: int = 0
     fp_frames: list[int] = field(default_factory=list)
     fn_frames: list[int] = field(default_factory=list)
+    phases: dict[str, Evaluation] = field(default_factory=dict)  # the same figures per flight phase
+
+    def count_frame(self, present: bool, ignored: bool, detected: bool, frame: int, ms: float) -> None:
+        """Count one frame: present / left out / absent, detected or not (module doc)."""
+        self.frames += 1
+        self.ms.append(ms)
+        if present:
+            if detected:
+                self.tp += 1
+            else:
+                self.fn += 1
+                self.fn_frames.append(frame)
+        elif ignored:
+            self.ignored += 1
+        elif detected:
+            self.fp += 1
+            self.fp_frames.append(frame)
+        else:
+            self.tn += 1
+
+    def phase(self, name: str) -> Evaluation:
+        ev = self.phases.get(name)
+        if ev is None:
+            ev = self.phases[name] = Evaluation(name)
+        return ev
 
     @staticmethod
     def _ratio(a: int, b: int) -> float:
@@ -109,6 +139,7 @@ class Evaluation:
             "intruders": self.intruders, "alerts": self.alerts, "exactly_one": self.exactly_one,
             "missed": self.missed, "duplicated": self.duplicated, "false_alerts": self.false_alerts,
             "fp_frames": self.fp_frames[:50], "fn_frames": self.fn_frames[:50],
+            **({"phases": {k: v.to_json() for k, v in self.phases.items()}} if self.phases else {}),
         }
 
 
@@ -207,15 +238,14 @@ def evaluate_flight(flight: str | Path, detections: str | Path, min_visible: flo
                            row_distance=mission.row_distance)
     ev = Evaluation(flight.name)
     track_truth: dict[str, collections.Counter] = collections.defaultdict(collections.Counter)
-    confirmed: set[str] = set()
+    confirmed: dict[str, str] = {}  # alert (track key) -> phase of the frame that confirmed it
     in_row_ids: set[int] = set()
     for lab in labels:
         f = int(lab["frame"])
         det = by_frame.get(f)
         if det is None:
             continue
-        ev.frames += 1
-        ev.ms.append(float(det.get("ms", 0.0)))
+        phase = str(lab.get("phase") or "follow")
         objs = [o for o in lab.get("intruders", [])]
         present_any = [o for o in objs if o.get("third_party", True) and o.get("in_row")]
         present = [o for o in present_any if o.get("visible", 1.0) >= min_visible and o.get("pixels", 1e9) >= min_pixels
@@ -223,19 +253,8 @@ def evaluate_flight(flight: str | Path, detections: str | Path, min_visible: flo
         for o in present:
             in_row_ids.add(int(o["id"]))
         detected = bool(det.get("intruders"))
-        if present:
-            if detected:
-                ev.tp += 1
-            else:
-                ev.fn += 1
-                ev.fn_frames.append(f)
-        elif present_any:
-            ev.ignored += 1
-        elif detected:
-            ev.fp += 1
-            ev.fp_frames.append(f)
-        else:
-            ev.tn += 1
+        for e in (ev, ev.phase(phase)):
+            e.count_frame(bool(present), bool(present_any), detected, f, float(det.get("ms", 0.0)))
         dets = det.get("intruders", [])
         match = match_objects(dets, objs)
         for d, j in zip(dets, match, strict=True):
@@ -251,17 +270,19 @@ def evaluate_flight(flight: str | Path, detections: str | Path, min_visible: flo
         t_frame = stamps[f] if f < len(stamps) else float(lab.get("t", f / 15.0))
         for tev in tracker.update(intr, t_frame, t_frame, f):
             if tev.kind == "new":
-                confirmed.add(tev.track.key)
+                confirmed[tev.track.key] = phase
         for obj, j in zip(intr, match, strict=True):
             for tr in tracker.tracks:
                 if tr.last_intruder is obj:
                     track_truth[tr.key][None if j is None else int(objs[j]["id"])] += 1
     alerts_per_id: collections.Counter = collections.Counter()
-    for k in confirmed:
+    for k, phase in confirmed.items():
         votes = track_truth.get(k)
         truth_id = votes.most_common(1)[0][0] if votes else None
+        ev.phase(phase).alerts += 1
         if truth_id is None or truth_id not in in_row_ids:
             ev.false_alerts += 1  # clutter, an out-of-ROW object or nothing at all
+            ev.phase(phase).false_alerts += 1
             continue
         alerts_per_id[truth_id] += 1
     ev.alerts = len(confirmed)
@@ -282,7 +303,27 @@ def merge(results: list[Evaluation]) -> Evaluation:
             setattr(out, k, getattr(out, k) + getattr(r, k))
         out.ms.extend(r.ms)
         out.confusion.update(r.confusion)
+        for name, pe in r.phases.items():
+            mine = out.phase(name)
+            for k in ("frames", "tp", "fn", "fp", "tn", "ignored", "alerts", "false_alerts"):
+                setattr(mine, k, getattr(mine, k) + getattr(pe, k))
+            mine.ms.extend(pe.ms)
     return out
+
+
+#: the order phases are reported in
+PHASE_ORDER = ("takeoff", "follow", "loiter", "rtl", "land", "hover-end")
+
+
+def format_phases(ev: Evaluation) -> str:
+    """Per-phase table: frames, per-frame sensitivity and specificity, alerts and false alerts."""
+    names = sorted(ev.phases, key=lambda n: (PHASE_ORDER.index(n) if n in PHASE_ORDER else len(PHASE_ORDER), n))
+    lines = ["per phase        frames   TP   FN   FP    TN  sensitivity  specificity  alerts  false alerts"]
+    for n in names:
+        p = ev.phases[n]
+        lines.append(f"{n:<15}{p.frames:>8}{p.tp:>5}{p.fn:>5}{p.fp:>5}{p.tn:>6}{_pct(p.sensitivity):>13}"
+                     f"{_pct(p.specificity):>13}{p.alerts:>8}{p.false_alerts:>14}")
+    return "\n".join(lines)
 
 
 def _pct(v: float) -> str:
@@ -327,4 +368,6 @@ def format_report(ev: Evaluation, parts: list[Evaluation] | None = None) -> str:
                 continue
             acc = ev.confusion[(t, t)] / total
             lines.append(f"{t:<12}" + "".join(f"{ev.confusion[(t, p)]:>11}" for p in classes) + f"   {100 * acc:6.1f}%")
+    if len(ev.phases) > 1 or any(n != "follow" for n in ev.phases):
+        lines += ["", format_phases(ev)]
     return "\n".join(lines)

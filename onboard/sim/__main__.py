@@ -7,12 +7,14 @@ import logging
 import sys
 from pathlib import Path
 
+from onboard.sim.phases import PHASES, split_phase
 from onboard.sim.scenarios import SCENARIOS
 
 FLIGHTS = [f"flight{i}" for i in range(1, 7)]
 
 
 def record_main(argv: list[str]) -> int:
+    from onboard.sim.phases import record_phase
     from onboard.sim.record import record_flight
 
     ap = argparse.ArgumentParser(prog="python -m onboard.sim record", description="render a simulated flight to disk")
@@ -26,15 +28,22 @@ def record_main(argv: list[str]) -> int:
     ap.add_argument("--resolution", type=float, default=1.0, help="image scale factor (e.g. 0.5 for 320x240)")
     ap.add_argument("--jpeg", action="store_true", help="write RGB as JPEG instead of PNG")
     ap.add_argument("--log-every", type=int, default=50, help="progress line every N frames")
+    ap.add_argument("--phase", choices=PHASES, default=None,
+                    help="record a flight phase instead of following (onboard.sim.phases; also --scenario NAME-PHASE)")
     a = ap.parse_args(argv)
     if a.frames is not None and a.frames <= 0:
         ap.error("--frames must be > 0")
     names = FLIGHTS if a.all else [a.scenario]
     for name in names:
         out = a.out / name if a.all else a.out
+        base, phase = split_phase(name) if not a.all else (name, None)
         try:
-            record_flight(name, out, frames=a.frames, seed=a.seed, stride=a.stride, log_every=a.log_every,
-                          rgb_ext=".jpg" if a.jpeg else ".png", resolution=a.resolution)
+            if a.phase or phase:
+                record_phase(base, a.phase or phase, out, seed=a.seed, log_every=a.log_every,
+                             rgb_ext=".jpg" if a.jpeg else ".png", resolution=a.resolution)
+            else:
+                record_flight(name, out, frames=a.frames, seed=a.seed, stride=a.stride, log_every=a.log_every,
+                              rgb_ext=".jpg" if a.jpeg else ".png", resolution=a.resolution)
         except (ValueError, OSError) as exc:
             print(f"onboard.sim record: {exc}", file=sys.stderr)
             return 1
