@@ -165,3 +165,20 @@ def test_seen_leaving_then_entering_cut_by_the_border_is_one_alert() -> None:
     assert kinds.count("new") == 1 and kinds.count("reopen") == 1, kinds
     (track,) = tr.active
     assert abs(track.world_pos[0] - 3.1) < 0.01  # the whole view replaced the cut ones
+
+
+def test_a_blob_reported_now_and_then_at_one_place_is_no_alert() -> None:
+    """The RTL false alerts (issue 20): a hose seen from 1.58 m makes a 1-2 px blob in one frame
+    of 5-12 at the same place; two such frames within confirm_window_s made an alert. A real
+    intruder, detected in consecutive frames with a frame missed now and then, still does."""
+    tr = AlertTracker(AlertSettings(), scale=0.02, row_distance=0.15)
+    kinds = []
+    for i in range(60):  # 4 s at 15 fps: a blob every 6th frame
+        objs = [_obj(1.78, 0.45, "person")] if i % 6 == 0 else []
+        kinds += [ev.kind for ev in tr.update(objs, i / 15, i / 15, i)]
+    assert "new" not in kinds
+    kinds = []
+    for i in range(60, 75):  # a person in view: missed in one frame of three
+        objs = [_obj(2.15, 0.49, "person")] if i % 3 else []
+        kinds += [ev.kind for ev in tr.update(objs, i / 15, i / 15, i)]
+    assert kinds.count("new") == 1
