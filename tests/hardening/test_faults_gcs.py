@@ -45,6 +45,17 @@ def _per_box(alerts: list[dict[str, Any]], boxes: list[Box]) -> dict[int, int]:
     return counts
 
 
+def _scrape(gcs: GcsProcess, *names: str) -> list[float]:
+    """Several metrics from one /metrics response (one instant: sequential scrapes of a server
+    slowed by CPU load spanned more than a second, and the outage ended between two of them)."""
+    text = gcs.get("/metrics").text
+    out = []
+    for name in names:
+        out.append(sum(float(line.rsplit(" ", 1)[1]) for line in text.splitlines()
+                       if line.startswith(name) and line[len(name)] in " {"))
+    return out
+
+
 def _quiet(gcs: GcsProcess, timeout: float = 30.0) -> None:
     """Until the processed-frames counter stops moving and the journal is empty."""
     last = -1.0
@@ -168,18 +179,22 @@ def test_database_outage_mid_flight(kind: str, tmp_path: Path, uav1: tuple[Path,
             lock = _SqliteLock(tmp_path / "var" / "gcs.db", outage_s)
         wait_until(lambda: gcs.metric("gcs_spool_pending") > 0, outage_s, 0.5, "writes going to the journal")
         degraded = gcs.get("/healthz")
-        time.sleep(max(0.0, outage_s - 0.5 - (time.monotonic() - t0)))
+        # measured 2 s before the database returns: a server slowed by CPU load may take a second
+        # to answer, and the journal is replayed within a second of the database coming back
+        time.sleep(max(0.0, outage_s - 2.0 - (time.monotonic() - t0)))
         # detection went on all along, and the journal holds the intruders seen meanwhile
-        processed = gcs.metric("gcs_frames_processed_total") - processed_before
-        created = gcs.metric("gcs_alerts_created_total")
-        pending = gcs.metric("gcs_spool_pending")
+        processed, created, pending = _scrape(gcs, "gcs_frames_processed_total", "gcs_alerts_created_total",
+                                              "gcs_spool_pending")
+        processed -= processed_before
+        held = lock is None or lock.proc.poll() is None  # the measurement was taken during the outage
         if proxy is not None:
             proxy.restore()
         else:
             assert lock is not None
             lock.wait()
         outage = time.monotonic() - t0
-        assert processed > 5 * outage_s, processed  # about 15 per second unless the machine is swamped
+        assert held, "the SQLite lock ended before the outage was measured"
+        assert processed > 5 * (outage_s - 2.0), processed  # about 15 per second unless the machine is swamped
         # PostgreSQL refuses at once; a locked SQLite makes each write wait its busy timeout (5 s) first,
         # so the newest alert may still be queued in the writer when the lock goes
         assert created >= (3 if proxy is not None else 2) and pending > 0, (created, pending)
