@@ -188,6 +188,7 @@ def test_database_outage_mid_flight(kind: str, tmp_path: Path, uav1: tuple[Path,
         processed -= processed_before
         held = lock is None or lock.proc.poll() is None  # the measurement was taken during the outage
         if proxy is not None:
+            time.sleep(max(0.0, outage_s - 0.5 - (time.monotonic() - t0)))  # the outage lasts outage_s
             proxy.restore()
         else:
             assert lock is not None
