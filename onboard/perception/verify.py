@@ -47,6 +47,7 @@ Steps and where they differ from the thesis:
 from __future__ import annotations
 
 import math
+import warnings
 from dataclasses import dataclass, field
 
 import cv2
@@ -398,7 +399,8 @@ def _lift(s: np.ndarray, z: np.ndarray, camera: CameraModel, plane: np.ndarray, 
     hl = zz * coef + D - g
     ok = zz > 0
     prof = _group_mean(ids, hl, ok, m)  # (m, 2K+1) mean profile per line
-    with np.errstate(invalid="ignore"):
+    with warnings.catch_warnings():  # a line whose whole side has no depth is NaN: not a warning
+        warnings.simplefilter("ignore", RuntimeWarning)
         flip = np.nanmean(prof[:, :K], axis=1) > np.nanmean(prof[:, K + 1:], axis=1)
     fl = flip[ids]
     hl = np.where(fl[:, None], hl[:, ::-1], hl)
@@ -409,8 +411,10 @@ def _lift(s: np.ndarray, z: np.ndarray, camera: CameraModel, plane: np.ndarray, 
     uf = np.where(fl[:, None], uf[:, ::-1], uf)
     vf = np.where(fl[:, None], vf[:, ::-1], vf)
     prof = np.where(flip[:, None], prof[:, ::-1], prof)
-    g_line = np.nanmin(prof[:, : K + 1], axis=1)  # ground side
-    t_line = np.nanmax(prof[:, K:], axis=1)  # object side
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        g_line = np.nanmin(prof[:, : K + 1], axis=1)  # ground side
+        t_line = np.nanmax(prof[:, K:], axis=1)  # object side
     half = 0.5 * (g_line + t_line)
     # per sample: first offset at or above the half level, with a valid reading below it before it
     hs = np.where(ok, hl, -np.inf)
