@@ -258,6 +258,25 @@ def _chunks(segs: np.ndarray, chunk_px: float) -> np.ndarray:
 PROFILE_HALF_PX = 4
 
 
+def _grouped_pca(ids: np.ndarray, pts: np.ndarray, n: np.ndarray, good: np.ndarray, m: int):  # noqa: ANN202
+    """Per-line principal axis of 3-D samples grouped by line index ``ids`` (``m`` lines, ``n``
+    samples each, metres, camera frame): the lines' means ``(m, 3)``, the samples about their
+    line's mean, the ``(m, 3, 3)`` scatter matrices, the indices ``keep`` of the ``good`` lines,
+    their unit directions ``(len(keep), 3)`` and their off-line RMS spread (metres)."""
+    cnt = np.maximum(n, 1).astype(np.float64)
+    mean = np.stack([np.bincount(ids, pts[:, k], m) for k in range(3)], axis=1) / cnt[:, None]
+    q = pts - mean[ids]
+    cov = np.empty((m, 3, 3))
+    for a in range(3):
+        for b in range(a, 3):
+            cov[:, a, b] = cov[:, b, a] = np.bincount(ids, q[:, a] * q[:, b], m)
+    keep = np.flatnonzero(good)
+    evals, vecs = np.linalg.eigh(cov[keep])
+    d = vecs[:, :, 2]
+    rms = np.sqrt(np.maximum(evals[:, 0] + evals[:, 1], 0.0) / n[keep])  # off-line spread
+    return mean, q, cov, keep, d, rms
+
+
 def lift_lines(segs: np.ndarray, stride: int, z: np.ndarray, camera: CameraModel, plane: np.ndarray,
                band: tuple[float, float], ground: np.ndarray | None = None, min_samples: int = 6,
                chunk_px: float = math.inf, max_rms: float = math.inf, max_slope: float = math.inf,
@@ -327,17 +346,7 @@ def _lift_rims(s: np.ndarray, z: np.ndarray, camera: CameraModel, plane: np.ndar
         return empty, np.zeros(0), np.zeros(0, int)
     sel = good[ids]
     ids, pts, hl = ids[sel], pts[sel], hl[sel]
-    cnt = np.maximum(n, 1).astype(np.float64)
-    mean = np.stack([np.bincount(ids, pts[:, k], m) for k in range(3)], axis=1) / cnt[:, None]
-    q = pts - mean[ids]
-    cov = np.empty((m, 3, 3))
-    for a in range(3):
-        for b in range(a, 3):
-            cov[:, a, b] = cov[:, b, a] = np.bincount(ids, q[:, a] * q[:, b], m)
-    keep = np.flatnonzero(good)
-    evals, vecs = np.linalg.eigh(cov[keep])
-    d = vecs[:, :, 2]
-    rms = np.sqrt(np.maximum(evals[:, 0] + evals[:, 1], 0.0) / n[keep])  # off-line spread
+    mean, q, cov, keep, d, rms = _grouped_pca(ids, pts, n, good, m)
     remap = np.full(m, -1)
     remap[keep] = np.arange(keep.size)
     j = remap[ids]
@@ -455,24 +464,14 @@ def _lift(s: np.ndarray, z: np.ndarray, camera: CameraModel, plane: np.ndarray, 
         return empty, np.zeros(0), np.zeros(0, int)
     sel = ok_line[ids]
     ids, pts, hrim = ids[sel], pts[sel], hrim[sel]
-    cnt = np.maximum(n, 1).astype(np.float64)
-    mean = np.stack([np.bincount(ids, pts[:, k], m) for k in range(3)], axis=1) / cnt[:, None]
-    q = pts - mean[ids]
-    cov = np.empty((m, 3, 3))
-    for a in range(3):
-        for b in range(a, 3):
-            cov[:, a, b] = cov[:, b, a] = np.bincount(ids, q[:, a] * q[:, b], m)
-    keep = np.flatnonzero(ok_line)
-    evals, vecs = np.linalg.eigh(cov[keep])
-    d = vecs[:, :, 2]
-    rms = np.sqrt(np.maximum(evals[:, 0] + evals[:, 1], 0.0) / n[keep])  # off-line spread
+    mean, q, cov, keep, d, rms = _grouped_pca(ids, pts, n, ok_line, m)
     # lateral scatter: the spread along the in-plane normal of the line (the rim's localisation)
     e_lat = cross(d, np.broadcast_to(np.array([A, B, C]), d.shape))
     e_lat /= np.maximum(np.linalg.norm(e_lat, axis=1, keepdims=True), 1e-12)
     spread = np.sqrt(np.maximum(np.einsum("ij,ijk,ik->i", e_lat, cov[keep], e_lat), 0.0) / n[keep])
     # the edge's rise: per sample, the readings between 20 and 80 % of the step up to its top
     # (a sharp step has none, a Gaussian blur of s px ~1.7 s), averaged over the line, in metres
-    width = (np.bincount(ids, rise[good][sel], m) / cnt)[keep] * mean[keep, 2] / dpt.fx
+    width = (np.bincount(ids, rise[good][sel], m) / np.maximum(n, 1))[keep] * mean[keep, 2] / dpt.fx
     remap = np.full(m, -1)
     remap[keep] = np.arange(keep.size)
     j = remap[ids]
