@@ -24,8 +24,10 @@ def onboard_figures(render2_suite):  # noqa: ANN001, ANN201 - fixture
     return onboard_scores(sorted(render2_suite.values()))
 
 
-@pytest.mark.xfail(strict=False, reason="issue #14: detector fix pending")
-@pytest.mark.parametrize("profile", ["kinect", "d435"])
+@pytest.mark.parametrize("profile", [
+    "kinect",  # met since the issue-#14 work: a regression fails here
+    pytest.param("d435", marks=pytest.mark.xfail(strict=False, reason="issue #14: active-stereo profile not met yet")),
+])
 def test_onboard_pipeline_detector_meets_issue_14_on_render2(onboard_figures, profile) -> None:  # noqa: ANN001
     ev = onboard_figures[profile]
     assert ev.tp + ev.fn >= 25 and ev.tn + ev.fp >= 10, "the scoring set must have pipe and no-pipe frames"
