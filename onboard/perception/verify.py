@@ -277,6 +277,20 @@ def _grouped_pca(ids: np.ndarray, pts: np.ndarray, n: np.ndarray, good: np.ndarr
     return mean, q, cov, keep, d, rms
 
 
+def _line_extents(ids: np.ndarray, q: np.ndarray, d: np.ndarray, n: np.ndarray, keep: np.ndarray,
+                  h: np.ndarray, m: int) -> tuple[np.ndarray, np.ndarray]:
+    """Extent ``(len(keep), 2)`` of each kept line along its direction ``d`` (metres from its mean)
+    and the mean of the samples' heights ``h``; the samples are grouped by line already
+    (np.repeat, then masks that keep the order), so each line's extent is one reduceat run."""
+    remap = np.full(m, -1)
+    remap[keep] = np.arange(keep.size)
+    j = remap[ids]
+    tt = np.einsum("ij,ij->i", q, d[j])
+    starts = np.concatenate(([0], np.cumsum(n[keep])[:-1]))
+    t = np.stack([np.minimum.reduceat(tt, starts), np.maximum.reduceat(tt, starts)], axis=1)
+    return t, np.bincount(j, h, keep.size) / n[keep]
+
+
 def lift_lines(segs: np.ndarray, stride: int, z: np.ndarray, camera: CameraModel, plane: np.ndarray,
                band: tuple[float, float], ground: np.ndarray | None = None, min_samples: int = 6,
                chunk_px: float = math.inf, max_rms: float = math.inf, max_slope: float = math.inf,
@@ -347,16 +361,8 @@ def _lift_rims(s: np.ndarray, z: np.ndarray, camera: CameraModel, plane: np.ndar
     sel = good[ids]
     ids, pts, hl = ids[sel], pts[sel], hl[sel]
     mean, q, cov, keep, d, rms = _grouped_pca(ids, pts, n, good, m)
-    remap = np.full(m, -1)
-    remap[keep] = np.arange(keep.size)
-    j = remap[ids]
-    tt = np.einsum("ij,ij->i", q, d[j])
-    # the samples are grouped by line already (np.repeat, then masks that keep the order)
-    starts = np.concatenate(([0], np.cumsum(n[keep])[:-1]))
-    t0 = np.minimum.reduceat(tt, starts)
-    t1 = np.maximum.reduceat(tt, starts)
-    hm = np.bincount(j, hl, keep.size) / n[keep]
-    return Lines3D(mean[keep], d, np.stack([t0, t1], axis=1), hm, n[keep]), rms, keep
+    t, hm = _line_extents(ids, q, d, n, keep, hl, m)
+    return Lines3D(mean[keep], d, t, hm, n[keep]), rms, keep
 
 
 def _group_mean(ids: np.ndarray, x: np.ndarray, ok: np.ndarray, m: int) -> np.ndarray:
@@ -472,15 +478,8 @@ def _lift(s: np.ndarray, z: np.ndarray, camera: CameraModel, plane: np.ndarray, 
     # the edge's rise: per sample, the readings between 20 and 80 % of the step up to its top
     # (a sharp step has none, a Gaussian blur of s px ~1.7 s), averaged over the line, in metres
     width = (np.bincount(ids, rise[good][sel], m) / np.maximum(n, 1))[keep] * mean[keep, 2] / dpt.fx
-    remap = np.full(m, -1)
-    remap[keep] = np.arange(keep.size)
-    j = remap[ids]
-    tt = np.einsum("ij,ij->i", q, d[j])
-    starts = np.concatenate(([0], np.cumsum(n[keep])[:-1]))
-    t0 = np.minimum.reduceat(tt, starts)
-    t1 = np.maximum.reduceat(tt, starts)
-    hm = np.bincount(j, hrim, keep.size) / n[keep]
-    return Lines3D(mean[keep], d, np.stack([t0, t1], axis=1), hm, n[keep], spread, width), rms, keep
+    t, hm = _line_extents(ids, q, d, n, keep, hrim, m)
+    return Lines3D(mean[keep], d, t, hm, n[keep], spread, width), rms, keep
 
 
 @dataclass
