@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import time
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -65,3 +66,13 @@ def fly(app: Any, vehicle: str = "uav1", boxes: list[Box] | None = None, n: int 
     for f in frames(scene, vehicle, n, **kw):
         st.process(f)  # in order, none dropped (submit() would drop all but the newest few)
     assert st.idle(60), "station did not drain"
+
+
+def flown_app(tmp: Path, **kw: Any) -> Iterator[Any]:
+    """An app (``make_app(tmp, **kw)``) with the standard operators, started, after one synthetic
+    flight of ``uav1`` (so alerts exist); stopped when the generator closes. For module fixtures."""
+    app = make_app(tmp, **kw)
+    add_people(app)
+    with TestClient(app):
+        fly(app)
+        yield app

@@ -8,7 +8,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
-from appkit import PASSWORDS, add_people, fly, login, make_app
+from appkit import PASSWORDS, add_people, flown_app, login, make_app
 from fastapi.testclient import TestClient
 from sqlalchemy import select
 from sqlalchemy.orm import Session
@@ -40,11 +40,7 @@ MATRIX: list[tuple[str, str, dict[str, Any] | None, str]] = [
 
 @pytest.fixture(scope="module")
 def app(tmp_path_factory: pytest.TempPathFactory) -> Any:
-    app = make_app(tmp_path_factory.mktemp("roles"))
-    add_people(app)
-    with TestClient(app):
-        fly(app)
-        yield app
+    yield from flown_app(tmp_path_factory.mktemp("roles"))
 
 
 @pytest.fixture(scope="module")

@@ -22,18 +22,14 @@ from sqlalchemy.orm import Session
 from gcs.db.models import Alert, AuditEntry
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "hardening"))
-from appkit import add_people, fly, login, make_app  # noqa: E402
+from appkit import flown_app, login  # noqa: E402
 
 MiB = 1024 * 1024
 
 
 @pytest.fixture(scope="module")
 def app(tmp_path_factory: pytest.TempPathFactory) -> Any:
-    app = make_app(tmp_path_factory.mktemp("bounds"))
-    add_people(app)
-    with TestClient(app):
-        fly(app)
-        yield app
+    yield from flown_app(tmp_path_factory.mktemp("bounds"))
 
 
 @pytest.fixture(scope="module")

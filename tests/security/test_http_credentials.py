@@ -16,18 +16,14 @@ from fastapi.testclient import TestClient
 from starlette.websockets import WebSocketDisconnect
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "hardening"))
-from appkit import PASSWORDS, add_people, fly, login, make_app  # noqa: E402
+from appkit import PASSWORDS, flown_app, fly, login, make_app  # noqa: E402
 
 FORM = {"content-type": "application/x-www-form-urlencoded"}
 
 
 @pytest.fixture(scope="module")
 def app(tmp_path_factory: pytest.TempPathFactory) -> Any:
-    app = make_app(tmp_path_factory.mktemp("cred"), dashboard=True, viz3d="off")
-    add_people(app)
-    with TestClient(app):
-        fly(app)
-        yield app
+    yield from flown_app(tmp_path_factory.mktemp("cred"), dashboard=True, viz3d="off")
 
 
 @pytest.fixture(scope="module")

@@ -18,7 +18,7 @@ from starlette.routing import Mount, Route, WebSocketRoute
 from gcs.auth.policy import scope_for
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "hardening"))
-from appkit import add_people, fly, login, make_app  # noqa: E402
+from appkit import flown_app, login  # noqa: E402
 
 #: the only routes a token needs no scope for: logging in and out, who am I, health
 NO_SCOPE = {"/login", "/login.css", "/api/v1/auth/login", "/api/v1/auth/logout", "/api/v1/auth/me"}
@@ -27,11 +27,7 @@ PUBLIC = {"/healthz", "/api/v1/healthz"}
 
 @pytest.fixture(scope="module")
 def app(tmp_path_factory: pytest.TempPathFactory) -> Any:
-    app = make_app(tmp_path_factory.mktemp("scopes"), dashboard=True, viz3d="off")
-    add_people(app)
-    with TestClient(app):
-        fly(app)
-        yield app
+    yield from flown_app(tmp_path_factory.mktemp("scopes"), dashboard=True, viz3d="off")
 
 
 def _bearer(app: Any, *scopes: str) -> TestClient:
