@@ -58,7 +58,7 @@ def record_flight(out: Path, scenario: str, seed: int, frames: int) -> None:
 def bench_detection(flight: Path, frames: int, repeat: int = 1) -> dict[str, float]:
     import cv2
 
-    from gcs.detect.classifier import default_classifier
+    from gcs.classify.fusion import default_classifier
     from gcs.detect.detector import InterferenceDetector
     from onboard.dataset import FlightReader
     from onboard.mission import mission_for_flight

@@ -19,6 +19,7 @@ from pydantic_settings import BaseSettings, SettingsConfigDict
 from gcs.auth.settings import AuthSettings
 from gcs.retention import RetentionSettings
 from onboard.config import deep_merge
+from onboard.link.address import parse_hostport
 
 __all__ = [
     "AlertSettings",
@@ -33,19 +34,6 @@ __all__ = [
 ]
 
 
-def parse_hostport(value: str, default_host: str = "127.0.0.1") -> tuple[str, int]:
-    """``"HOST:PORT"`` or ``":PORT"`` or ``"PORT"`` -> ``(host, port)``; raises ValueError."""
-    host, sep, port = str(value).rpartition(":")
-    if not sep:
-        host, port = default_host, str(value)
-    host = host.strip("[]") or default_host
-    try:
-        p = int(port)
-    except ValueError as exc:
-        raise ValueError(f"{value!r}: expected HOST:PORT") from exc
-    if not 0 <= p <= 65535:
-        raise ValueError(f"{value!r}: port out of range")
-    return host, p
 
 
 class DetectSettings(BaseModel):
@@ -182,9 +170,6 @@ class GCSSettings(BaseSettings):
     def snapshot_dir(self) -> Path:
         return self.data_dir / "snapshots"
 
-    @property
-    def spool_dir(self) -> Path:
-        return self.data_dir / "spool"
 
 
 def load_settings(config_file: str | Path | None = None, **overrides: Any) -> GCSSettings:

@@ -37,6 +37,8 @@ import urllib.request
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from onboard.process import die_with_parent
+
 __all__ = ["Child", "ProcessGroup", "demo_main", "wait_for_http"]
 
 log = logging.getLogger(__name__)
@@ -66,7 +68,7 @@ class ProcessGroup:
         out = open(log_path, "ab")  # noqa: SIM115 - owned by the child for its lifetime
         proc = subprocess.Popen(  # noqa: S603 - our own interpreter and modules
             argv, stdout=out, stderr=subprocess.STDOUT, stdin=subprocess.DEVNULL,
-            start_new_session=True, env={**os.environ, **(env or {})}, preexec_fn=_die_with_parent,
+            start_new_session=True, env={**os.environ, **(env or {})}, preexec_fn=die_with_parent(),
         )
         out.close()
         child = Child(name, argv, proc, log_path, time.monotonic())
@@ -94,15 +96,6 @@ class ProcessGroup:
                     c.proc.wait(timeout=2.0)
                 except subprocess.TimeoutExpired:
                     log.error("%s (pid %d) survived SIGKILL", c.name, c.proc.pid)
-
-
-def _die_with_parent() -> None:
-    """In the child before exec (Linux): SIGTERM it if the demo itself dies (even by SIGKILL)."""
-    if sys.platform.startswith("linux"):
-        import ctypes
-
-        with contextlib.suppress(OSError, AttributeError):
-            ctypes.CDLL("libc.so.6", use_errno=True).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
 
 
 def _signal_group(c: Child, sig: int) -> None:

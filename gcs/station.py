@@ -35,11 +35,11 @@ from sqlalchemy import Engine, select
 from sqlalchemy.orm import Session
 
 from gcs.alerts.tracker import AlertTracker, Track, TrackEvent
+from gcs.classify.fusion import Classifier, default_classifier
 from gcs.config import GCSSettings
 from gcs.db.models import Alert, Flight
 from gcs.db.queries import alert_to_dict
 from gcs.db.writer import DBWriter, Op, OpResult, SnapshotImage
-from gcs.detect.classifier import Classifier, default_classifier
 from gcs.detect.detector import Home, InterferenceDetector
 from gcs.detect.ground import mission_scale
 from gcs.detect.types import FrameInterference

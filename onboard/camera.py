@@ -45,11 +45,6 @@ class Intrinsics:
     cx: float
     cy: float
 
-    @property
-    def K(self) -> np.ndarray:  # noqa: N802 - the conventional name
-        """3x3 camera matrix, float64."""
-        return np.array([[self.fx, 0.0, self.cx], [0.0, self.fy, self.cy], [0.0, 0.0, 1.0]])
-
     def scaled(self, factor: float) -> Intrinsics:
         """Intrinsics of the same camera with the image resized by ``factor``."""
         return Intrinsics(
@@ -104,14 +99,6 @@ class Extrinsics:
 
     def inverse(self) -> Extrinsics:
         return Extrinsics(self.R.T, -self.R.T @ self.t)
-
-    @property
-    def matrix(self) -> np.ndarray:
-        """4x4 homogeneous matrix, float64."""
-        m = np.eye(4)
-        m[:3, :3] = self.R
-        m[:3, 3] = self.t
-        return m
 
     def to_dict(self) -> dict[str, Any]:
         return {"R": self.R.tolist(), "t": self.t.tolist()}

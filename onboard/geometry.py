@@ -96,13 +96,6 @@ class Pose:
     def R(self) -> np.ndarray:  # noqa: N802
         return quat_to_matrix(self.q)
 
-    @property
-    def matrix(self) -> np.ndarray:
-        m = np.eye(4)
-        m[:3, :3] = self.R
-        m[:3, 3] = self.t
-        return m
-
     def apply(self, points: np.ndarray) -> np.ndarray:
         """Points ``(N, 3)`` in this frame -> parent frame, float64."""
         p = np.asarray(points, dtype=np.float64).reshape(-1, 3)

@@ -35,6 +35,7 @@ from gcs.auth.models import AUTH_TABLES, ApiToken, AuditEntry, AuthBase, Operato
 from gcs.auth.passwords import PasswordPolicyError, Passwords, check_password, normalise_username
 from gcs.auth.policy import check_role, implied_roles, role_rank, scopes_for_role
 from gcs.auth.settings import AuthSettings
+from gcs.db.spool import spool_dir
 
 __all__ = ["AuthError", "AuthPrincipal", "AuthStore", "TOKEN_PREFIX", "digest"]
 
@@ -95,7 +96,7 @@ class AuthStore:
         self.settings = settings or AuthSettings()
         s = self.settings
         self.passwords = Passwords(s.argon2_time_cost, s.argon2_memory_kib, s.argon2_parallelism)
-        self.journal = Path(data_dir) / "spool" / "audit.jsonl" if data_dir is not None else None
+        self.journal = spool_dir(data_dir) / "audit.jsonl" if data_dir is not None else None
         self._journal_lock = threading.Lock()
         self._cache: dict[str, tuple[AuthPrincipal, float]] = {}
         self._cache_lock = threading.Lock()

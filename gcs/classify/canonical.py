@@ -6,8 +6,8 @@ heading. The thesis trained on hand-cropped upright samples; here every object r
 same code:
 
 1. the object's silhouette in the region: the depth blob's mask when the caller has it
-   (``mask``), otherwise :func:`estimate_mask` (colour distance to the region's border, which
-   the detector pads with ground around the depth blob's box);
+   (``mask``), otherwise the best-contrast box of :func:`axes_from_image` (the detector pads
+   the region with ground around the depth blob's box);
 2. its principal axis from the mask's second moments (:func:`object_axes`), and its extent
    along and across that axis;
 3. a similarity warp that puts the major axis horizontal and maps the object's extent (plus a
@@ -39,7 +39,6 @@ __all__ = [
     "axes_from_image",
     "canonical_crop",
     "detector_pad",
-    "estimate_mask",
     "inner_box",
     "mask_axes",
     "object_axes",
@@ -246,47 +245,6 @@ def axes_from_image(bgr: np.ndarray, *, step_deg: float = 5.0, max_side: int = 6
     score = np.where(valid, s_in / np.maximum(n_in, 1) - (total - s_in) / np.maximum(n_all - n_in, 1), -np.inf)
     k = int(np.argmax(score))
     return Axes(cx, cy, float(t[k]), float(L[k]), float(wd[k]))
-
-
-def estimate_mask(bgr: np.ndarray, *, border: int | None = None) -> np.ndarray:
-    """The object's pixels in a region padded with background, estimated from colour alone.
-
-    Background statistics come from a ring of ``border`` pixels (default ~6 % of the smaller
-    side, at least 1) along the region's edge; a pixel belongs to the object when its Lab
-    distance to the ring's median exceeds both a robust spread of the ring and an Otsu split of
-    the distances. The connected component nearest the centre (after a small closing) is kept.
-    Falls back to the central ellipse when nothing stands out (e.g. an object coloured like
-    the ground).
-    """
-    h, w = bgr.shape[:2]
-    b = border or max(1, int(round(0.06 * min(h, w))))
-    lab = cv2.cvtColor(bgr if bgr.ndim == 3 else cv2.cvtColor(bgr, cv2.COLOR_GRAY2BGR), cv2.COLOR_BGR2LAB).astype(np.float32)
-    ring = np.ones((h, w), bool)
-    ring[b : h - b, b : w - b] = False
-    bg = lab[ring]
-    med = np.median(bg, axis=0)
-    d = np.sqrt(((lab - med) ** 2).sum(axis=2))
-    ring_d = d[ring]
-    spread = float(np.percentile(ring_d, 90)) + 4.0
-    d8 = np.clip(d * (255.0 / max(float(d.max()), 1e-6)), 0, 255).astype(np.uint8)
-    otsu, _ = cv2.threshold(d8, 0, 255, cv2.THRESH_BINARY + cv2.THRESH_OTSU)
-    thr = max(spread, otsu * max(float(d.max()), 1e-6) / 255.0)
-    m = (d > thr).astype(np.uint8)
-    k = 3 if min(h, w) >= 12 else 1
-    if k > 1:
-        m = cv2.morphologyEx(m, cv2.MORPH_CLOSE, np.ones((k, k), np.uint8))
-    n, lbl, stats, cent = cv2.connectedComponentsWithStats(m, connectivity=8)
-    if n > 1:
-        # the component covering the most of the central half, ties to the largest
-        core = np.zeros((h, w), bool)
-        core[h // 4 : h - h // 4, w // 4 : w - w // 4] = True
-        cover = np.bincount(lbl[core].ravel(), minlength=n)[1:]
-        score = cover * 1e6 + stats[1:, cv2.CC_STAT_AREA]
-        best = 1 + int(np.argmax(score))
-        if stats[best, cv2.CC_STAT_AREA] >= max(3, 0.05 * h * w) or cover[best - 1] > 0:
-            return lbl == best
-    yy, xx = np.mgrid[0:h, 0:w]
-    return ((xx + 0.5 - w / 2) / max(w / 2 - b, 1)) ** 2 + ((yy + 0.5 - h / 2) / max(h / 2 - b, 1)) ** 2 <= 1.0
 
 
 def canonical_crop(

@@ -35,7 +35,7 @@ import numpy as np
 from gcs.classify.canonical import Axes, axes_from_image, mask_axes, search_images, to_gray
 from gcs.classify.classes import CLASS_NAMES, MODELS_DIR, ClassSpec, class_spec
 
-__all__ = ["ClassModel", "RoiClassifier", "classify_roi", "default_classifier", "DEFAULT_MIN_HITS"]
+__all__ = ["ClassModel", "RoiClassifier", "classify_roi", "shipped_cascades", "DEFAULT_MIN_HITS"]
 
 log = logging.getLogger(__name__)
 
@@ -159,7 +159,7 @@ _default: RoiClassifier | None = None
 _default_lock = threading.Lock()
 
 
-def default_classifier() -> RoiClassifier:
+def shipped_cascades() -> RoiClassifier:
     """The shipped cascades (loaded once); raises FileNotFoundError when they are missing."""
     global _default
     with _default_lock:
@@ -178,4 +178,4 @@ def classify_roi(bgr_roi: np.ndarray, mask: np.ndarray | None = None,
     ``size_scale``: the object's RGB pixels per full-size metre over
     :data:`gcs.classify.classes.NOMINAL_PX_PER_M` (another camera or range; default 1).
     """
-    return default_classifier().classify(bgr_roi, mask, classes, size_scale)
+    return shipped_cascades().classify(bgr_roi, mask, classes, size_scale)

@@ -19,7 +19,7 @@ from typing import Any
 from sqlalchemy import Select, func, select
 from sqlalchemy.orm import Session
 
-from gcs.db.models import ALERT_STATUSES, Alert, AlertObservation, AlertStatusChange, Flight, LinkStat, Vehicle
+from gcs.db.models import ALERT_STATUSES, Alert, AlertObservation, AlertStatusChange, Flight, LinkStat
 
 __all__ = [
     "ALLOWED_TRANSITIONS",
@@ -252,11 +252,6 @@ def flight_to_dict(f: Flight, alerts: int | None = None) -> dict[str, Any]:
         "last_frame_at": iso(f.last_frame_at), "frames": f.frames, "alerts": alerts, "mission": f.mission,
         "home": home,
     }
-
-
-def vehicle_row_to_dict(v: Vehicle) -> dict[str, Any]:
-    return {"id": v.id, "name": v.name, "first_seen": iso(v.first_seen), "last_seen": iso(v.last_seen),
-            "telemetry": v.last_telemetry}
 
 
 def list_alerts(session: Session, flt: AlertFilter) -> tuple[list[Alert], int]:

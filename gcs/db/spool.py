@@ -14,7 +14,12 @@ import threading
 from pathlib import Path
 from typing import Any
 
-__all__ = ["Spool"]
+__all__ = ["Spool", "spool_dir"]
+
+
+def spool_dir(data_dir: str | Path) -> Path:
+    """``DATA_DIR/spool``: where every on-disk journal of the station lives (alerts, audit rows)."""
+    return Path(data_dir) / "spool"
 
 log = logging.getLogger(__name__)
 

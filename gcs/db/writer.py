@@ -36,7 +36,7 @@ from sqlalchemy.exc import DBAPIError, IntegrityError, OperationalError, SQLAlch
 
 from gcs.config import DBSettings
 from gcs.db.models import Alert, AlertObservation, Flight, LinkStat, Vehicle
-from gcs.db.spool import Spool
+from gcs.db.spool import Spool, spool_dir
 from gcs.metrics import Registry
 
 __all__ = ["DBWriter", "Op", "OpResult", "SnapshotImage"]
@@ -186,7 +186,7 @@ class DBWriter:
         self.engine = engine
         self.data_dir = Path(data_dir)
         self.settings = settings or DBSettings()
-        self.spool = spool or Spool(self.data_dir / "spool")
+        self.spool = spool or Spool(spool_dir(self.data_dir))
         self._q: queue.Queue[Op | threading.Event | None] = queue.Queue()
         self._thread: threading.Thread | None = None
         self._flights: dict[tuple[str, str], int] = {}

@@ -45,8 +45,8 @@ def run_detect(flight: str | Path, out: Any, mission_file: str | None = None, pi
     running the onboard detector; ``truth_pipeline``: use the labels' plane and segments (an
     oracle, to separate pipeline errors from interference errors). Returns timing figures.
     """
+    from gcs.classify.fusion import default_classifier
     from gcs.config import DetectSettings
-    from gcs.detect.classifier import default_classifier
     from gcs.detect.detector import Home, InterferenceDetector
     from onboard.dataset import FlightReader
     from onboard.mission import mission_for_flight

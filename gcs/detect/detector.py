@@ -25,7 +25,7 @@ Pipeline, all in the depth camera frame (metres) unless said otherwise:
 5. **RGB**: the object's points are projected into the RGB image through ``depth_to_rgb``
    (thesis Eq. 5-4, done on 3D points rather than on (u, v, d) as the thesis writes it, which
    is only correct for identical intrinsics) for its box and crop; then classified
-   (:mod:`gcs.detect.classifier`); objects classified as clutter (buildings, trees, walls,
+   (:mod:`gcs.classify.fusion`); objects classified as clutter (buildings, trees, walls,
    hoses) are kept apart from the intruders.
 6. **Localisation**: 3D centroid (camera frame), footprint centre on the ground, local NED
    through the pose and WGS84 through the home (pymap3d).
@@ -48,8 +48,8 @@ Where every threshold comes from (sizes are full scale, multiplied by the missio
   aircraft's endpoint error along the pipe); right-of-way half-width ``row_distance`` of mission.json;
 - RGB: projection through camera.json's ``depth_to_rgb`` and RGB intrinsics, the mask grown by
   the depth pixel spacing seen in RGB (``fx_rgb / fx_depth``); class size priors in metres
-  (:mod:`gcs.detect.classifier`) compared with the object's metric size, and the cascades'
-  pixel size priors rescaled by ``fx_rgb / z`` (:class:`~gcs.detect.classifier.CascadeClassifier`).
+  (:mod:`gcs.classify.fusion`) compared with the object's metric size, and the cascades'
+  pixel size priors rescaled by ``fx_rgb / z`` (:class:`~gcs.classify.fusion.CascadeClassifier`).
 """
 
 from __future__ import annotations
@@ -61,9 +61,9 @@ from dataclasses import dataclass
 import cv2
 import numpy as np
 
+from gcs.classify.fusion import CLUTTER_CLASSES, Classifier, ObjectCandidate, default_classifier
 from gcs.classify.stats import percentiles
 from gcs.config import DetectSettings
-from gcs.detect.classifier import CLUTTER_CLASSES, Classifier, ObjectCandidate, default_classifier
 from gcs.detect.ground import DepthNoise, fit_plane, local_ground, measured_noise_k, mission_scale, plane_basis
 from gcs.detect.row import RouteMemory, segment_distances
 from gcs.detect.types import FrameInterference, Intruder

@@ -24,8 +24,8 @@ from typing import Any
 from gcs.ingest.receiver import Receiver, ReceiverConfig, start_receiver
 from gcs.ingest.types import ReceivedFrame
 from onboard.dataset import FlightWriter
+from onboard.link.address import parse_hostport
 from onboard.link.auth import KeyFileError, load_keyring
-from onboard.link.cli import parse_hostport
 from onboard.sources.base import Frame
 
 __all__ = ["ingest_main"]

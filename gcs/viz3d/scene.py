@@ -639,14 +639,6 @@ class Scene3D:
         )
         return segs.nbytes + 50
 
-    def set_route(self, segments: np.ndarray) -> None:
-        """Replace the accumulated route by the aircraft's own (``(M, 2, 3)``, world frame, metres)."""
-        with self._lock:
-            self._route.set(segments)
-            self._route_external = True
-            with self._atomic():
-                self._send_route()
-
     def reset(self) -> None:
         """Forget route, course and alerts (a new flight)."""
         with self._lock:

@@ -20,6 +20,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+from onboard.link.address import parse_hostport
 from onboard.link.auth import KeyFileError, load_key_file
 from onboard.link.codecs import DepthCodec, available_depth_codecs
 from onboard.link.impair import parse_impair
@@ -34,12 +35,6 @@ __all__ = ["load_detector", "parse_hostport", "stream_main"]
 log = logging.getLogger("onboard.stream")
 
 
-def parse_hostport(text: str) -> tuple[str, int]:
-    """``HOST:PORT`` (``[v6]:PORT`` too) -> ``(host, port)``; raises ValueError."""
-    host, sep, port = text.rpartition(":")
-    if not sep or not host or not port.isdigit() or not 0 <= int(port) <= 65535:
-        raise ValueError(f"expected HOST:PORT, got {text!r}")
-    return host.strip("[]"), int(port)
 
 
 def load_detector(camera: Any, mission: Any) -> Callable[[Frame], PipelineDetection] | None:

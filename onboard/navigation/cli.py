@@ -50,8 +50,8 @@ def _link_defaults(config: str | None) -> Any:
 def _ground_options(ap: argparse.ArgumentParser, args: argparse.Namespace, settings: Any) -> Any:
     """The ground link options from the command line and settings, or None (no ``--gcs``); exits on bad ones."""
     from onboard.agent import GroundLinkOptions
+    from onboard.link.address import parse_hostport
     from onboard.link.auth import KeyFileError, load_key_file
-    from onboard.link.cli import parse_hostport
 
     if not args.gcs:
         return None

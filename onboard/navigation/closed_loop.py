@@ -34,7 +34,6 @@ import json
 import logging
 import math
 import queue
-import signal
 import socket
 import subprocess
 import sys
@@ -43,7 +42,7 @@ import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Protocol
+from typing import Any
 
 import numpy as np
 
@@ -66,9 +65,10 @@ from onboard.navigation.navigator import LoiterReason, NavCommand, Navigator, Na
 from onboard.navigation.report import corner_tads, course_errors, draw_course_plot, write_follow_plot
 from onboard.navigation.state_eval import FrameState, frame_state, score_frames, score_to_dict
 from onboard.perception.types import PipelineDetection
+from onboard.process import die_with_parent
 from onboard.sources.base import Frame
 
-__all__ = ["ClosedLoop", "FlightConfig", "FrameFeed", "RIG_3SEG_ROUTE", "camera_pose", "make_feed"]
+__all__ = ["ClosedLoop", "FlightConfig", "RIG_3SEG_ROUTE", "camera_pose", "make_feed"]
 
 log = logging.getLogger(__name__)
 
@@ -82,16 +82,6 @@ def camera_pose(position: np.ndarray, roll: float, pitch: float, yaw: float, cam
     Rwb = rotation_rpy(roll, pitch, yaw)
     c2b = camera.camera_to_body
     return Pose.from_matrix(Rwb @ c2b.R, Rwb @ c2b.t + np.asarray(position, dtype=np.float64))
-
-
-class FrameFeed(Protocol):
-    """Renders the frame the depth camera would see from a vehicle state (simulation)."""
-
-    camera: CameraModel
-    route: np.ndarray  # (N, 2) pipe route, NED north/east, m
-    min_visible_length: float
-
-    def render(self, vehicle: VehicleState, index: int) -> Frame: ...
 
 
 class _TruthFeedAdapter:
@@ -212,27 +202,6 @@ def _in_windows(t: float, windows: list[tuple[float, float]]) -> bool:
     return any(s <= t < s + d for s, d in windows)
 
 
-def _die_with_parent() -> Callable[[], None] | None:
-    """A ``preexec_fn`` (Linux) that has the child SIGTERMed when this process dies, even by SIGKILL.
-
-    libc is loaded here, in the parent, so that the child (forked while other threads run)
-    only makes the one ``prctl(PR_SET_PDEATHSIG)`` system call before exec.
-    """
-    if not sys.platform.startswith("linux"):
-        return None
-    import ctypes
-
-    try:
-        prctl = ctypes.CDLL("libc.so.6", use_errno=True).prctl
-    except (OSError, AttributeError):
-        return None
-
-    def preexec() -> None:
-        prctl(1, int(signal.SIGTERM))
-
-    return preexec
-
-
 class ClosedLoop:
     """One closed-loop flight (see the module docstring). ``run()`` returns the report dict."""
 
@@ -317,7 +286,7 @@ class ClosedLoop:
             cmd += ["--signing-key", self.cfg.signing_key]
         self._sim_out = open(self.cfg.sim_log, "wb") if self.cfg.sim_log else None  # noqa: SIM115
         self.proc = subprocess.Popen(cmd, stdout=self._sim_out or subprocess.DEVNULL, stderr=subprocess.STDOUT,  # noqa: S603
-                                     stdin=subprocess.DEVNULL, preexec_fn=_die_with_parent())
+                                     stdin=subprocess.DEVNULL, preexec_fn=die_with_parent())
         log.info("simulated autopilot pid %d on udp 127.0.0.1:%d", self.proc.pid, port)
         return f"udpout:127.0.0.1:{port}"
 

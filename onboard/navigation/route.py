@@ -81,17 +81,13 @@ def detection_to_nav(detection: PipelineDetection, camera: CameraModel, body_pos
 class Chain:
     """An ordered pipe polyline ``points`` ``(N, 2)`` with the clip state of its two ends.
 
-    ``continues_forward`` is False when the front end was seen inside the image (not clipped
-    by the border): the pipe ends there, unless a later frame shows a continuation.
+    ``front_clipped`` is False when the front end was seen inside the image (not clipped by the
+    border): the pipe ends there, unless a later frame shows a continuation.
     """
 
     points: np.ndarray
     back_clipped: bool
     front_clipped: bool
-
-    @property
-    def continues_forward(self) -> bool:
-        return self.front_clipped
 
 
 def _join_point(s1: NavSegment, s2: NavSegment) -> np.ndarray:

@@ -84,19 +84,6 @@ class Primitive:
         signs = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)], dtype=np.float64)
         return (signs * e) @ self.R.T + self.c
 
-    def point_inside(self, p: np.ndarray) -> np.ndarray:
-        """Bool for world points ``(N, 3)`` inside the solid (used by tests)."""
-        q = (np.asarray(p, dtype=np.float64).reshape(-1, 3) - self.c) @ self.R
-        s = self.size
-        if self.kind == BOX:
-            return np.all(np.abs(q) <= s + 1e-9, axis=1)
-        if self.kind == CYLINDER:
-            return (q[:, 0] ** 2 + q[:, 1] ** 2 <= s[0] ** 2 + 1e-12) & (np.abs(q[:, 2]) <= s[2] + 1e-9)
-        if self.kind == ELLIPSOID:
-            return np.sum((q / s) ** 2, axis=1) <= 1.0 + 1e-9
-        w = q[:, 2] + s[2] / 2.0
-        return (w >= 0) & (w <= s[2]) & (np.hypot(q[:, 0], q[:, 1]) <= s[0] * w / s[2] + 1e-9)
-
 
 def _box(ox, oy, oz, dx, dy, dz, e):
     with np.errstate(divide="ignore", invalid="ignore"):

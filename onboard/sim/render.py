@@ -352,17 +352,6 @@ class ShadowMap:
         self.map = depth
         self.bias = 2.5 * texel
 
-    def lookup(self, x: np.ndarray, y: np.ndarray, z: np.ndarray) -> np.ndarray:
-        """Bool: world points (float32 arrays ``x, y, z``) in a primitive's shadow."""
-        if self.map is None:
-            return np.zeros(np.shape(x), bool)
-        a, b, w = (v.astype(np.float32) for v in (self.a, self.b, self.w))
-        inv = np.float32(1.0 / self.texel)
-        ma = (x * a[0] + y * a[1] + z * a[2] - np.float32(self.a0)) * inv
-        mb = (x * b[0] + y * b[1] + z * b[2] - np.float32(self.b0)) * inv
-        d = x * w[0] + y * w[1] + z * w[2]
-        return self._test(ma, mb, d)
-
     def lookup_camera(self, pose: Pose, xr: np.ndarray, yr: np.ndarray, t: np.ndarray) -> np.ndarray:
         """Bool ``(H, W)``: the points at depth ``t`` along the camera rays ``(xr, yr, 1)`` in shadow.
 

@@ -10,7 +10,7 @@ import pytest
 from gcs.classify import classify_roi
 from gcs.classify.classes import CLASS_NAMES, CLASS_SPECS
 from gcs.classify.data import render_scene_rois
-from gcs.classify.runtime import ClassModel, RoiClassifier, default_classifier
+from gcs.classify.runtime import ClassModel, RoiClassifier, shipped_cascades
 
 SHIPPED = [name for name in CLASS_NAMES if (Path(__file__).resolve().parents[2] / "gcs" / "models" / f"{name}.xml").is_file()]
 
@@ -21,7 +21,7 @@ def test_shipped_models_load_with_their_windows():
         spec = CLASS_SPECS[name]
         m = ClassModel.load(spec)
         assert tuple(m.cascade.getOriginalWindowSize()) == (spec.crop.width, spec.crop.height), name
-    assert set(default_classifier().models) == set(SHIPPED)
+    assert set(shipped_cascades().models) == set(SHIPPED)
 
 
 def test_blank_and_bad_regions():
@@ -46,7 +46,7 @@ def regions():
 
 
 def test_rendered_regions_are_classified(regions):
-    clf = default_classifier()
+    clf = shipped_cascades()
     right = wrong_fires = n_pos = n_neg = 0
     for r in regions:
         out = clf.classify(r.bgr, r.mask)
@@ -88,7 +88,7 @@ def test_eval_cli_region_and_detection_modes(regions, tmp_path, capsys):
 
 def test_size_prior_gates_the_classes(regions):
     """A class is consulted only for objects in its pixel size range (scaled with size_scale)."""
-    clf = default_classifier()
+    clf = shipped_cascades()
     people = [r for r in regions if r.kind == "person"]
     assert people
     assert sum("person" in dict(clf.classify(r.bgr, r.mask)) for r in people) >= 0.9 * len(people)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from gcs_synthetic import Box, SyntheticWorld
 
-from gcs.detect.classifier import ObjectCandidate, SizeClassifier
+from gcs.classify.fusion import ObjectCandidate, SizeClassifier
 from gcs.detect.detector import InterferenceDetector
 from gcs.detect.ground import DepthNoise, local_ground, mission_scale
 from gcs.detect.row import RouteMemory, horizontal_segment_distance
@@ -162,7 +162,7 @@ def test_two_intruders_on_a_vga_frame() -> None:
 
 
 def test_cascades_decide_between_sizes_but_cannot_overrule_them() -> None:
-    from gcs.detect.classifier import CascadeClassifier, FusedClassifier
+    from gcs.classify.fusion import CascadeClassifier, FusedClassifier
 
     consulted: list[tuple[str, ...] | None] = []
 
@@ -195,7 +195,7 @@ def test_cascades_decide_between_sizes_but_cannot_overrule_them() -> None:
 def test_cascade_size_prior_follows_the_camera_and_range() -> None:
     """The cascades' pixel size priors are rescaled by the object's pixels per full-size metre."""
     from gcs.classify.classes import NOMINAL_PX_PER_M
-    from gcs.detect.classifier import CascadeClassifier
+    from gcs.classify.fusion import CascadeClassifier
 
     seen: list[float | None] = []
 

@@ -8,8 +8,8 @@ import numpy as np
 import pytest
 from gcs_synthetic import Box, SyntheticWorld
 
+from gcs.classify.fusion import SizeClassifier
 from gcs.classify.stats import percentiles
-from gcs.detect.classifier import SizeClassifier
 from gcs.detect.detector import InterferenceDetector, _line_distance_2d, _segment_distance_2d
 from gcs.detect.ground import measured_noise_k, plane_basis
 from gcs.detect.row import segment_distances
@@ -136,7 +136,7 @@ def test_labelled_object_outside_the_rgb_view_matches_nothing() -> None:
 def test_people_of_any_measured_height_stay_people_next_to_the_post_class(height: float) -> None:
     """The post prototype (0.3 m across, metres tall) takes what no third-party class is -- a 4 m
     spike of 0.35 m footprint -- but not a person measured between 1 and 2 m."""
-    from gcs.detect.classifier import CLUTTER_CLASSES, ObjectCandidate
+    from gcs.classify.fusion import CLUTTER_CLASSES, ObjectCandidate
 
     c = SizeClassifier()
     person = c.classify(ObjectCandidate(size=(0.55 * 0.02, 0.33 * 0.02, height * 0.02), scale=0.02, fill=0.9,

@@ -182,11 +182,11 @@ class CascadeClassifier:
     @classmethod
     def load(cls) -> CascadeClassifier | None:
         try:
-            from gcs.classify.runtime import classify_roi, default_classifier
+            from gcs.classify.runtime import classify_roi, shipped_cascades
         except ImportError:
             return None
         try:
-            default_classifier()
+            shipped_cascades()
         except (OSError, ValueError, RuntimeError) as exc:
             log.warning("Haar cascades not usable (%s); classifying by 3D size only", exc)
             return None
