@@ -28,6 +28,7 @@ import logging
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -170,132 +171,35 @@ def train_cascade(
 ) -> TrainReport:
     """Train a cascade on ``positives`` ``(N, H, W)`` uint8 windows and negative images.
 
-    Raises :class:`SampleError` for unusable data (no positives, every positive flat,
-    window larger than every negative image, a work dir holding another training).
+    Stages are trained one after the other (:func:`_train_next_stage`) until ``num_stages``
+    are done or a stop condition holds; with ``work_dir`` every finished stage is saved and a
+    rerun resumes after the saved ones (:func:`_resume`). Raises :class:`SampleError` for
+    unusable data (no positives, every positive flat, window larger than every negative image,
+    a work dir holding another training).
     """
     t_start = time.perf_counter()
     params.validate()
-    W, H = params.width, params.height
-    pos = np.asarray(positives)
-    if pos.ndim != 3 or len(pos) == 0:
-        raise SampleError("no positive samples")
-    if pos.shape[1:] != (H, W) or pos.dtype != np.uint8:
-        raise SampleError(f"positives are {pos.shape[1:][::-1]} {pos.dtype}, expected {W}x{H} uint8 windows")
+    pos_ws, flat = _positive_windows(positives, params)
     if not negatives:
         raise SampleError("no negative images")
-    miner = NegativeMiner(negatives, W, H, scale_factor=params.neg_scale_factor)
-
-    pos_ws = WindowSet.from_windows(pos)
-    flat = int((~pos_ws.valid).sum())
-    if flat == len(pos):
-        raise SampleError(f"all {len(pos)} positives are too flat for the detector (inner std <= 10 grey levels)")
-    if flat:
-        log.warning("%d of %d positives are too flat for the detector (inner std <= 10) and are dropped", flat, len(pos))
-        pos_ws = pos_ws.subset(pos_ws.valid)
-
+    miner = NegativeMiner(negatives, params.width, params.height, scale_factor=params.neg_scale_factor)
     pool = feature_pool(params)
-    index, coef = feature_corners(pool, W)
-    cascade = Cascade(W, H, pool, [], params.xml_params())
+    corners = feature_corners(pool, params.width)
+    cascade = Cascade(params.width, params.height, pool, [], params.xml_params())
     report = TrainReport(cascade, dropped_flat_positives=flat)
-    min_acc = params.min_acceptance or params.max_false_alarm**params.num_stages
-
     wd = Path(work_dir) if work_dir is not None else None
-    if wd is not None:
-        wd.mkdir(parents=True, exist_ok=True)
-        meta = {"params": dataclasses.asdict(params), "data": _fingerprint(pos, negatives)}
-        meta_path = wd / "params.json"
-        if meta_path.exists():
-            old = json.loads(meta_path.read_text())
-            if old != meta:
-                raise SampleError(f"{wd}: work directory holds a training with other parameters or data")
-        else:
-            meta_path.write_text(json.dumps(meta, indent=1))
-        for k in range(params.num_stages):
-            sp = wd / f"stage_{k:03d}.json"
-            if not sp.exists():
-                break
-            stage, srep = _stage_from_json(json.loads(sp.read_text()), pool, sp)
-            cascade.stages.append(stage)
-            report.stages.append(srep)
-        if cascade.stages:
-            log.info("resuming after %d saved stages in %s", len(cascade.stages), wd)
-        done = wd / "done.json"
-        if done.exists():
-            report.stop_reason = json.loads(done.read_text())["stop_reason"]
-            report.seconds = time.perf_counter() - t_start
-            if out is not None:
-                cascade.write_xml(out)
-            return report
-
+    if wd is not None and _resume(wd, params, np.asarray(positives), negatives, report):
+        report.seconds = time.perf_counter() - t_start
+        if out is not None:
+            cascade.write_xml(out)
+        return report
     while len(cascade.stages) < params.num_stages:
-        k = len(cascade.stages)
-        rng = np.random.default_rng([params.seed, k])
-        t0 = time.perf_counter()
-        # positives the cascade so far accepts
-        ok = cascade.accepts(pos_ws) if cascade.stages else np.ones(pos_ws.n, bool)
-        sel = np.flatnonzero(ok)
-        if params.num_pos and len(sel) > params.num_pos:
-            sel = np.sort(rng.choice(sel, params.num_pos, replace=False))
-        if len(sel) < 10:
-            report.stop_reason = f"only {len(sel)} positives left"
+        stop = _train_next_stage(cascade, report, pos_ws, miner, corners, params, progress)
+        if stop is not None:
+            report.stop_reason = stop
             break
-        stage_pos = pos_ws.subset(sel)
-        # negatives the cascade so far accepts
-        bar = _bar(params.num_neg, f"stage {k} negatives", progress)
-        mined = miner.mine(cascade, params.num_neg, rng, progress=bar.update if bar else None)
-        if bar:
-            bar.close()
-        acc = mined.acceptance_ratio
-        if k > 0 and acc < min_acc:
-            report.stop_reason = f"acceptance ratio {acc:.3g} below {min_acc:.3g}"
-            break
-        if len(mined.windows) < max(10, params.num_neg // 10):
-            report.stop_reason = f"negatives exhausted ({len(mined.windows)} found, {mined.tried} windows scanned)"
-            break
-        neg_ws = WindowSet.from_windows(mined.windows)
-        ws = WindowSet.concat([stage_pos, neg_ws])
-        y = np.concatenate([np.ones(stage_pos.n), -np.ones(neg_ws.n)])
-        log.info(
-            "stage %d: %d positives, %d negatives (acceptance ratio %.3g, %d windows scanned)",
-            k, stage_pos.n, neg_ws.n, acc, mined.tried,
-        )
-        # candidate features for this stage, bounded by the memory budget
-        per_feature = ws.n * (3 if ws.n < 2**15 else 5)
-        cap = max(1000, int(params.max_mem_mb * 2**20 // per_feature))
-        cand = np.arange(len(pool))
-        if len(cand) > cap:
-            cand = np.sort(rng.choice(len(pool), cap, replace=False))
-            log.info("stage %d: memory budget allows %d of %d candidate features", k, cap, len(pool))
-        bar = _bar(len(cand), f"stage {k} features", progress)
-        sf = SortedFeatures(ws, index[cand], coef[cand], n_jobs=params.n_jobs, progress=bar.update if bar else None)
-        if bar:
-            bar.close()
-        bar = _bar(params.max_weak_count, f"stage {k} boosting", progress)
-
-        def on_weak(n: int, hit: float, fa: float, bar=bar) -> None:
-            if bar:
-                bar.update(1)
-                bar.set_postfix(hit=f"{hit:.4f}", fa=f"{fa:.3f}")
-
-        res = train_stage(ws, y, sf, cand, params.boost(), on_weak=on_weak)
-        if bar:
-            bar.close()
-        del sf
-        if not res.stage.stumps:
-            report.stop_reason = f"stage {k}: no stump separates the samples"
-            break
-        srep = StageReport(k, len(res.stage.stumps), res.hit_rate, res.false_alarm, stage_pos.n, neg_ws.n, acc,
-                           time.perf_counter() - t0)
-        cascade.stages.append(res.stage)
-        report.stages.append(srep)
-        log.info(
-            "stage %d: %d stumps, hit rate %.4f, false alarm %.4f, %.1f s",
-            k, srep.weak, srep.hit_rate, srep.false_alarm, srep.seconds,
-        )
         if wd is not None:
-            tmp = wd / f"stage_{k:03d}.json.tmp"
-            tmp.write_text(json.dumps(_stage_to_json(res.stage, pool, srep)))
-            tmp.replace(wd / f"stage_{k:03d}.json")
+            _save_stage(wd, len(cascade.stages) - 1, cascade, report.stages[-1])
         if out is not None:
             cascade.write_xml(out)
     else:
@@ -309,3 +213,152 @@ def train_cascade(
     report.seconds = time.perf_counter() - t_start
     log.info("cascade of %d stages: %s (%.1f s)", len(cascade.stages), report.stop_reason, report.seconds)
     return report
+
+
+def _positive_windows(positives: np.ndarray, params: TrainParams) -> tuple[WindowSet, int]:
+    """The positives as a :class:`WindowSet` without the flat ones, and how many were flat."""
+    W, H = params.width, params.height
+    pos = np.asarray(positives)
+    if pos.ndim != 3 or len(pos) == 0:
+        raise SampleError("no positive samples")
+    if pos.shape[1:] != (H, W) or pos.dtype != np.uint8:
+        raise SampleError(f"positives are {pos.shape[1:][::-1]} {pos.dtype}, expected {W}x{H} uint8 windows")
+    pos_ws = WindowSet.from_windows(pos)
+    flat = int((~pos_ws.valid).sum())
+    if flat == len(pos):
+        raise SampleError(f"all {len(pos)} positives are too flat for the detector (inner std <= 10 grey levels)")
+    if flat:
+        log.warning("%d of %d positives are too flat for the detector (inner std <= 10) and are dropped", flat, len(pos))
+        pos_ws = pos_ws.subset(pos_ws.valid)
+    return pos_ws, flat
+
+
+def _resume(wd: Path, params: TrainParams, pos: np.ndarray, negatives: list[np.ndarray], report: TrainReport) -> bool:
+    """Load the stages saved in ``wd`` into ``report.cascade``; True when that training had finished.
+
+    ``wd/params.json`` fingerprints the parameters and data: a work directory of another
+    training raises :class:`SampleError` rather than mixing stages.
+    """
+    wd.mkdir(parents=True, exist_ok=True)
+    meta = {"params": dataclasses.asdict(params), "data": _fingerprint(pos, negatives)}
+    meta_path = wd / "params.json"
+    if meta_path.exists():
+        if json.loads(meta_path.read_text()) != meta:
+            raise SampleError(f"{wd}: work directory holds a training with other parameters or data")
+    else:
+        meta_path.write_text(json.dumps(meta, indent=1))
+    cascade = report.cascade
+    for k in range(params.num_stages):
+        sp = wd / f"stage_{k:03d}.json"
+        if not sp.exists():
+            break
+        stage, srep = _stage_from_json(json.loads(sp.read_text()), cascade.features, sp)
+        cascade.stages.append(stage)
+        report.stages.append(srep)
+    if cascade.stages:
+        log.info("resuming after %d saved stages in %s", len(cascade.stages), wd)
+    done = wd / "done.json"
+    if not done.exists():
+        return False
+    report.stop_reason = json.loads(done.read_text())["stop_reason"]
+    return True
+
+
+def _save_stage(wd: Path, k: int, cascade: Cascade, srep: StageReport) -> None:
+    """Write stage ``k`` atomically to ``wd/stage_kkk.json`` (a crash leaves the old file or none)."""
+    tmp = wd / f"stage_{k:03d}.json.tmp"
+    tmp.write_text(json.dumps(_stage_to_json(cascade.stages[k], cascade.features, srep)))
+    tmp.replace(wd / f"stage_{k:03d}.json")
+
+
+def _stage_positives(cascade: Cascade, pos_ws: WindowSet, params: TrainParams,
+                     rng: np.random.Generator) -> tuple[WindowSet | None, int]:
+    """The positives the cascade so far accepts (at most ``num_pos``; None when < 10 are left), and their count."""
+    ok = cascade.accepts(pos_ws) if cascade.stages else np.ones(pos_ws.n, bool)
+    sel = np.flatnonzero(ok)
+    if params.num_pos and len(sel) > params.num_pos:
+        sel = np.sort(rng.choice(sel, params.num_pos, replace=False))
+    return (pos_ws.subset(sel) if len(sel) >= 10 else None), len(sel)
+
+
+def _stage_negatives(cascade: Cascade, miner: NegativeMiner, params: TrainParams, rng: np.random.Generator,
+                     progress: bool) -> tuple[WindowSet | None, float, int, str | None]:
+    """Negatives the cascade so far accepts: ``(windows, acceptance ratio, scanned, stop reason)``."""
+    k = len(cascade.stages)
+    bar = _bar(params.num_neg, f"stage {k} negatives", progress)
+    mined = miner.mine(cascade, params.num_neg, rng, progress=bar.update if bar else None)
+    if bar:
+        bar.close()
+    acc = mined.acceptance_ratio
+    min_acc = params.min_acceptance or params.max_false_alarm**params.num_stages
+    if k > 0 and acc < min_acc:
+        return None, acc, mined.tried, f"acceptance ratio {acc:.3g} below {min_acc:.3g}"
+    if len(mined.windows) < max(10, params.num_neg // 10):
+        return None, acc, mined.tried, (f"negatives exhausted ({len(mined.windows)} found, "
+                                        f"{mined.tried} windows scanned)")
+    return WindowSet.from_windows(mined.windows), acc, mined.tried, None
+
+
+def _candidate_features(ws: WindowSet, n_pool: int, params: TrainParams, rng: np.random.Generator,
+                        k: int) -> np.ndarray:
+    """Indices of the pool's features this stage may use, bounded by the memory budget ``max_mem_mb``.
+
+    Sorting costs 3 bytes per sample and feature (5 beyond 2**15 samples: wider indices).
+    """
+    per_feature = ws.n * (3 if ws.n < 2**15 else 5)
+    cap = max(1000, int(params.max_mem_mb * 2**20 // per_feature))
+    cand = np.arange(n_pool)
+    if len(cand) > cap:
+        cand = np.sort(rng.choice(n_pool, cap, replace=False))
+        log.info("stage %d: memory budget allows %d of %d candidate features", k, cap, n_pool)
+    return cand
+
+
+def _train_next_stage(cascade: Cascade, report: TrainReport, pos_ws: WindowSet, miner: NegativeMiner,
+                      corners: tuple[np.ndarray, np.ndarray], params: TrainParams, progress: bool) -> str | None:
+    """Train stage ``len(cascade.stages)`` and append it to ``cascade``/``report``; a stop reason or None."""
+    k = len(cascade.stages)
+    rng = np.random.default_rng([params.seed, k])
+    t0 = time.perf_counter()
+    stage_pos, n_pos = _stage_positives(cascade, pos_ws, params, rng)
+    if stage_pos is None:
+        return f"only {n_pos} positives left"
+    neg_ws, acc, tried, stop = _stage_negatives(cascade, miner, params, rng, progress)
+    if neg_ws is None:
+        return stop
+    ws = WindowSet.concat([stage_pos, neg_ws])
+    y = np.concatenate([np.ones(stage_pos.n), -np.ones(neg_ws.n)])
+    log.info("stage %d: %d positives, %d negatives (acceptance ratio %.3g, %d windows scanned)",
+             k, stage_pos.n, neg_ws.n, acc, tried)
+    cand = _candidate_features(ws, len(cascade.features), params, rng, k)
+    res = _boost_stage(ws, y, cand, corners, params, k, progress)
+    if not res.stage.stumps:
+        return f"stage {k}: no stump separates the samples"
+    srep = StageReport(k, len(res.stage.stumps), res.hit_rate, res.false_alarm, stage_pos.n, neg_ws.n, acc,
+                       time.perf_counter() - t0)
+    cascade.stages.append(res.stage)
+    report.stages.append(srep)
+    log.info("stage %d: %d stumps, hit rate %.4f, false alarm %.4f, %.1f s",
+             k, srep.weak, srep.hit_rate, srep.false_alarm, srep.seconds)
+    return None
+
+
+def _boost_stage(ws: WindowSet, y: np.ndarray, cand: np.ndarray, corners: tuple[np.ndarray, np.ndarray],
+                 params: TrainParams, k: int, progress: bool) -> Any:
+    """Sort the candidate features' responses and boost one stage on them (progress bars optional)."""
+    index, coef = corners
+    bar = _bar(len(cand), f"stage {k} features", progress)
+    sf = SortedFeatures(ws, index[cand], coef[cand], n_jobs=params.n_jobs, progress=bar.update if bar else None)
+    if bar:
+        bar.close()
+    bar = _bar(params.max_weak_count, f"stage {k} boosting", progress)
+
+    def on_weak(n: int, hit: float, fa: float) -> None:
+        if bar:
+            bar.update(1)
+            bar.set_postfix(hit=f"{hit:.4f}", fa=f"{fa:.3f}")
+
+    res = train_stage(ws, y, sf, cand, params.boost(), on_weak=on_weak)
+    if bar:
+        bar.close()
+    return res
