@@ -28,9 +28,11 @@ import logging
 import math
 import sys
 import time
+from collections.abc import Sequence
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import cv2
 import numpy as np
@@ -116,19 +118,33 @@ def render_scene_rois(seed: int, index: int, per_kind: int = 3, n_clutter: int =
     ``focus`` (an intruder class) the scene holds ``3 * per_kind`` objects of that class
     instead of all four, plus the clutter (its own random stream: extra training views).
 
-    Deterministic in ``(seed, index, focus)`` up to the renderer's floating-point round-off.
+    Deterministic in ``(seed, index, focus)`` up to the renderer's floating-point round-off
+    (the helpers draw from the one ``rng`` in a fixed order).
     """
-    from onboard.camera import Intrinsics
-    from onboard.sim.objects import make_object
     from onboard.sim.render import Renderer
-    from onboard.sim.scene import Ground, Lighting, Pipeline, Scene
     from onboard.sim.world import compile_scene
 
     rng = np.random.default_rng([seed, index, 31337] + ([] if focus is None else [1 + INTRUDERS.index(focus)]))
     full = rng.random() < 0.25
     scale = 1.0 if full else 0.02
-    alt_range = (42.0, 62.0) if full else (0.9, 1.35)
     intruders = INTRUDERS if focus is None else (focus,) * 3
+    scene, extent = _random_scene(rng, index, seed, scale, intruders, per_kind, n_clutter)
+    world = compile_scene(scene)
+    viewer = _SceneViewer(Renderer(world), rng, (42.0, 62.0) if full else (0.9, 1.35))
+    out = [r for j, obj in enumerate(scene.objects) if (r := _object_sample(viewer, world, obj, j, index, scale))]
+    for _ in range(n_extra):
+        extra = _extra_sample(viewer, world, scene.pipelines, extent, index, scale)
+        if extra is not None:
+            out.append(extra)
+    return out
+
+
+def _random_scene(rng: np.random.Generator, index: int, seed: int, scale: float, intruders: Sequence[str],
+                  per_kind: int, n_clutter: int) -> tuple[Any, float]:
+    """The scene (objects on a jittered grid 16 full-size metres apart, maybe a pipe) and its extent, m."""
+    from onboard.sim.objects import make_object
+    from onboard.sim.scene import Ground, Lighting, Pipeline, Scene
+
     kinds = [k for k in intruders for _ in range(per_kind)] + list(rng.choice(CLUTTER, n_clutter))
     rng.shuffle(kinds)
     spacing = 16.0 * scale
@@ -144,12 +160,12 @@ def render_scene_rois(seed: int, index: int, per_kind: int = 3, n_clutter: int =
     pipes = []
     if rng.random() < 0.6:
         a = rng.uniform(0, math.pi)
-        p0 = np.array([extent / 2, extent / 2]) + 0.7 * extent * np.array([math.cos(a), math.sin(a)])
-        p1 = np.array([extent / 2, extent / 2]) - 0.7 * extent * np.array([math.cos(a), math.sin(a)])
-        pipes.append(Pipeline(route=[tuple(p0), tuple(p1)], diameter=0.6 * scale, height=2.5 * scale,
-                              post_spacing=12.5 * scale, post_diameter=0.3 * scale))
+        half = 0.7 * extent * np.array([math.cos(a), math.sin(a)])
+        centre = np.array([extent / 2, extent / 2])
+        pipes.append(Pipeline(route=[tuple(centre + half), tuple(centre - half)], diameter=0.6 * scale,
+                              height=2.5 * scale, post_spacing=12.5 * scale, post_diameter=0.3 * scale))
     margin = 1.0 * spacing
-    bounds = (-margin, extent + margin, -margin, extent + margin)
+    full = scale == 1.0
     ground = Ground(texture=str(rng.choice(["grass", "dirt", "gravel", "mixed"])), seed=int(rng.integers(1 << 30)),
                     texel=0.06 if full else 0.002, patch_size=float(rng.uniform(15, 35) if full else rng.uniform(0.3, 0.8)),
                     slope_north=float(rng.normal(0, 0.02)), slope_east=float(rng.normal(0, 0.02)))
@@ -157,15 +173,22 @@ def render_scene_rois(seed: int, index: int, per_kind: int = 3, n_clutter: int =
                      ambient=float(rng.uniform(0.3, 0.5)), diffuse=float(rng.uniform(0.55, 0.85)),
                      exposure=float(rng.uniform(0.85, 1.12)), rgb_noise=float(rng.uniform(1.0, 3.0)))
     scene = Scene(name=f"cascade-{seed}-{index}", ground=ground, pipelines=pipes, objects=objs, lighting=light,
-                  bounds=bounds)
-    world = compile_scene(scene)
-    renderer = Renderer(world)
-    first = 1 + len(world.pipes)
-    out: list[RoiSample] = []
-    fx = _RGB[2]
+                  bounds=(-margin, extent + margin, -margin, extent + margin))
+    return scene, extent
 
-    def view(target: np.ndarray, size_px: float):
-        alt = float(rng.uniform(*alt_range))
+
+@dataclass
+class _SceneViewer:
+    """Renders square RGB views of a scene point from random altitudes, attitudes and image positions."""
+
+    renderer: Any
+    rng: np.random.Generator
+    alt_range: tuple[float, float]
+
+    def view(self, target: np.ndarray, size_px: float) -> tuple[Any, Any, Any, float]:
+        """``(render result, camera pose, intrinsics, altitude m)`` of a view centred near ``target``."""
+        rng, fx = self.rng, _RGB[2]
+        alt = float(rng.uniform(*self.alt_range))
         roll, pitch = (float(np.clip(rng.normal(0, 0.07), -0.16, 0.16)) for _ in range(2))
         yaw = float(rng.uniform(-math.pi, math.pi))
         S = int(np.clip(2.0 * size_px + 24, 40, 420))
@@ -173,68 +196,73 @@ def render_scene_rois(seed: int, index: int, per_kind: int = 3, n_clutter: int =
         v = float(rng.uniform(S / 2, _RGB[1] - S / 2)) if _RGB[1] > S else _RGB[1] / 2
         pose = _camera_pose(target, (u, v), alt, roll, pitch, yaw)
         u0, v0 = int(round(u - S / 2)), int(round(v - S / 2))
+        from onboard.camera import Intrinsics
+
         intr = Intrinsics(S, S, fx, fx, _RGB[4] - u0, _RGB[5] - v0)
-        res = renderer.render(pose, intr, shade=True, rng=rng, exposure=float(rng.uniform(0.95, 1.05)))
+        res = self.renderer.render(pose, intr, shade=True, rng=rng, exposure=float(rng.uniform(0.95, 1.05)))
         return res, pose, intr, alt
 
-    for j, obj in enumerate(objs):
-        e = first + j
-        ent = world.entities[e]
-        size_px = _LENGTH[obj.kind] * obj.scale * fx / (alt_range[0] * 0.95)
-        res, pose, intr, alt = view(ent.center, size_px)
-        mask = res.entity == e
-        box = _roi_box(mask)
-        if box is None:
-            continue
-        x0, y0, x1, y1 = box
-        intruder = obj.kind in INTRUDERS
-        touches = mask[0].any() or mask[-1].any() or mask[:, 0].any() or mask[:, -1].any()
-        if intruder and touches:
-            continue
-        meta = {"scene": index, "alt": round(alt, 3), "scale": scale, "pixels": int(mask.sum())}
-        forward = None
-        if intruder:
-            sil = renderer.silhouette_pixels(e, pose, intr)
-            vis = float(mask.sum() / sil) if np.isfinite(sil) and sil > 0 else 1.0
-            if vis < 0.85:
-                continue
-            meta["visible"] = round(vis, 3)
-            psi = math.radians(obj.yaw_deg + (obj.params.get("swing_deg", 0.0) if obj.kind == "excavator" else 0.0))
-            fw = pose.R.T @ np.array([math.cos(psi), math.sin(psi), 0.0])
-            forward = math.atan2(fw[1], fw[0])
-        out.append(RoiSample(obj.kind, res.bgr[y0:y1, x0:x1].copy(), mask[y0:y1, x0:x1].copy(), forward, meta))
 
-    for _ in range(n_extra):
-        # a piece of pipe with its posts, or bare ground
-        size = float(rng.uniform(10, 70))
-        if pipes and rng.random() < 0.6:
-            f = rng.uniform(0.15, 0.85)
-            pt = np.array([*(np.asarray(pipes[0].route[0]) * (1 - f) + np.asarray(pipes[0].route[1]) * f), 0.0])
-            pt[2] = -float(world.ground.height(pt[0], pt[1])) - 2.5 * scale
-            res, _, _, alt = view(pt, size)
-            kind, m = "pipe", res.entity == 1
-        else:
-            pt = np.array([rng.uniform(0, extent), rng.uniform(0, extent), 0.0])
-            pt[2] = -float(world.ground.height(pt[0], pt[1]))
-            res, _, _, alt = view(pt, size)
-            kind, m = "ground", np.zeros(res.entity.shape, bool)
-        S = res.entity.shape[0]
-        bw, bh = int(size * rng.uniform(0.6, 1.0)), int(size * rng.uniform(0.3, 1.0))
-        bw, bh = max(4, min(bw, S - 8)), max(4, min(bh, S - 8))
-        x0, y0 = (S - bw) // 2 + int(rng.integers(-3, 4)), (S - bh) // 2 + int(rng.integers(-3, 4))
-        sub = m[y0 : y0 + bh, x0 : x0 + bw]
-        if kind == "pipe" and not sub.any():
-            continue
-        if kind == "ground":
-            yy, xx = np.mgrid[0:bh, 0:bw]
-            sub = ((xx + 0.5 - bw / 2) / (bw / 2)) ** 2 + ((yy + 0.5 - bh / 2) / (bh / 2)) ** 2 <= 1.0
-        pu, pv = detector_pad(bw), detector_pad(bh)
-        X0, Y0, X1, Y1 = max(0, x0 - pu), max(0, y0 - pv), min(S, x0 + bw + pu), min(S, y0 + bh + pv)
-        full_mask = np.zeros(res.entity.shape, bool)
-        full_mask[y0 : y0 + bh, x0 : x0 + bw] = sub
-        out.append(RoiSample(kind, res.bgr[Y0:Y1, X0:X1].copy(), full_mask[Y0:Y1, X0:X1].copy(), None,
-                             {"scene": index, "alt": round(alt, 3), "scale": scale}))
-    return out
+def _object_sample(viewer: _SceneViewer, world: Any, obj: Any, j: int, index: int, scale: float) -> RoiSample | None:
+    """The region of object ``j`` in a random view; None when cut by the border or mostly hidden."""
+    e = 1 + len(world.pipes) + j
+    size_px = _LENGTH[obj.kind] * obj.scale * _RGB[2] / (viewer.alt_range[0] * 0.95)
+    res, pose, intr, alt = viewer.view(world.entities[e].center, size_px)
+    mask = res.entity == e
+    box = _roi_box(mask)
+    if box is None:
+        return None
+    x0, y0, x1, y1 = box
+    intruder = obj.kind in INTRUDERS
+    touches = mask[0].any() or mask[-1].any() or mask[:, 0].any() or mask[:, -1].any()
+    if intruder and touches:
+        return None
+    meta: dict[str, Any] = {"scene": index, "alt": round(alt, 3), "scale": scale, "pixels": int(mask.sum())}
+    forward = None
+    if intruder:
+        sil = viewer.renderer.silhouette_pixels(e, pose, intr)
+        vis = float(mask.sum() / sil) if np.isfinite(sil) and sil > 0 else 1.0
+        if vis < 0.85:
+            return None
+        meta["visible"] = round(vis, 3)
+        psi = math.radians(obj.yaw_deg + (obj.params.get("swing_deg", 0.0) if obj.kind == "excavator" else 0.0))
+        fw = pose.R.T @ np.array([math.cos(psi), math.sin(psi), 0.0])
+        forward = math.atan2(fw[1], fw[0])
+    return RoiSample(obj.kind, res.bgr[y0:y1, x0:x1].copy(), mask[y0:y1, x0:x1].copy(), forward, meta)
+
+
+def _extra_sample(viewer: _SceneViewer, world: Any, pipes: list, extent: float, index: int,
+                  scale: float) -> RoiSample | None:
+    """A region of pipe with its posts (60 % when there is a pipe) or of bare ground, padded as the detector pads."""
+    rng = viewer.rng
+    size = float(rng.uniform(10, 70))
+    if pipes and rng.random() < 0.6:
+        f = rng.uniform(0.15, 0.85)
+        pt = np.array([*(np.asarray(pipes[0].route[0]) * (1 - f) + np.asarray(pipes[0].route[1]) * f), 0.0])
+        pt[2] = -float(world.ground.height(pt[0], pt[1])) - 2.5 * scale
+        res, _, _, alt = viewer.view(pt, size)
+        kind, m = "pipe", res.entity == 1
+    else:
+        pt = np.array([rng.uniform(0, extent), rng.uniform(0, extent), 0.0])
+        pt[2] = -float(world.ground.height(pt[0], pt[1]))
+        res, _, _, alt = viewer.view(pt, size)
+        kind, m = "ground", np.zeros(res.entity.shape, bool)
+    S = res.entity.shape[0]
+    bw, bh = int(size * rng.uniform(0.6, 1.0)), int(size * rng.uniform(0.3, 1.0))
+    bw, bh = max(4, min(bw, S - 8)), max(4, min(bh, S - 8))
+    x0, y0 = (S - bw) // 2 + int(rng.integers(-3, 4)), (S - bh) // 2 + int(rng.integers(-3, 4))
+    sub = m[y0 : y0 + bh, x0 : x0 + bw]
+    if kind == "pipe" and not sub.any():
+        return None
+    if kind == "ground":
+        yy, xx = np.mgrid[0:bh, 0:bw]
+        sub = ((xx + 0.5 - bw / 2) / (bw / 2)) ** 2 + ((yy + 0.5 - bh / 2) / (bh / 2)) ** 2 <= 1.0
+    pu, pv = detector_pad(bw), detector_pad(bh)
+    X0, Y0, X1, Y1 = max(0, x0 - pu), max(0, y0 - pv), min(S, x0 + bw + pu), min(S, y0 + bh + pv)
+    full_mask = np.zeros(res.entity.shape, bool)
+    full_mask[y0 : y0 + bh, x0 : x0 + bw] = sub
+    return RoiSample(kind, res.bgr[Y0:Y1, X0:X1].copy(), full_mask[Y0:Y1, X0:X1].copy(), None,
+                     {"scene": index, "alt": round(alt, 3), "scale": scale})
 
 
 def _render_job(args: tuple[int, int, str | None]) -> list[RoiSample]:
