@@ -22,7 +22,7 @@ import numpy as np
 
 from onboard.sim.objects import build_parts, frame_from_z
 from onboard.sim.primitives import BOX, CYLINDER, ELLIPSOID, Primitive
-from onboard.sim.scene import Scene, SceneObject
+from onboard.sim.scene import Pipeline, Scene, SceneObject
 from onboard.sim.texture import ground_texture
 
 __all__ = ["Entity", "GroundField", "PipeGeometry", "World", "compile_scene", "polygon_polyline_distance"]
@@ -373,69 +373,87 @@ def polygon_polyline_distance(poly: np.ndarray, line: np.ndarray) -> float:
 
 
 def compile_scene(scene: Scene, max_prim_length: float | None = None) -> World:
-    """Compile ``scene`` for the renderer (builds the ground texture: ~0.1-1 s)."""
+    """Compile ``scene`` for the renderer (builds the ground texture: ~0.1-1 s).
+
+    Entity 0 is the ground, then one entity per pipeline, then one per object; primitives
+    longer than ``max_prim_length`` (default 1/20 of the scene's span, metres) are split so the
+    renderer's per-primitive screen boxes stay tight.
+    """
     bounds = scene.bounds or _auto_bounds(scene)
     ground = GroundField(scene, bounds)
     span = max(bounds[1] - bounds[0], bounds[3] - bounds[2])
-    if max_prim_length is None:
-        max_prim_length = span / 20.0
-    entities = [Entity(0, "ground")]
-    prims: list[Primitive] = []
-    pipes: list[PipeGeometry] = []
-
-    def add(p: Primitive) -> None:
-        for q in _split_long(p, max_prim_length):
-            entities[q.entity].prims.append(len(prims))
-            prims.append(q)
-
-    # ---------------------------------------------------------------- pipelines
-    for pl in scene.pipelines:
-        e = len(entities)
-        entities.append(Entity(e, "pipeline"))
-        r = pl.diameter / 2.0
-        route = np.asarray(pl.route, float)
-        hts = np.asarray(pl.heights(), float)
-        gz = -ground.height(route[:, 0], route[:, 1])
-        verts = np.column_stack([route, gz - hts])
-        col = _bgr(pl.colour)
-        runs = np.stack([verts[:-1], verts[1:]], axis=1)
-        pipes.append(PipeGeometry(e, runs, r))
-        for a, b in runs:
-            d = b - a
-            L = float(np.linalg.norm(d))
-            if L <= 0:
-                continue
-            add(Primitive(CYLINDER, (a + b) / 2, frame_from_z(d), [r, r, L / 2], col, e, part="pipe"))
-        for v in verts[1:-1]:
-            add(Primitive(ELLIPSOID, v, np.eye(3), [r, r, r], col, e, part="pipe"))
-        # posts every post_spacing along the route, from the ground up to the centre line
-        seg_len = np.linalg.norm(np.diff(route, axis=0), axis=1)
-        total = float(seg_len.sum())
-        pr = (pl.post_diameter or pl.diameter * 0.5) / 2.0
-        post_col = col * 0.8
-        cum = np.concatenate([[0.0], np.cumsum(seg_len)])
-        for s in np.arange(pl.post_spacing / 2, total, pl.post_spacing):
-            i = int(np.clip(np.searchsorted(cum, s, side="right") - 1, 0, len(seg_len) - 1))
-            f = (s - cum[i]) / max(seg_len[i], 1e-12)
-            top = verts[i] + f * (verts[i + 1] - verts[i])
-            gzp = -float(ground.height(top[0], top[1]))
-            h = gzp - top[2]
-            add(Primitive(CYLINDER, [top[0], top[1], top[2] + h / 2], np.eye(3), [pr, pr, h / 2], post_col, e, part="post"))
-
-    # ------------------------------------------------------------------ objects
+    builder = _PrimitiveBuilder(span / 20.0 if max_prim_length is None else max_prim_length)
+    pipes = [_add_pipeline(builder, pl, ground) for pl in scene.pipelines]
     for j, obj in enumerate(scene.objects):
-        e = len(entities)
-        ent = Entity(e, obj.kind, label_id=scene.object_id(j), object_index=j, third_party=obj.third_party)
-        entities.append(ent)
+        e = len(builder.entities)
+        builder.entities.append(Entity(e, obj.kind, label_id=scene.object_id(j), object_index=j,
+                                       third_party=obj.third_party))
         for p in _object_prims(obj, ground, e):
-            add(p)
+            builder.add(p)
+    _describe_objects(builder, pipes)
+    tex, texel = _scene_texture(scene, bounds)
+    li = scene.lighting
+    az, el = np.radians(li.sun_azimuth_deg), np.radians(li.sun_elevation_deg)
+    sun = np.array([np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), -np.sin(el)])
+    gz_max = float(max(-ground.height(x, y) for x in bounds[:2] for y in bounds[2:])) + ground.amp_max
+    return World(scene, bounds, ground, builder.prims, builder.entities, pipes, tex, texel, sun, gz_max)
 
-    # object centres, footprints and distance to pipelines (static)
+
+@dataclass
+class _PrimitiveBuilder:
+    """The entities and primitives of a world being compiled (entity 0, the ground, comes first)."""
+
+    max_prim_length: float
+    entities: list[Entity] = field(default_factory=lambda: [Entity(0, "ground")])
+    prims: list[Primitive] = field(default_factory=list)
+
+    def add(self, p: Primitive) -> None:
+        for q in _split_long(p, self.max_prim_length):
+            self.entities[q.entity].prims.append(len(self.prims))
+            self.prims.append(q)
+
+
+def _add_pipeline(builder: _PrimitiveBuilder, pl: Pipeline, ground: GroundField) -> PipeGeometry:
+    """A pipeline entity: cylinders along its runs, spheres at the bends, posts every ``post_spacing``."""
+    e = len(builder.entities)
+    builder.entities.append(Entity(e, "pipeline"))
+    r = pl.diameter / 2.0
+    route = np.asarray(pl.route, float)
+    hts = np.asarray(pl.heights(), float)
+    gz = -ground.height(route[:, 0], route[:, 1])
+    verts = np.column_stack([route, gz - hts])
+    col = _bgr(pl.colour)
+    runs = np.stack([verts[:-1], verts[1:]], axis=1)
+    for a, b in runs:
+        d = b - a
+        L = float(np.linalg.norm(d))
+        if L <= 0:
+            continue
+        builder.add(Primitive(CYLINDER, (a + b) / 2, frame_from_z(d), [r, r, L / 2], col, e, part="pipe"))
+    for v in verts[1:-1]:
+        builder.add(Primitive(ELLIPSOID, v, np.eye(3), [r, r, r], col, e, part="pipe"))
+    # posts every post_spacing along the route, from the ground up to the centre line
+    seg_len = np.linalg.norm(np.diff(route, axis=0), axis=1)
+    total = float(seg_len.sum())
+    pr = (pl.post_diameter or pl.diameter * 0.5) / 2.0
+    cum = np.concatenate([[0.0], np.cumsum(seg_len)])
+    for s in np.arange(pl.post_spacing / 2, total, pl.post_spacing):
+        i = int(np.clip(np.searchsorted(cum, s, side="right") - 1, 0, len(seg_len) - 1))
+        f = (s - cum[i]) / max(seg_len[i], 1e-12)
+        top = verts[i] + f * (verts[i + 1] - verts[i])
+        h = -float(ground.height(top[0], top[1])) - top[2]
+        builder.add(Primitive(CYLINDER, [top[0], top[1], top[2] + h / 2], np.eye(3), [pr, pr, h / 2], col * 0.8, e,
+                              part="post"))
+    return PipeGeometry(e, runs, r)
+
+
+def _describe_objects(builder: _PrimitiveBuilder, pipes: list[PipeGeometry]) -> None:
+    """Object centres, footprint hulls and distance to the pipelines (static), world frame, metres."""
     lines = [np.concatenate([pg.runs[:, 0, :2], pg.runs[-1:, 1, :2]]) for pg in pipes]
-    for ent in entities[1 + len(pipes):]:
+    for ent in builder.entities[1 + len(pipes):]:
         if not ent.prims:
             continue
-        pts = np.concatenate([prims[k].corners for k in ent.prims])
+        pts = np.concatenate([builder.prims[k].corners for k in ent.prims])
         lo, hi = pts.min(axis=0), pts.max(axis=0)
         ent.center = (lo + hi) / 2.0
         hull = cv2.convexHull(pts[:, :2].astype(np.float32)).reshape(-1, 2).astype(np.float64)
@@ -443,7 +461,9 @@ def compile_scene(scene: Scene, max_prim_length: float | None = None) -> World:
         if lines:
             ent.distance_to_pipeline = min(polygon_polyline_distance(hull, ln) for ln in lines)
 
-    # ------------------------------------------------------------------ texture
+
+def _scene_texture(scene: Scene, bounds: tuple[float, float, float, float]) -> tuple[np.ndarray, float]:
+    """The ground texture and its texel (m), the texel raised when the texture would exceed ``MAX_TEXTURE_TEXELS``."""
     texel = scene.ground.texel
     rows = int(np.ceil((bounds[1] - bounds[0]) / texel))
     cols = int(np.ceil((bounds[3] - bounds[2]) / texel))
@@ -454,12 +474,7 @@ def compile_scene(scene: Scene, max_prim_length: float | None = None) -> World:
         rows = int(np.ceil((bounds[1] - bounds[0]) / texel))
         cols = int(np.ceil((bounds[3] - bounds[2]) / texel))
     tex = ground_texture((rows, cols), texel, scene.ground.texture, scene.ground.patch_size, scene.ground.seed)
-
-    li = scene.lighting
-    az, el = np.radians(li.sun_azimuth_deg), np.radians(li.sun_elevation_deg)
-    sun = np.array([np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), -np.sin(el)])
-    gz_max = float(max(-ground.height(x, y) for x in bounds[:2] for y in bounds[2:])) + ground.amp_max
-    return World(scene, bounds, ground, prims, entities, pipes, tex, texel, sun, gz_max)
+    return tex, texel
 
 
 def _object_prims(obj: SceneObject, ground: GroundField, entity: int) -> list[Primitive]:
