@@ -22,7 +22,7 @@ import argparse
 import json
 import math
 import sys
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -91,31 +91,16 @@ def fly_fixed_wing(route: np.ndarray = ROUTE_AJ, anticipate: bool = True, params
                           arrive_distance=2.0, lookahead=4.0 * p.speed, turn_clearance=0.0, stop_gain=1e6,
                           lost_timeout=1e9, frame_timeout=1e9)
     nav = Navigator(cfg, route=RouteMap.from_polyline(route, end_confirmed=True))
-    d0 = route[1] - route[0]
-    pos = route[0].astype(np.float64).copy()
-    psi = math.atan2(d0[1], d0[0])
-    phi = 0.0
-    plant = None
-    if dynamics == "jsbsim":
-        from onboard.navigation.jsbsim_plant import J3CubPlant
-
-        plant = J3CubPlant(pos, psi, p.altitude, p.speed, p.max_bank)
-    psi_d = psi
-    psi_d_prev: float | None = None
-    rate_ff = 0.0
-    t = 0.0
+    plane = _Plane.start(route, p, dynamics)
+    psi_d, psi_d_prev, rate_ff, t = plane.psi, None, 0.0, 0.0
     samples: list[tuple[float, float, float, float, float, str]] = []
-    heights: list[float] = []
     loiter_t: float | None = None
     t_max = 3.0 * float(np.linalg.norm(np.diff(route, axis=0), axis=1).sum()) / p.speed + loiter_time
     while t < t_max:
-        vs = VehicleState(t=t, yaw=psi, position=np.array([pos[0], pos[1], -p.altitude]),
-                          velocity=np.array([p.speed * math.cos(psi), p.speed * math.sin(psi), 0.0]), roll=phi)
-        cmd = nav.step(t, vs)
+        cmd = nav.step(t, plane.state(t))
         if cmd.kind == "loiter":
             if loiter_t is None:
-                loiter_t = t
-                psi_d = psi
+                loiter_t, psi_d = t, plane.psi
             psi_d = float(wrap_angle(psi_d + p.loiter_rate * p.dt))  # Eq. 6-7
             if t - loiter_t >= loiter_time:
                 break
@@ -125,27 +110,68 @@ def fly_fixed_wing(route: np.ndarray = ROUTE_AJ, anticipate: bool = True, params
         rate_d = float(wrap_angle(psi_d - psi_d_prev)) / p.dt if psi_d_prev is not None else 0.0
         rate_ff = 0.8 * rate_ff + 0.2 * float(np.clip(rate_d, -p.max_turn_rate, p.max_turn_rate))
         psi_d_prev = psi_d
-        if plant is not None:
-            st = plant.step(p.dt, psi_d, rate_ff)
-            pos, psi, phi = np.array([st["north"], st["east"]]), st["psi"], st["phi"]
-            heights.append(st["height"])
-        else:
-            phi_ff = math.atan(p.speed * rate_ff / G)
-            phi_d = float(np.clip(phi_ff + p.heading_gain * wrap_angle(psi_d - psi), -p.max_bank, p.max_bank))
-            phi += float(np.clip((phi_d - phi) / p.roll_tau, -p.max_roll_rate, p.max_roll_rate)) * p.dt
-            phi = float(np.clip(phi, -p.max_bank, p.max_bank))
-            psi = float(wrap_angle(psi + G * math.tan(phi) / p.speed * p.dt))
-            pos += p.speed * p.dt * np.array([math.cos(psi), math.sin(psi)])
-        samples.append((t, pos[0], pos[1], psi, phi, cmd.state.value))
+        plane.step(psi_d, rate_ff)
+        samples.append((t, plane.pos[0], plane.pos[1], plane.psi, plane.phi, cmd.state.value))
         t += p.dt
-    arr = np.array([s[:5] for s in samples])
+    reached = loiter_t is not None and nav.reason == LoiterReason.END_OF_PIPELINE.value
+    out = _flight_metrics(np.array([s[:5] for s in samples]), route, loiter_t, t, rate, p, plane.heights, dynamics)
+    return {"anticipate": anticipate, "reached_J": reached, **out}
+
+
+@dataclass
+class _Plane:
+    """The aircraft's horizontal state (NED north/east m, heading and bank rad) and its dynamics.
+
+    ``plant`` is the JSBSim J3Cub when flying ``dynamics="jsbsim"``, else None: the kinematic
+    coordinated-turn model with first-order roll response (``roll_tau``, ``max_roll_rate``).
+    """
+
+    p: FixedWingParams
+    pos: np.ndarray
+    psi: float
+    phi: float = 0.0
+    plant: Any = None
+    heights: list[float] = field(default_factory=list)
+
+    @classmethod
+    def start(cls, route: np.ndarray, p: FixedWingParams, dynamics: str) -> _Plane:
+        """At the route's first waypoint on its first course, wings level."""
+        d0 = route[1] - route[0]
+        plane = cls(p, route[0].astype(np.float64).copy(), math.atan2(d0[1], d0[0]))
+        if dynamics == "jsbsim":
+            from onboard.navigation.jsbsim_plant import J3CubPlant
+
+            plane.plant = J3CubPlant(plane.pos, plane.psi, p.altitude, p.speed, p.max_bank)
+        return plane
+
+    def state(self, t: float) -> VehicleState:
+        p, psi = self.p, self.psi
+        return VehicleState(t=t, yaw=psi, position=np.array([self.pos[0], self.pos[1], -p.altitude]),
+                            velocity=np.array([p.speed * math.cos(psi), p.speed * math.sin(psi), 0.0]), roll=self.phi)
+
+    def step(self, psi_d: float, rate_ff: float) -> None:
+        """Advance ``dt`` toward heading ``psi_d`` with turn-rate feed-forward ``rate_ff`` (rad/s)."""
+        p = self.p
+        if self.plant is not None:
+            st = self.plant.step(p.dt, psi_d, rate_ff)
+            self.pos, self.psi, self.phi = np.array([st["north"], st["east"]]), st["psi"], st["phi"]
+            self.heights.append(st["height"])
+            return
+        phi_ff = math.atan(p.speed * rate_ff / G)
+        phi_d = float(np.clip(phi_ff + p.heading_gain * wrap_angle(psi_d - self.psi), -p.max_bank, p.max_bank))
+        phi = self.phi + float(np.clip((phi_d - self.phi) / p.roll_tau, -p.max_roll_rate, p.max_roll_rate)) * p.dt
+        self.phi = float(np.clip(phi, -p.max_bank, p.max_bank))
+        self.psi = float(wrap_angle(self.psi + G * math.tan(self.phi) / p.speed * p.dt))
+        self.pos += p.speed * p.dt * np.array([math.cos(self.psi), math.sin(self.psi)])
+
+
+def _flight_metrics(arr: np.ndarray, route: np.ndarray, loiter_t: float | None, t_end: float, rate: float,
+                    p: FixedWingParams, heights: list[float], dynamics: str) -> dict[str, Any]:
+    """Cross-track figures (m) on the route part of ``arr`` (rows t, north, east, psi, phi) and the flight's limits."""
     on_route = arr[:, 0] < (loiter_t if loiter_t is not None else np.inf)
-    xt = _distance_to_polyline(arr[:, 1:3], route)
-    xr = xt[on_route]
+    xr = _distance_to_polyline(arr[:, 1:3], route)[on_route]
     return {
-        "anticipate": anticipate,
-        "reached_J": loiter_t is not None and nav.reason == LoiterReason.END_OF_PIPELINE.value,
-        "route_time_s": round(float(loiter_t if loiter_t is not None else t), 1),
+        "route_time_s": round(float(loiter_t if loiter_t is not None else t_end), 1),
         "cross_track_max_m": round(float(xr.max()), 2),
         "cross_track_rms_m": round(float(np.sqrt(np.mean(xr ** 2))), 2),
         "per_turn_max_m": [round(float(v), 2) for v in _per_turn_peaks(arr[on_route, 1:3], xr, route)],
