@@ -90,7 +90,33 @@ def fly_main(argv: list[str]) -> int:
     except ValueError as exc:
         print(f"fly: {exc}", file=sys.stderr)
         return 2
-    link = settings.link
+    ap = _fly_parser(settings.link)
+    args = ap.parse_args(argv)
+    blackouts, threats = _check_fly_args(ap, args)
+    cfg = _flight_config(args, blackouts, threats, _ground_options(ap, args, settings))
+    frames, camera = None, None
+    if args.connect and not args.sim:
+        try:
+            frames, camera = _live_source(ap, args, cfg.perception)
+        except OSError as exc:
+            print(f"fly: {exc}", file=sys.stderr)
+            return 2
+    from onboard.navigation.closed_loop import ClosedLoop
+
+    try:
+        loop = ClosedLoop(cfg, frames=frames, camera=camera) if frames is not None else ClosedLoop(cfg)
+    except (ValueError, OSError) as exc:
+        print(f"fly: {exc}", file=sys.stderr)
+        return 1
+    report = _run_with_signals(loop)
+    if isinstance(report, int):
+        return report
+    _print_report(args, loop, report)
+    return 0 if report["completed"] or report.get("ended") == "rtl" else 3
+
+
+def _fly_parser(link: Any) -> argparse.ArgumentParser:
+    """``fly``'s options; the link group's defaults come from the onboard settings ``link``."""
     ap = argparse.ArgumentParser(prog="python -m onboard fly", description=__doc__.split("\n\n")[0])
     ap.add_argument("--sim", action="store_true", help="start the simulated autopilot and render the scenario")
     ap.add_argument("--scenario", default="rig-3seg", help="simulator scenario (default rig-3seg)")
@@ -111,18 +137,8 @@ def fly_main(argv: list[str]) -> int:
                     help="inject a sensor blackout START s after take-off for DUR s (repeatable)")
     ap.add_argument("--threat", action="append", default=[], metavar="START:DUR",
                     help="inject a ground-station loiter request (threat) START s after take-off for DUR s")
-    w = ap.add_argument_group("weather and lag (simulated autopilot; onboard.navigation.weather)")
-    w.add_argument("--wind", type=float, default=0.0, help="steady wind, m/s")
-    w.add_argument("--wind-from", type=float, default=270.0, help="direction the wind blows from, deg (default west)")
-    w.add_argument("--gust", type=float, default=0.0, help="Dryden turbulence sigma_u = sigma_v, m/s (MIL-F-8785C)")
-    w.add_argument("--latency", type=float, default=0.0, help="camera latency, capture -> navigator, s")
-    w.add_argument("--autopilot-lag", type=float, default=0.0,
-                   help="first-order time constant of the autopilot's velocity response, s")
-    w.add_argument("--frame-drop", type=float, default=0.0, help="probability of losing a frame, 0..1")
     ap.add_argument("--dynamics", choices=("kinematic", "jsbsim"), default="kinematic",
                     help="the simulated autopilot's plant: point-mass model or JSBSim's F450 quadrotor (needs jsbsim)")
-    w.add_argument("--no-latency-compensation", action="store_true",
-                   help="pair each detection with the vehicle state at its delivery, not at its capture")
     ap.add_argument("--max-duration", type=float, default=150.0,
                     help="give up after this many seconds of flight (inf: no limit)")
     ap.add_argument("--end-hold", type=float, default=2.0,
@@ -134,6 +150,25 @@ def fly_main(argv: list[str]) -> int:
     ap.add_argument("--source", default=None, help="frame source with --connect (e.g. realsense)")
     ap.add_argument("--signing-key", default=None, help="MAVLink2 signing key file (hex key or passphrase)")
     ap.add_argument("--sim-log", default=None, help="write the simulated autopilot's log here")
+    _add_weather_options(ap)
+    _add_link_options(ap, link)
+    return ap
+
+
+def _add_weather_options(ap: argparse.ArgumentParser) -> None:
+    w = ap.add_argument_group("weather and lag (simulated autopilot; onboard.navigation.weather)")
+    w.add_argument("--wind", type=float, default=0.0, help="steady wind, m/s")
+    w.add_argument("--wind-from", type=float, default=270.0, help="direction the wind blows from, deg (default west)")
+    w.add_argument("--gust", type=float, default=0.0, help="Dryden turbulence sigma_u = sigma_v, m/s (MIL-F-8785C)")
+    w.add_argument("--latency", type=float, default=0.0, help="camera latency, capture -> navigator, s")
+    w.add_argument("--autopilot-lag", type=float, default=0.0,
+                   help="first-order time constant of the autopilot's velocity response, s")
+    w.add_argument("--frame-drop", type=float, default=0.0, help="probability of losing a frame, 0..1")
+    w.add_argument("--no-latency-compensation", action="store_true",
+                   help="pair each detection with the vehicle state at its delivery, not at its capture")
+
+
+def _add_link_options(ap: argparse.ArgumentParser, link: Any) -> None:
     g = ap.add_argument_group("ground station link (stream frames and telemetry, obey commands)")
     g.add_argument("--gcs", default=link.gcs if "gcs" in link.model_fields_set else None, metavar="HOST:PORT",
                    help="stream to this ground station (default: ONBOARD_LINK__GCS / the config's link.gcs; "
@@ -149,7 +184,10 @@ def fly_main(argv: list[str]) -> int:
     g.add_argument("--vehicle-id", "--vehicle", dest="vehicle_id", default=None, metavar="ID",
                    help="vehicle id (default: the key file's; with --insecure the config's vehicle_id)")
     g.add_argument("--config", default=None, help="onboard config file (JSON, see onboard/config.py)")
-    args = ap.parse_args(argv)
+
+
+def _check_fly_args(ap: argparse.ArgumentParser, args: argparse.Namespace) -> tuple[list, list]:
+    """Blackout and threat windows; exits with a usage error on any inconsistent option."""
     try:
         blackouts = [_windows(b, "--blackout") for b in args.blackout]
         threats = [_windows(b, "--threat") for b in args.threat]
@@ -163,45 +201,47 @@ def fly_main(argv: list[str]) -> int:
             ap.error(f"--{name.replace('_', '-')} must be a finite number >= 0")
     if not 0.0 <= args.frame_drop < 1.0:
         ap.error("--frame-drop must be in [0, 1)")
-
-    from onboard.autopilot.client import AutopilotError
-    from onboard.navigation.closed_loop import ClosedLoop, FlightConfig
-
     if math.isnan(args.end_hold) or math.isnan(args.max_duration) or args.max_duration <= 0:
         ap.error("--end-hold and --max-duration must be numbers (inf allowed), --max-duration > 0")
-    ground = _ground_options(ap, args, settings)
-    perception = args.perception or ("detector" if args.render == "sim" else "truth")
-    cfg = FlightConfig(scenario=args.scenario, render=args.render, perception=perception,
-                       resolution=args.resolution, seed=args.seed, fps=args.fps, altitude=args.altitude,
-                       cross_follow=args.cross_follow, speed=args.speed, rate_of_turn=args.rate_of_turn,
-                       frame=args.frame, blackouts=blackouts, threats=threats, max_duration=args.max_duration,
-                       end_hold=args.end_hold, wind=args.wind, wind_from=args.wind_from, gust=args.gust,
-                       latency=args.latency, response_tau=args.autopilot_lag, frame_drop=args.frame_drop,
-                       latency_compensation=not args.no_latency_compensation, dynamics=args.dynamics,
-                       connection=args.connect, signing_key=args.signing_key,
-                       sim_log=args.sim_log, ground=ground)
-    frames = None
-    camera = None
     if args.connect and not args.sim:
         if not args.source:
             ap.error("--connect needs --source SPEC (the depth sensor), e.g. --source realsense")
-        from onboard.sources import SourceError, open_source
-
-        try:
-            src = open_source(args.source)
-        except SourceError as exc:
-            print(f"fly: {exc}", file=sys.stderr)
-            return 2
-        frames, camera = iter(src), src.camera
-        if perception == "truth":
+        if (args.perception or ("detector" if args.render == "sim" else "truth")) == "truth":
             ap.error("--perception truth needs --sim")
-    from onboard.link.auth import KeyFileError
+    return blackouts, threats
+
+
+def _flight_config(args: argparse.Namespace, blackouts: list, threats: list, ground: Any) -> Any:
+    """The closed loop's :class:`~onboard.navigation.closed_loop.FlightConfig` from the options."""
+    from onboard.navigation.closed_loop import FlightConfig
+
+    perception = args.perception or ("detector" if args.render == "sim" else "truth")
+    return FlightConfig(scenario=args.scenario, render=args.render, perception=perception,
+                        resolution=args.resolution, seed=args.seed, fps=args.fps, altitude=args.altitude,
+                        cross_follow=args.cross_follow, speed=args.speed, rate_of_turn=args.rate_of_turn,
+                        frame=args.frame, blackouts=blackouts, threats=threats, max_duration=args.max_duration,
+                        end_hold=args.end_hold, wind=args.wind, wind_from=args.wind_from, gust=args.gust,
+                        latency=args.latency, response_tau=args.autopilot_lag, frame_drop=args.frame_drop,
+                        latency_compensation=not args.no_latency_compensation, dynamics=args.dynamics,
+                        connection=args.connect, signing_key=args.signing_key,
+                        sim_log=args.sim_log, ground=ground)
+
+
+def _live_source(ap: argparse.ArgumentParser, args: argparse.Namespace, perception: str) -> tuple[Any, Any]:
+    """Frames and camera of ``--source`` (flying a real autopilot); OSError with the source's reason."""
+    from onboard.sources import SourceError, open_source
 
     try:
-        loop = ClosedLoop(cfg, frames=frames, camera=camera) if frames is not None else ClosedLoop(cfg)
-    except (ValueError, OSError) as exc:
-        print(f"fly: {exc}", file=sys.stderr)
-        return 1
+        src = open_source(args.source)
+    except SourceError as exc:
+        raise OSError(str(exc)) from exc
+    return iter(src), src.camera
+
+
+def _run_with_signals(loop: Any) -> dict[str, Any] | int:
+    """Fly ``loop`` with SIGINT/SIGTERM ending it cleanly; its report, or the exit status on failure."""
+    from onboard.autopilot.client import AutopilotError
+    from onboard.link.auth import KeyFileError
 
     def _on_signal(signum: int, _frame: object) -> None:
         log.warning("%s: ending the flight", signal.Signals(signum).name)
@@ -211,7 +251,7 @@ def fly_main(argv: list[str]) -> int:
 
     old = {s: signal.signal(s, _on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
     try:
-        report = loop.run()
+        return loop.run()
     except KeyboardInterrupt:
         print("fly: interrupted before the flight started", file=sys.stderr)
         return 130
@@ -221,6 +261,10 @@ def fly_main(argv: list[str]) -> int:
     finally:
         for s, h in old.items():
             signal.signal(s, h)
+
+
+def _print_report(args: argparse.Namespace, loop: Any, report: dict[str, Any]) -> None:
+    """Write ``--report`` (JSON, CSV, PNG) and print the paths, the state tables and the summary JSON."""
     if args.report:
         paths = loop.write(report, args.report)
         print(f"report: {paths['report']}\nframes: {paths['csv']}\nplot:   {paths['png']}")
@@ -233,7 +277,6 @@ def fly_main(argv: list[str]) -> int:
             print(format_state_tables([(f"{args.scenario} closed loop", report["vision_state"])]))
     print(json.dumps({k: v for k, v in report.items() if k != "vision_state" and (not isinstance(v, list) or k.endswith("events")
                       or k in ("blackouts", "ground_commands"))}, indent=2))
-    return 0 if report["completed"] or report.get("ended") == "rtl" else 3
 
 
 def flight_state_score(flight: Path, detections: list[Any]) -> dict[str, Any] | None:
