@@ -296,19 +296,55 @@ class Navigator:
         return pts, self.body_offset.copy(), self.body_end_evidence >= self.config.end_frames
 
     def step(self, t: float, vehicle: VehicleState) -> NavCommand:
-        """The command for time ``t`` (s) given the vehicle state."""
+        """The command for time ``t`` (s) given the vehicle state.
+
+        Order (thesis 6.3): dead-reckoning, the loiter conditions of 6.3.6, then following the
+        course (Eq. 6-1..6-4) with turns started at the turn anticipation distance (Eq. 6-6) and
+        flown at the rate of turn (Eq. 6-5).
+        """
         c = self.config
+        dt = self._advance_clock(t, vehicle)
+        vz = self._climb()
+        loiter = self._loiter_conditions(t)
+        if loiter is not None:
+            return loiter
+        chain, pos, end_confirmed = self._route(vehicle)
+        if chain is None or len(chain) < 2:
+            if self.state is not NavState.SEARCHING:
+                self._set_state(t, NavState.SEARCHING)
+            return NavCommand("hold", self.state, velocity=np.array([0.0, 0.0, vz]), yaw=vehicle.yaw)
+        if self.state is NavState.SEARCHING:
+            self._set_state(t, NavState.FOLLOWING)
+        world = c.frame == "world"
+        if world:
+            self.leg = self._leg_index(len(chain))
+        ep = select_endpoints(chain, pos, c.cross_follow, segment=self.leg if world else self._body_leg(chain, pos))
+        g = self._leg_geometry(ep, pos)
+        if self.state is NavState.FOLLOWING and not ep.single and self._next_leg_usable(chain, ep):
+            back = self._maybe_start_turn(t, ep, pos, g, vz)
+            if back is not None:
+                return back
+        if self.state is NavState.TURNING and self.chi_target is not None and self.chi_cmd is not None:
+            return self._turn(t, dt, vehicle, vz, g["diag"])
+        if ep.single and end_confirmed and (g["prox"] <= c.arrive_distance or g["s"] >= g["leg_len"]):
+            return self._loiter(t, LoiterReason.END_OF_PIPELINE.value)
+        return self._follow(ep.wp_c, ep.wp_t, g["chi_c"], g["e"], g["s"], g["leg_len"], ep.single, vz, g["diag"])
+
+    def _advance_clock(self, t: float, vehicle: VehicleState) -> float:
+        """The step ``dt`` (s, clipped to 0..0.5); dead-reckons the body-frame offset and the height above ground."""
         dt = 0.0 if self.last_step_t is None else float(np.clip(t - self.last_step_t, 0.0, 0.5))
         self.last_step_t = t
-        if c.frame == "body":
+        if self.config.frame == "body":
             since = dt if self.body_offset_t is None else float(np.clip(t - self.body_offset_t, 0.0, 0.5))
             self.body_offset = self.body_offset + since * np.asarray(vehicle.velocity[:2], dtype=np.float64)
             self.body_offset_t = t
         if self.agl is not None:
             self.agl -= dt * float(vehicle.velocity[2])  # dead-reckon between plane fits
-        vz = self._climb()
+        return dt
 
-        # --- loiter conditions (6.3.6), most specific first
+    def _loiter_conditions(self, t: float) -> NavCommand | None:
+        """The loiter command when a condition of 6.3.6 holds (most specific first), else None (may resume)."""
+        c = self.config
         if self.state is NavState.LOITERING and self.reason == LoiterReason.END_OF_PIPELINE.value:
             return self._loiter(t, self.reason)
         if self.holds:
@@ -324,19 +360,11 @@ class Navigator:
                 return self._loiter(t, self.reason or LoiterReason.ENDPOINTS_LOST.value)
             self._set_state(t, NavState.FOLLOWING)
             self.chi_target = None
+        return None
 
-        chain, pos, end_confirmed = self._route(vehicle)
-        if chain is None or len(chain) < 2:
-            if self.state is not NavState.SEARCHING:
-                self._set_state(t, NavState.SEARCHING)
-            return NavCommand("hold", self.state, velocity=np.array([0.0, 0.0, vz]), yaw=vehicle.yaw)
-        if self.state is NavState.SEARCHING:
-            self._set_state(t, NavState.FOLLOWING)
-
-        world = c.frame == "world"
-        if world:
-            self.leg = self._leg_index(len(chain))
-        ep = select_endpoints(chain, pos, c.cross_follow, segment=self.leg if world else self._body_leg(chain, pos))
+    def _leg_geometry(self, ep: Any, pos: np.ndarray) -> dict[str, Any]:
+        """Course angle, its change, turn speed, TAD (Eq. 6-6), proximity, cross/along-track of the current leg (m, rad)."""
+        c = self.config
         chi_c = course_angle(ep.wp_c, ep.wp_t)
         d_chi = course_angle_change(ep.wp_c, ep.wp_t, ep.wp_f)
         r = c.speed / c.rate_of_turn
@@ -346,43 +374,47 @@ class Navigator:
         tad = turn_anticipation_distance(v_turn, c.rate_of_turn, d_chi) if c.anticipate else c.arrive_distance
         prox = proximity_distance(pos, ep.wp_t)
         e, s = cross_track(pos, ep.wp_c, ep.wp_t)
-        leg_len = float(np.linalg.norm(ep.wp_t - ep.wp_c))
         diag = dict(leg=ep.segment, wp_c=ep.wp_c, wp_t=ep.wp_t, wp_f=ep.wp_f, d_chi=d_chi, tad=tad,
                     proximity=prox, cross_track=e)
+        return {"chi_c": chi_c, "d_chi": d_chi, "v_turn": v_turn, "tad": tad, "prox": prox, "e": e, "s": s,
+                "leg_len": float(np.linalg.norm(ep.wp_t - ep.wp_c)), "diag": diag}
 
-        if self.state is NavState.FOLLOWING and not ep.single and self._next_leg_usable(chain, ep):
-            # Eq. 6-6 proximity <= TAD, or (guard) the along-track position has reached the
-            # turn point: a vehicle displaced sideways by more than the TAD would otherwise
-            # never satisfy the proximity test and fly on past the corner.
-            passed = s >= leg_len - (tad if c.anticipate else 0.0)
-            turn_at = leg_len - (tad if c.anticipate else 0.0)
-            back = self._back_to_turn(ep.wp_c, ep.wp_t, pos, chi_c, d_chi, s - turn_at, turn_at, vz, diag)
-            if back is not None:
-                return back
-            if prox <= tad or passed:
-                self.chi_cmd = chi_c if self.chi_cmd is None else self.chi_cmd
-                self.chi_target = course_angle(ep.wp_t, ep.wp_f)
-                self.turn_speed = v_turn
-                if world:
-                    self.leg += 1
-                    self.leg_id = self.route.order[self.leg] if self.leg < len(self.route.order) else None
-                self._set_state(t, NavState.TURNING)
+    def _maybe_start_turn(self, t: float, ep: Any, pos: np.ndarray, g: dict[str, Any], vz: float) -> NavCommand | None:
+        """Start the turn onto the next leg when it is due; a command back to the turn point if overshot.
 
-        if self.state is NavState.TURNING and self.chi_target is not None and self.chi_cmd is not None:
-            err = float(wrap_angle(self.chi_target - self.chi_cmd))
-            self.chi_cmd = float(wrap_angle(self.chi_cmd + np.clip(err, -c.rate_of_turn * dt, c.rate_of_turn * dt)))
-            if abs(float(wrap_angle(self.chi_target - self.chi_cmd))) <= c.turn_done:
-                self.chi_cmd = self.chi_target
-                self._set_state(t, NavState.FOLLOWING)
-            else:
-                v = self.turn_speed * np.array([math.cos(self.chi_cmd), math.sin(self.chi_cmd), 0.0])
-                v[2] = vz
-                return NavCommand("velocity", self.state, velocity=v, yaw=self.chi_cmd, course=self.chi_cmd, **diag)
+        Eq. 6-6 proximity <= TAD, or (guard) the along-track position has reached the turn point:
+        a vehicle displaced sideways by more than the TAD would otherwise never satisfy the
+        proximity test and fly on past the corner.
+        """
+        c = self.config
+        turn_at = g["leg_len"] - (g["tad"] if c.anticipate else 0.0)
+        passed = g["s"] >= turn_at
+        back = self._back_to_turn(ep.wp_c, ep.wp_t, pos, g["chi_c"], g["d_chi"], g["s"] - turn_at, turn_at, vz,
+                                  g["diag"])
+        if back is not None:
+            return back
+        if g["prox"] <= g["tad"] or passed:
+            self.chi_cmd = g["chi_c"] if self.chi_cmd is None else self.chi_cmd
+            self.chi_target = course_angle(ep.wp_t, ep.wp_f)
+            self.turn_speed = g["v_turn"]
+            if c.frame == "world":
+                self.leg += 1
+                self.leg_id = self.route.order[self.leg] if self.leg < len(self.route.order) else None
+            self._set_state(t, NavState.TURNING)
+        return None
+
+    def _turn(self, t: float, dt: float, vehicle: VehicleState, vz: float, diag: dict[str, Any]) -> NavCommand:
+        """One step of the turn at the rate of turn (Eq. 6-5); back to following when on the new course."""
+        c = self.config
+        err = float(wrap_angle(self.chi_target - self.chi_cmd))
+        self.chi_cmd = float(wrap_angle(self.chi_cmd + np.clip(err, -c.rate_of_turn * dt, c.rate_of_turn * dt)))
+        if abs(float(wrap_angle(self.chi_target - self.chi_cmd))) <= c.turn_done:
+            self.chi_cmd = self.chi_target
+            self._set_state(t, NavState.FOLLOWING)
             return self._after_turn(vehicle, vz)
-
-        if ep.single and end_confirmed and (prox <= c.arrive_distance or s >= leg_len):
-            return self._loiter(t, LoiterReason.END_OF_PIPELINE.value)
-        return self._follow(ep.wp_c, ep.wp_t, chi_c, e, s, leg_len, ep.single, vz, diag)
+        v = self.turn_speed * np.array([math.cos(self.chi_cmd), math.sin(self.chi_cmd), 0.0])
+        v[2] = vz
+        return NavCommand("velocity", self.state, velocity=v, yaw=self.chi_cmd, course=self.chi_cmd, **diag)
 
     @staticmethod
     def _next_leg_usable(chain: np.ndarray, ep: Any) -> bool:
