@@ -84,18 +84,7 @@ def draw_course_plot(path: str | Path, route: np.ndarray, cross_follow: float, t
         return np.round(np.column_stack([x, y])).astype(np.int32)
 
     img = np.full((size, size, 3), 255, np.uint8)
-    # grid every 0.5 m (or a round step at larger scales)
-    raw = span / 8.0  # about eight grid lines: a 1-2-5 step
-    mag = 10 ** math.floor(math.log10(raw)) if raw > 0 else 1.0
-    step = next(m * mag for m in (1, 2, 5, 10) if m * mag >= raw)
-    for k in range(int(np.floor((centre[0] - span) / step)), int(np.ceil((centre[0] + span) / step)) + 1):
-        y = int(size / 2 - (k * step - centre[0]) * scale)
-        if 0 <= y < size:
-            cv2.line(img, (0, y), (size - 1, y), (235, 235, 235), 1)
-    for k in range(int(np.floor((centre[1] - span) / step)), int(np.ceil((centre[1] + span) / step)) + 1):
-        x = int((k * step - centre[1]) * scale + size / 2)
-        if 0 <= x < size:
-            cv2.line(img, (x, 0), (x, size - 1), (235, 235, 235), 1)
+    step = _draw_grid(img, centre, span, scale)
     cv2.polylines(img, [px(route)], False, (150, 150, 150), max(3, int(0.012 * scale)), cv2.LINE_AA)
     c = px(course)
     for p, q in zip(c[:-1], c[1:], strict=True):  # dashed desired course
@@ -115,6 +104,32 @@ def draw_course_plot(path: str | Path, route: np.ndarray, cross_follow: float, t
     for i, p in enumerate(px(route)):
         cv2.putText(img, chr(ord("A") + i) if len(route) <= 26 else str(i), (int(p[0]) - 18, int(p[1]) + 18),
                     cv2.FONT_HERSHEY_SIMPLEX, 0.5, (90, 90, 90), 1, cv2.LINE_AA)
+    _draw_legend(img, cross_follow, step, title)
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    if not cv2.imwrite(str(path), img):
+        raise OSError(f"{path}: cannot write PNG")
+
+
+def _draw_grid(img: np.ndarray, centre: np.ndarray, span: float, scale: float) -> float:
+    """Light grid lines on ``img`` at a 1-2-5 step giving about eight lines over ``span`` m; the step, m."""
+    size = img.shape[0]
+    raw = span / 8.0
+    mag = 10 ** math.floor(math.log10(raw)) if raw > 0 else 1.0
+    step = next(m * mag for m in (1, 2, 5, 10) if m * mag >= raw)
+    for k in range(int(np.floor((centre[0] - span) / step)), int(np.ceil((centre[0] + span) / step)) + 1):
+        y = int(size / 2 - (k * step - centre[0]) * scale)
+        if 0 <= y < size:
+            cv2.line(img, (0, y), (size - 1, y), (235, 235, 235), 1)
+    for k in range(int(np.floor((centre[1] - span) / step)), int(np.ceil((centre[1] + span) / step)) + 1):
+        x = int((k * step - centre[1]) * scale + size / 2)
+        if 0 <= x < size:
+            cv2.line(img, (x, 0), (x, size - 1), (235, 235, 235), 1)
+    return step
+
+
+def _draw_legend(img: np.ndarray, cross_follow: float, step: float, title: str) -> None:
+    """The colour legend (top left), the grid note (bottom left) and the title (top centre)."""
+    size = img.shape[0]
     legend = [((150, 150, 150), "pipeline"), ((60, 170, 60), f"desired course (R = {cross_follow:g} m)"),
               ((200, 90, 20), "flown"), ((30, 30, 220), "loiter")]
     for i, (col, text) in enumerate(legend):
@@ -126,9 +141,6 @@ def draw_course_plot(path: str | Path, route: np.ndarray, cross_follow: float, t
     if title:
         cv2.putText(img, title, (size // 2 - 4 * len(title), 22), cv2.FONT_HERSHEY_SIMPLEX, 0.55, (20, 20, 20), 1,
                     cv2.LINE_AA)
-    Path(path).parent.mkdir(parents=True, exist_ok=True)
-    if not cv2.imwrite(str(path), img):
-        raise OSError(f"{path}: cannot write PNG")
 
 
 def write_follow_plot(path: str | Path, t: np.ndarray, est: np.ndarray, truth: np.ndarray, desired_cf: float,
