@@ -208,8 +208,31 @@ def axes_from_image(bgr: np.ndarray, *, step_deg: float = 5.0, max_side: int = 6
         bg[:] = False
         bg[0, :] = bg[-1, :] = bg[:, 0] = bg[:, -1] = True
     d = _colour_distance(img, bg).ravel().astype(np.float64)
-    # candidate rectangles (angle, length, width) that reproduce the box; near 45 degrees the
-    # box does not fix length and width, so a few aspect ratios are tried there
+    cand_t, cand_l, cand_w = _box_rectangles(bw, bh, step_deg)
+    if not cand_t:
+        return Axes(cx, cy, 0.0 if bw >= bh else math.pi / 2, float(max(bw, bh)), float(min(bw, bh)))
+    t, L, wd = np.asarray(cand_t), np.asarray(cand_l), np.asarray(cand_w)
+    ys, xs = np.mgrid[0:h, 0:w]
+    px = (xs.ravel() + 0.5) / fx - cx
+    py = (ys.ravel() + 0.5) / fy - cy
+    ct, st = np.cos(t)[:, None], np.sin(t)[:, None]
+    u = px[None, :] * ct + py[None, :] * st
+    v = -px[None, :] * st + py[None, :] * ct
+    inside = (np.abs(u) <= L[:, None] / 2) & (np.abs(v) <= wd[:, None] / 2)
+    n_in = inside.sum(axis=1)
+    s_in = inside @ d
+    n_all, total = d.size, float(d.sum())
+    valid = (n_in > 0) & (n_in < n_all)
+    score = np.where(valid, s_in / np.maximum(n_in, 1) - (total - s_in) / np.maximum(n_all - n_in, 1), -np.inf)
+    k = int(np.argmax(score))
+    return Axes(cx, cy, float(t[k]), float(L[k]), float(wd[k]))
+
+
+def _box_rectangles(bw: float, bh: float, step_deg: float) -> tuple[list[float], list[float], list[float]]:
+    """Candidate rectangles ``(angles rad, lengths, widths)`` (px) whose axis-aligned box is ``bw x bh``.
+
+    Near 45 degrees the box does not fix length and width, so a few aspect ratios are tried there.
+    """
     cand_t, cand_l, cand_w = [], [], []
     for t in np.radians(np.arange(0.0, 180.0, step_deg)):
         c, s = abs(math.cos(t)), abs(math.sin(t))
@@ -228,23 +251,7 @@ def axes_from_image(bgr: np.ndarray, *, step_deg: float = 5.0, max_side: int = 6
                 cand_t.append(t)
                 cand_l.append(L)
                 cand_w.append(L * r)
-    if not cand_t:
-        return Axes(cx, cy, 0.0 if bw >= bh else math.pi / 2, float(max(bw, bh)), float(min(bw, bh)))
-    t, L, wd = np.asarray(cand_t), np.asarray(cand_l), np.asarray(cand_w)
-    ys, xs = np.mgrid[0:h, 0:w]
-    px = (xs.ravel() + 0.5) / fx - cx
-    py = (ys.ravel() + 0.5) / fy - cy
-    ct, st = np.cos(t)[:, None], np.sin(t)[:, None]
-    u = px[None, :] * ct + py[None, :] * st
-    v = -px[None, :] * st + py[None, :] * ct
-    inside = (np.abs(u) <= L[:, None] / 2) & (np.abs(v) <= wd[:, None] / 2)
-    n_in = inside.sum(axis=1)
-    s_in = inside @ d
-    n_all, total = d.size, float(d.sum())
-    valid = (n_in > 0) & (n_in < n_all)
-    score = np.where(valid, s_in / np.maximum(n_in, 1) - (total - s_in) / np.maximum(n_all - n_in, 1), -np.inf)
-    k = int(np.argmax(score))
-    return Axes(cx, cy, float(t[k]), float(L[k]), float(wd[k]))
+    return cand_t, cand_l, cand_w
 
 
 def canonical_crop(
