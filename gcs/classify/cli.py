@@ -139,14 +139,7 @@ def _print_region_eval(ev, min_hits: int) -> None:
 
 def eval_main(argv: list[str]) -> int:
     """Evaluate a cascade on a test set; 0 on success, 1 on bad input."""
-    from gcs.classify.data import read_roi_set
-    from gcs.classify.evaluate import (
-        evaluate_detection,
-        evaluate_regions,
-        read_info_list,
-        region_detection_images,
-    )
-    from gcs.classify.runtime import DEFAULT_MIN_HITS, ClassModel
+    from gcs.classify.runtime import DEFAULT_MIN_HITS
 
     ap = argparse.ArgumentParser(prog="python -m gcs eval-cascade", description="evaluate a Haar cascade on a test set")
     ap.add_argument("model", type=Path, help="cascade XML")
@@ -161,32 +154,7 @@ def eval_main(argv: list[str]) -> int:
     try:
         if not a.model.is_file():
             raise ValueError(f"{a.model}: cascade not found")
-        result: dict
-        if a.test.is_file():
-            images = read_info_list(a.test)
-            ev = evaluate_detection(a.model, images, scale_factor=a.scale_factor)
-            result = {"mode": "detection", "objects": ev.n_objects, "images": ev.n_images, "table": ev.table()}
-        else:
-            rois = read_roi_set(a.test)
-            if a.detect:
-                import cv2
-
-                cc = cv2.CascadeClassifier(str(a.model))
-                if cc.empty():
-                    raise ValueError(f"{a.model}: not a loadable OpenCV cascade")
-                win = tuple(cc.getOriginalWindowSize())
-                images = region_detection_images(rois, a.detect, win)
-                ev = evaluate_detection(a.model, images, scale_factor=a.scale_factor)
-                result = {"mode": "detection", "positive_kind": a.detect, "objects": ev.n_objects,
-                          "images": ev.n_images, "table": ev.table()}
-            else:
-                name = a.cls or a.model.stem
-                if name not in CLASS_NAMES:
-                    raise ValueError(f"{a.model}: cannot tell the class from the file name; give --class or --detect")
-                model = ClassModel.load(class_spec(name), a.model)
-                rev = evaluate_regions(model, rois, use_mask=not a.no_mask)
-                _print_region_eval(rev, a.min_hits)
-                result = {"mode": "regions", "mask": not a.no_mask, **rev.summary(a.min_hits)}
+        result = _evaluate_cascade(a)
         if result["mode"] == "detection":
             print(f"{a.model}: {result['objects']} objects in {result['images']} images")
             print("  minNeighbors  recall   FP/image")
@@ -198,3 +166,32 @@ def eval_main(argv: list[str]) -> int:
     if a.json:
         a.json.write_text(json.dumps(result, indent=1) + "\n")
     return 0
+
+
+def _evaluate_cascade(a: argparse.Namespace) -> dict:
+    """Detection mode on an OpenCV info list or on a region set (``--detect``), else region mode."""
+    from gcs.classify.data import read_roi_set
+    from gcs.classify.evaluate import evaluate_detection, evaluate_regions, read_info_list, region_detection_images
+    from gcs.classify.runtime import ClassModel
+
+    if a.test.is_file():
+        ev = evaluate_detection(a.model, read_info_list(a.test), scale_factor=a.scale_factor)
+        return {"mode": "detection", "objects": ev.n_objects, "images": ev.n_images, "table": ev.table()}
+    rois = read_roi_set(a.test)
+    if a.detect:
+        import cv2
+
+        cc = cv2.CascadeClassifier(str(a.model))
+        if cc.empty():
+            raise ValueError(f"{a.model}: not a loadable OpenCV cascade")
+        images = region_detection_images(rois, a.detect, tuple(cc.getOriginalWindowSize()))
+        ev = evaluate_detection(a.model, images, scale_factor=a.scale_factor)
+        return {"mode": "detection", "positive_kind": a.detect, "objects": ev.n_objects,
+                "images": ev.n_images, "table": ev.table()}
+    name = a.cls or a.model.stem
+    if name not in CLASS_NAMES:
+        raise ValueError(f"{a.model}: cannot tell the class from the file name; give --class or --detect")
+    model = ClassModel.load(class_spec(name), a.model)
+    rev = evaluate_regions(model, rois, use_mask=not a.no_mask)
+    _print_region_eval(rev, a.min_hits)
+    return {"mode": "regions", "mask": not a.no_mask, **rev.summary(a.min_hits)}
