@@ -71,6 +71,37 @@ class Stage:
         self.threshold = _f32(self.threshold)
 
 
+def _stage_xml(index: int, st: Stage) -> list[str]:
+    """The XML lines of one boosted stage of stumps (OpenCV's ``<stages>`` item)."""
+    lines = [
+        f"    <!-- stage {index} -->",
+        "    <_>",
+        f"      <maxWeakCount>{len(st.stumps)}</maxWeakCount>",
+        f"      <stageThreshold>{_fmt(st.threshold)}</stageThreshold>",
+        "      <weakClassifiers>",
+    ]
+    for s in st.stumps:
+        lines += [
+            "        <_>",
+            "          <internalNodes>",
+            f"            0 -1 {s.feature} {_fmt(s.threshold)}</internalNodes>",
+            "          <leafValues>",
+            f"            {_fmt(s.left)} {_fmt(s.right)}</leafValues></_>",
+        ]
+    lines.append("      </weakClassifiers></_>")
+    return lines
+
+
+def _feature_xml(f: HaarFeature) -> list[str]:
+    """The XML lines of one Haar feature (OpenCV's ``<features>`` item)."""
+    lines = ["    <_>", "      <rects>"]
+    for x, y, w, h, wt in f.rects:
+        lines += ["        <_>", f"          {x} {y} {w} {h} {wt:.1f}</_>"]
+    lines[-1] += "</rects>"
+    lines += ["      <tilted>0</tilted></_>"]
+    return lines
+
+
 @dataclass
 class Cascade:
     """A cascade of stump stages over Haar features of a ``width x height`` window.
@@ -189,29 +220,10 @@ class Cascade:
             "  <stages>",
         ]
         for si, st in enumerate(c.stages):
-            lines += [
-                f"    <!-- stage {si} -->",
-                "    <_>",
-                f"      <maxWeakCount>{len(st.stumps)}</maxWeakCount>",
-                f"      <stageThreshold>{_fmt(st.threshold)}</stageThreshold>",
-                "      <weakClassifiers>",
-            ]
-            for s in st.stumps:
-                lines += [
-                    "        <_>",
-                    "          <internalNodes>",
-                    f"            0 -1 {s.feature} {_fmt(s.threshold)}</internalNodes>",
-                    "          <leafValues>",
-                    f"            {_fmt(s.left)} {_fmt(s.right)}</leafValues></_>",
-                ]
-            lines.append("      </weakClassifiers></_>")
+            lines += _stage_xml(si, st)
         lines += ["  </stages>", "  <features>"]
         for f in c.features:
-            lines += ["    <_>", "      <rects>"]
-            for x, y, w, h, wt in f.rects:
-                lines += ["        <_>", f"          {x} {y} {w} {h} {wt:.1f}</_>"]
-            lines[-1] += "</rects>"
-            lines += ["      <tilted>0</tilted></_>"]
+            lines += _feature_xml(f)
         lines += ["  </features>", "</cascade>", "</opencv_storage>", ""]
         return "\n".join(lines)
 
