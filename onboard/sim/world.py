@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import logging
 from dataclasses import dataclass, field
+from typing import Any
 
 import cv2
 import numpy as np
@@ -202,26 +203,13 @@ class GroundField:
         cz = np.float32(C[2] + self.sx * C[0] + self.sy * C[1])
         H, W = Dx.shape
         ndotl = None
-        done = False
+        coarse_hit = None
         if self.has_bumps and coarse > 1 and 4 * coarse < H and 4 * coarse < W:
-            vs = np.r_[0:H:coarse, H - 1] if (H - 1) % coarse else np.arange(0, H, coarse)
-            us = np.r_[0:W:coarse, W - 1] if (W - 1) % coarse else np.arange(0, W, coarse)
-            sl = np.ix_(vs, us)
-            cdx, cdy, cdz = Dx[sl], Dy[sl], Dz[sl]
-            den = cdz + sx * cdx + sy * cdy
-            if np.all(den > 1e-6):
-                t0 = (-cz / den).astype(np.float32)
-                tc, sc = self._newton(C, cdx, cdy, cdz, t0, iterations)
-                if np.all(np.isfinite(tc) & (tc > 0)):
-                    mapx, mapy = self._upsample_maps(H, W, us, vs, coarse)
-                    t = cv2.remap(np.ascontiguousarray(tc), mapx, mapy, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
-                    if want_surface and sun is not None:
-                        nl = self._ndotl(sc[..., 1] + sx, sc[..., 2] + sy, sun)
-                        ndotl = cv2.remap(np.ascontiguousarray(nl), mapx, mapy, cv2.INTER_LINEAR,
-                                          borderMode=cv2.BORDER_REPLICATE)
-                    hit = None
-                    done = True
-        if not done:
+            coarse_hit = self._intersect_coarse(C, Dx, Dy, Dz, iterations, coarse, want_surface, sun)
+        if coarse_hit is not None:
+            t, ndotl = coarse_hit
+            hit = None
+        else:
             den = Dz + sx * Dx + sy * Dy
             hit = den > 1e-6
             with np.errstate(divide="ignore", invalid="ignore"):
@@ -247,6 +235,31 @@ class GroundField:
         if want_surface and sun is not None and ndotl is None:
             ndotl = np.full((H, W), self._ndotl(sx, sy, sun), np.float32)
         return t, x, y, ndotl
+
+    def _intersect_coarse(self, C: np.ndarray, Dx: np.ndarray, Dy: np.ndarray, Dz: np.ndarray, iterations: int,
+                          coarse: int, want_surface: bool, sun: np.ndarray | None) -> tuple[np.ndarray, Any] | None:
+        """Newton on every ``coarse``-th ray, bilinearly upsampled: ``(t, ndotl or None)``, or None when a coarse ray misses."""
+        sx, sy = np.float32(self.sx), np.float32(self.sy)
+        cz = np.float32(C[2] + self.sx * C[0] + self.sy * C[1])
+        H, W = Dx.shape
+        vs = np.r_[0:H:coarse, H - 1] if (H - 1) % coarse else np.arange(0, H, coarse)
+        us = np.r_[0:W:coarse, W - 1] if (W - 1) % coarse else np.arange(0, W, coarse)
+        sl = np.ix_(vs, us)
+        cdx, cdy, cdz = Dx[sl], Dy[sl], Dz[sl]
+        den = cdz + sx * cdx + sy * cdy
+        if not np.all(den > 1e-6):
+            return None
+        t0 = (-cz / den).astype(np.float32)
+        tc, sc = self._newton(C, cdx, cdy, cdz, t0, iterations)
+        if not np.all(np.isfinite(tc) & (tc > 0)):
+            return None
+        mapx, mapy = self._upsample_maps(H, W, us, vs, coarse)
+        t = cv2.remap(np.ascontiguousarray(tc), mapx, mapy, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+        ndotl = None
+        if want_surface and sun is not None:
+            nl = self._ndotl(sc[..., 1] + sx, sc[..., 2] + sy, sun)
+            ndotl = cv2.remap(np.ascontiguousarray(nl), mapx, mapy, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+        return t, ndotl
 
     @staticmethod
     def _ndotl(hx, hy, sun: np.ndarray):
