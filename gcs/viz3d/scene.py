@@ -422,27 +422,13 @@ class Scene3D:
         if plane_arr is not None and not np.all(np.isfinite(plane_arr)):
             plane_arr = None
         with self._lock:
-            self.frames_seen += 1
-            if plane_arr is not None and plane_arr[3] > 0:
-                self._scale = 0.8 * self._scale + 0.2 * float(plane_arr[3]) if self.frames_seen > 1 else float(plane_arr[3])
-            tol = max(2.0 * pipe_diameter, 0.01 * self._scale)
-            if route is not None:
-                self._route.set(route)
-                self._route_external = True
-                self._route_dirty = True
-            elif not self._route_external and len(seg_cam):
-                seg_world = world.apply(seg_cam.reshape(-1, 3)).reshape(-1, 2, 3)
-                for a, b in seg_world:
-                    self._route_dirty |= self._route.add(a, b, tol)
-            if pose is not None:
-                self._course_dirty |= self._course.add(pose.t, min_step=0.005 * self._scale)
+            self._accumulate(seg_cam, world, pose, plane_arr, route, pipe_diameter)
             now = self._clock()
             if not force and now - self._last_send < 1.0 / self.max_rate_hz:
                 return False
             self._last_send = now
-            nbytes = 0
             with self._atomic():
-                nbytes += self._send_ground(world, plane_arr)  # first: sets the up direction
+                nbytes = self._send_ground(world, plane_arr)  # first: sets the up direction
                 nbytes += self._send_pose(camera, world, rgb, pose is not None)
                 nbytes += self._send_cloud(camera, depth, rgb, world, plane_arr)
                 nbytes += self._send_current_segments(seg_cam, world)
@@ -456,6 +442,24 @@ class Scene3D:
             self.last_update_bytes = nbytes
             self.updates_sent += 1
             return True
+
+    def _accumulate(self, seg_cam: np.ndarray, world: Pose, pose: Pose | None, plane_arr: np.ndarray | None,
+                    route: np.ndarray | None, pipe_diameter: float) -> None:
+        """Every frame, throttled or not: the scene scale (m, from the plane's distance), route and course."""
+        self.frames_seen += 1
+        if plane_arr is not None and plane_arr[3] > 0:
+            self._scale = 0.8 * self._scale + 0.2 * float(plane_arr[3]) if self.frames_seen > 1 else float(plane_arr[3])
+        tol = max(2.0 * pipe_diameter, 0.01 * self._scale)
+        if route is not None:
+            self._route.set(route)
+            self._route_external = True
+            self._route_dirty = True
+        elif not self._route_external and len(seg_cam):
+            seg_world = world.apply(seg_cam.reshape(-1, 3)).reshape(-1, 2, 3)
+            for a, b in seg_world:
+                self._route_dirty |= self._route.add(a, b, tol)
+        if pose is not None:
+            self._course_dirty |= self._course.add(pose.t, min_step=0.005 * self._scale)
 
     def _atomic(self) -> Any:
         atomic = getattr(self.server, "atomic", None)
