@@ -11,7 +11,7 @@ import logging
 import sys
 
 COMMANDS: dict[str, tuple[str, str]] = {
-    "serve": ("gcs.app:serve_main", "run the ground station (UDP ingest, detection, alerts, REST, dashboard)"),
+    "serve": ("gcs.serve:serve_main", "run the ground station (UDP ingest, detection, alerts, REST, dashboard)"),
     "ingest": ("gcs.ingest.cli:ingest_main", "receive a UDP stream and print link statistics"),
     "detect": ("gcs.detect.cli:detect_main", "third-party interference detection over a recorded flight"),
     "evaluate": ("gcs.detect.cli:evaluate_main", "score interference detections against labels.jsonl"),

@@ -44,13 +44,15 @@ from gcs.detect.detector import Home, InterferenceDetector
 from gcs.detect.ground import mission_scale
 from gcs.detect.types import FrameInterference
 from gcs.events import EventBus
+from gcs.metadata import MetadataIngest, home_of, pose_of
 from gcs.metrics import Registry
 from onboard.camera import CameraModel
+from onboard.contract import FrameMetadata
 from onboard.geometry import Pose
 from onboard.mission import Mission
 from onboard.perception.types import PipelineDetection
 
-__all__ = ["FrameLike", "GroundStation", "VehicleState", "pose_from_metadata"]
+__all__ = ["FrameLike", "GroundStation", "VehicleState"]
 
 log = logging.getLogger(__name__)
 
@@ -73,68 +75,6 @@ class FrameLike(Protocol):
     camera: CameraModel | None
     mission: Mission | None
     complete: bool
-
-
-# ----------------------------------------------------------------- metadata
-def pose_from_metadata(meta: dict[str, Any] | None) -> Pose | None:
-    """The depth camera's pose in the world (local NED) frame from a frame's metadata, or None.
-
-    Accepts ``meta["pose"]`` or ``meta["telemetry"]["pose"]`` as a :class:`Pose`, a TUM list
-    ``[tx, ty, tz, qx, qy, qz, qw]``, or ``{"t": [...], "q": [...]}`` (also ``position`` /
-    ``orientation``). Anything else (or a non-finite value) is None.
-    """
-    if not meta:
-        return None
-    cand = meta.get("pose")
-    if cand is None and isinstance(meta.get("telemetry"), dict):
-        cand = meta["telemetry"].get("camera_pose") or meta["telemetry"].get("pose")
-    if cand is None:
-        return None
-    if isinstance(cand, Pose):
-        return cand
-    try:
-        if isinstance(cand, list | tuple) and len(cand) == 7:
-            v = np.asarray(cand, dtype=np.float64)
-            t, q = v[:3], v[3:]
-        elif isinstance(cand, dict):
-            t = np.asarray(cand.get("t", cand.get("position")), dtype=np.float64).reshape(3)
-            q = np.asarray(cand.get("q", cand.get("orientation")), dtype=np.float64).reshape(4)
-        else:
-            return None
-    except (TypeError, ValueError):
-        return None
-    if not (np.all(np.isfinite(t)) and np.all(np.isfinite(q)) and np.linalg.norm(q) > 0.5):
-        return None
-    return Pose(t=t, q=q)
-
-
-def home_from_metadata(meta: dict[str, Any] | None) -> Home | None:
-    """``meta["home"]`` (or ``telemetry.home``) ``{"lat", "lon", "alt"}`` -> :class:`Home`."""
-    if not meta:
-        return None
-    h = meta.get("home")
-    if h is None and isinstance(meta.get("telemetry"), dict):
-        h = meta["telemetry"].get("home")
-    if not isinstance(h, dict):
-        return None
-    try:
-        lat, lon = float(h["lat"]), float(h["lon"])
-        alt = float(h.get("alt", 0.0) or 0.0)
-    except (KeyError, TypeError, ValueError):
-        return None
-    if not (-90 <= lat <= 90 and -180 <= lon <= 180):
-        return None
-    return Home(lat, lon, alt)
-
-
-def flight_key_from_metadata(meta: dict[str, Any] | None) -> str | None:
-    if not meta:
-        return None
-    for k in ("flight", "flight_id", "flight_key", "session"):
-        v = meta.get(k)
-        if v is not None and str(v).strip():
-            return str(v)[:64]
-    return None
 
 
 # -------------------------------------------------------------------- state
@@ -237,6 +177,7 @@ class GroundStation:
         self.engine = engine
         self.bus = bus or EventBus(settings.events.ring, settings.events.subscriber_queue)
         self.metrics = metrics or Registry()
+        self.metadata = MetadataIngest(self.metrics)  # the contract check of every frame's metadata
         self.writer = DBWriter(engine, settings.data_dir, settings.db, metrics=self.metrics)
         self.classifier = classifier
         self.vehicles: dict[str, VehicleState] = {}
@@ -333,10 +274,9 @@ class GroundStation:
     __call__ = submit
 
     # ------------------------------------------------------------- vehicles
-    def _state(self, frame: FrameLike) -> VehicleState:
+    def _state(self, frame: FrameLike, meta: FrameMetadata) -> VehicleState:
         vid = str(frame.vehicle_id)
-        meta = getattr(frame, "metadata", None) or {}
-        key = flight_key_from_metadata(meta)
+        key = meta.flight
         st = self.vehicles.get(vid)
         if st is not None and (key is None or key == st.flight_key):
             return st
@@ -389,11 +329,11 @@ class GroundStation:
                 for ev in st.tracker.end_all():
                     self._emit(st, ev, None)
 
-    def _ensure_pipeline(self, st: VehicleState, frame: FrameLike) -> bool:
+    def _ensure_pipeline(self, st: VehicleState, frame: FrameLike, meta: FrameMetadata) -> bool:
         """Build the detector/tracker once camera and mission are known; False if not yet."""
         cam = getattr(frame, "camera", None) or st.camera or self.fallback_camera
         mission = getattr(frame, "mission", None) or st.mission or self.fallback_mission or Mission()
-        home = home_from_metadata(getattr(frame, "metadata", None)) or st.home
+        home = home_of(meta) or st.home
         if home is None and self.settings.home_lat is not None and self.settings.home_lon is not None:
             home = Home(self.settings.home_lat, self.settings.home_lon, self.settings.home_alt)
         if cam is None:
@@ -440,10 +380,10 @@ class GroundStation:
     # ------------------------------------------------------------- per frame
     def process(self, frame: FrameLike) -> FrameInterference | None:
         """Run one frame through detection and tracking (worker thread; also usable directly)."""
-        st = self._state(frame)
+        meta = self.metadata.parse(str(frame.vehicle_id), getattr(frame, "metadata", None))
+        st = self._state(frame, meta)
         now = time.time()
         t_sensor = float(frame.t_sensor)
-        meta = getattr(frame, "metadata", None) or {}
         with st.lock:
             st.frames += 1
             st.last_seen_wall = now
@@ -453,26 +393,25 @@ class GroundStation:
             if len(st._fps_times) >= 2:
                 span = st._fps_times[-1] - st._fps_times[0]
                 st.fps = (len(st._fps_times) - 1) / span if span > 0 else 0.0
-            if isinstance(meta.get("telemetry"), dict):
-                st.telemetry = meta["telemetry"]
-            for k in ("navigator", "nav"):
-                if isinstance(meta.get(k), dict):
-                    st.navigator = meta[k]
+            if meta.telemetry is not None:
+                st.telemetry = meta.telemetry.wire()
+            if meta.navigator is not None:
+                st.navigator = meta.navigator.wire()
             t_recv = float(getattr(frame, "t_received", now) or now)
             st.latency_ms = max(0.0, (t_recv - float(getattr(frame, "t_sent", t_recv) or t_recv)) * 1e3)
         if not st.online:
             st.online = True
             self.bus.publish("vehicle.online", {"vehicle_id": st.vehicle_id, "flight_id": st.flight_id})
-        pose = pose_from_metadata(meta)
+        pose = pose_of(meta)
         if pose is not None and t_sensor - st._last_track_t >= 0.25:
             st._last_track_t = t_sensor
             st.track.append((now, *map(float, pose.t)))
         self._maybe_publish_telemetry(st, now)
         self._submit_flight(st, frame)
         depth = getattr(frame, "depth", None)
-        if depth is None or not self._ensure_pipeline(st, frame):
+        if depth is None or not self._ensure_pipeline(st, frame, meta):
             self.m_skipped.inc(vehicle=st.vehicle_id)
-            self._maybe_publish_frame(st, frame, None, now)
+            self._maybe_publish_frame(st, frame, None, now, pose)
             return None
         assert st.detector is not None and st.tracker is not None
         t0 = time.perf_counter()
@@ -496,7 +435,7 @@ class GroundStation:
             for ev in events:
                 self._emit(st, ev, frame)
         st.last_result = result
-        self._maybe_publish_frame(st, frame, result, now)
+        self._maybe_publish_frame(st, frame, result, now, pose)
         return result
 
     def _ground_pipeline(self, st: VehicleState, frame: FrameLike, depth: np.ndarray,
@@ -672,11 +611,11 @@ class GroundStation:
                                        "navigator": _jsonable(st.navigator)}, replay=False)
 
     def _maybe_publish_frame(self, st: VehicleState, frame: FrameLike, result: FrameInterference | None,
-                             now: float) -> None:
+                             now: float, pose: Pose | None) -> None:
         if now - st._last_frame_event < 1.0 / self.settings.events.frame_hz:
             return
         st._last_frame_event = now
-        payload = {"frame": frame, "interference": result, "pose": pose_from_metadata(getattr(frame, "metadata", None))}
+        payload = {"frame": frame, "interference": result, "pose": pose}
         self.bus.publish("frame", frame_event_data(st, frame, result), payload=payload, replay=False)
 
     # ----------------------------------------------------------------- tick

@@ -6,10 +6,12 @@ pieces between the two, none of which does I/O itself:
 
 - :class:`GroundLinkOptions` and :func:`open_ground_link`: the link's configuration (key
   file or ``--insecure``, bandwidth cap, image rate, vehicle id) and its construction.
-- :func:`telemetry_snapshot` / :func:`navigator_snapshot`: the per-frame ``telemetry`` and
-  ``navigator`` objects of the link metadata (docs/protocol.md section 4), under exactly the
-  key names the ground station reads (``gcs/web/static/js/vehicle.js`` ``readTelemetry``,
-  ``map.js``, ``gcs/station.py`` ``home_from_metadata``): ``mode``, ``armed``,
+- :func:`telemetry_model` / :func:`navigator_model` (and their wire dicts
+  :func:`telemetry_snapshot` / :func:`navigator_snapshot`): the per-frame ``telemetry`` and
+  ``navigator`` objects of the link metadata (docs/protocol.md section 4), built as the
+  contract's :class:`onboard.contract.Telemetry` / :class:`~onboard.contract.NavigatorState`
+  (the ground station validates the same models; the dashboard's types are generated from
+  them): ``mode``, ``armed``,
   ``altitude_m``, ``heading_deg``, ``ground_speed_mps``, ``battery_v``, ``battery_pct``,
   ``local_ned``, ``velocity_ned``, ``home``; plus MAVLink's ``roll``/``pitch``/``yaw`` (rad)
   and ``lat``/``lon``/``alt``/``rel_alt`` from GLOBAL_POSITION_INT. The navigator object
@@ -41,6 +43,8 @@ from typing import Any, Protocol
 import numpy as np
 
 from onboard.camera import CameraModel
+from onboard.contract import NavigatorState, Telemetry, validate_lenient
+from onboard.contract.base import M
 from onboard.link.messages import Command, CommandResult, CommandType
 
 __all__ = [
@@ -51,8 +55,10 @@ __all__ = [
     "LocalOrigin",
     "link_pending",
     "max_cross_follow",
+    "navigator_model",
     "navigator_snapshot",
     "open_ground_link",
+    "telemetry_model",
     "telemetry_snapshot",
 ]
 
@@ -153,6 +159,7 @@ class LocalOrigin:
         return True
 
     def to_json(self) -> dict[str, float] | None:
+        """The ``home`` object (:class:`onboard.contract.Home`), None until known."""
         if self.lat is None or self.lon is None:
             return None
         return {"lat": round(self.lat, 8), "lon": round(self.lon, 8), "alt": round(float(self.alt or 0.0), 3)}
@@ -166,31 +173,42 @@ def telemetry_snapshot(tel: Any, offset: np.ndarray | None = None, origin: Local
     m/s; ``altitude_m`` is the height above home (GLOBAL_POSITION_INT ``relative_alt``, else
     ``-down``); ``heading_deg`` the yaw in [0, 360); roll/pitch/yaw in radians.
     """
+    return telemetry_model(tel, offset, origin, heartbeat_age).wire()
+
+
+def _built(cls: type[M], fields: dict[str, Any]) -> M:
+    """``cls`` from the agent's own numbers; a value the contract refuses (a sensor glitch) is left
+    out and logged, never raised: the flight must not depend on the link."""
+    model, dropped = validate_lenient(cls, {k: v for k, v in fields.items() if v is not None})
+    if dropped:
+        log.warning("%s: left out invalid %s", cls.__name__, ", ".join(dropped))
+    return model
+
+
+def telemetry_model(tel: Any, offset: np.ndarray | None = None, origin: LocalOrigin | None = None,
+                    heartbeat_age: float | None = None) -> Telemetry:
+    """:class:`onboard.contract.Telemetry` from MAVLink telemetry (see :func:`telemetry_snapshot`)."""
     off = np.zeros(3) if offset is None else np.asarray(offset, dtype=np.float64)
     pos = None if tel.position is None else np.asarray(tel.position, dtype=np.float64) + off
     vel = np.asarray(tel.velocity, dtype=np.float64)
     alt = tel.relative_alt if tel.relative_alt is not None else (None if pos is None else -float(pos[2]))
-    d: dict[str, Any] = {
-        "mode": tel.mode_name,
-        "armed": bool(tel.armed),
-        "altitude_m": _r(alt, 3),
+    battery = tel.battery_remaining
+    fields: dict[str, Any] = {
+        "mode": tel.mode_name, "armed": bool(tel.armed), "altitude_m": _r(alt, 3),
         "heading_deg": _r(math.degrees(tel.yaw) % 360.0, 2),
         "ground_speed_mps": _r(float(np.hypot(vel[0], vel[1])), 3),
-        "local_ned": _vec(pos),
-        "velocity_ned": _vec(vel, 3),
+        "local_ned": _vec(pos), "velocity_ned": _vec(vel, 3),
         "roll": _r(tel.roll, 4), "pitch": _r(tel.pitch, 4), "yaw": _r(tel.yaw, 4),
         "battery_v": _r(tel.battery_voltage, 2),
-        "battery_pct": tel.battery_remaining if tel.battery_remaining is None or tel.battery_remaining >= 0 else None,
+        "battery_pct": battery if battery is None or battery >= 0 else None,
     }
     if tel.lat is not None and tel.lon is not None:
-        d.update(lat=round(float(tel.lat), 7), lon=round(float(tel.lon), 7), alt=_r(tel.alt_amsl, 3),
-                 rel_alt=_r(tel.relative_alt, 3))
+        fields.update(lat=round(float(tel.lat), 7), lon=round(float(tel.lon), 7), alt=_r(tel.alt_amsl, 3),
+                      rel_alt=_r(tel.relative_alt, 3))
     home = origin.to_json() if origin is not None else None
-    if home is not None:
-        d["home"] = home
-    if heartbeat_age is not None:
-        d["heartbeat_age_s"] = round(float(heartbeat_age), 2)
-    return {k: v for k, v in d.items() if v is not None}
+    fields["home"] = home
+    fields["heartbeat_age_s"] = None if heartbeat_age is None else round(float(heartbeat_age), 2)
+    return _built(Telemetry, fields)
 
 
 def navigator_snapshot(nav: Any, cmd: Any | None, override: str | None = None) -> dict[str, Any]:
@@ -202,34 +220,30 @@ def navigator_snapshot(nav: Any, cmd: Any | None, override: str | None = None) -
     vehicle-centred, north-aligned). While the ground station has the vehicle returning
     (``override="rtl"``) the state is ``rtl``: the navigator is then not in control.
     """
+    return navigator_model(nav, cmd, override).wire()
+
+
+def navigator_model(nav: Any, cmd: Any | None, override: str | None = None) -> NavigatorState:
+    """:class:`onboard.contract.NavigatorState` of the navigator (see :func:`navigator_snapshot`)."""
     c = nav.config
-    d: dict[str, Any] = {
+    fields: dict[str, Any] = {
         "state": nav.state.value if override is None else override,
         "reason": (nav.reason or "") if override is None else "return to launch (ground station)",
-        "offset_m": round(float(c.cross_follow), 4),
-        "frame": c.frame,
+        "offset_m": round(float(c.cross_follow), 4), "frame": c.frame,
+        "navigator_state": nav.state.value if override is not None else None,
+        "holds": sorted(nav.holds) if nav.holds else None,
+        "agl_m": round(float(nav.agl), 3) if nav.agl is not None and math.isfinite(nav.agl) else None,
     }
-    if override is not None:
-        d["navigator_state"] = nav.state.value
-    if nav.holds:
-        d["holds"] = sorted(nav.holds)
-    if nav.agl is not None and math.isfinite(nav.agl):
-        d["agl_m"] = round(float(nav.agl), 3)
     if cmd is not None:
         for key, attr in (("current", "wp_c"), ("target", "wp_t"), ("future", "wp_f")):
-            v = _vec(getattr(cmd, attr), 4)
-            if v is not None:
-                d[key] = v
+            fields[key] = _vec(getattr(cmd, attr), 4)
         if cmd.course is not None:
-            d["heading_deg"] = round(math.degrees(cmd.course) % 360.0, 2)
-        for key, attr, nd in (("cross_track_m", "cross_track", 4), ("tad_m", "tad", 4),
-                              ("proximity_m", "proximity", 4)):
+            fields["heading_deg"] = round(math.degrees(cmd.course) % 360.0, 2)
+        for key, attr in (("cross_track_m", "cross_track"), ("tad_m", "tad"), ("proximity_m", "proximity")):
             v = getattr(cmd, attr)
-            if v is not None and math.isfinite(v):
-                d[key] = round(float(v), nd)
-        if cmd.leg is not None:
-            d["leg"] = int(cmd.leg)
-    return d
+            fields[key] = round(float(v), 4) if v is not None and math.isfinite(v) else None
+        fields["leg"] = None if cmd.leg is None else int(cmd.leg)
+    return _built(NavigatorState, fields)
 
 
 def max_cross_follow(camera: CameraModel, altitude: float, fraction: float = 0.5) -> float:

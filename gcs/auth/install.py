@@ -9,10 +9,11 @@ built the app and before the server starts:
   middleware (nothing but ``/healthz`` and the login form answers anonymous callers); the first
   start on an empty database creates the account ``admin`` with a random password in
   ``DATA_DIR/initial-admin-password`` (mode 0600, logged);
-- always: :class:`AuditMiddleware` and the routes of :mod:`gcs.auth.routes`;
+- always: :class:`AuditMiddleware` (the routes are :mod:`gcs.api.auth`, :mod:`gcs.api.admin` and
+  the login form :data:`gcs.auth.routes.form_router`, included by ``create_app``);
 - :func:`install_retention`: ``app.state.retention`` (:class:`gcs.retention.RetentionJob`),
-  started and stopped with the app, plus the hourly retirement of rotated vehicle keys and the
-  key directory watch.
+  plus the hourly retirement of rotated vehicle keys and the key directory watch, as steps of
+  the app's lifecycle (:class:`gcs.api.lifecycle.Lifecycle`).
 """
 
 from __future__ import annotations
@@ -23,16 +24,14 @@ import logging
 import os
 import secrets
 import threading
-from collections.abc import AsyncIterator
-from contextlib import asynccontextmanager
 from pathlib import Path
 from typing import Any
 
 from fastapi import FastAPI
 
+from gcs.api.lifecycle import Lifecycle
 from gcs.auth.backend import AccountAuth, AuditMiddleware, AuthGate, CrossSiteGuard, load_static_tokens
 from gcs.auth.ratelimit import LoginLimiter
-from gcs.auth.routes import build_auth_router
 from gcs.auth.settings import AuthSettings
 from gcs.auth.store import AuthError, AuthStore
 from gcs.auth.vehicle_keys import LiveKeyring, VehicleKeyStore
@@ -167,7 +166,6 @@ def install_auth(app: FastAPI, settings: Any, keyring: LiveKeyring | None = None
         app.add_middleware(CrossSiteGuard)
     app.add_middleware(AuditMiddleware, store=store, open_mode=open_mode,
                        metrics=getattr(app.state, "metrics", None))
-    app.include_router(build_auth_router())
     return store
 
 
@@ -183,7 +181,6 @@ def install_retention(app: FastAPI, settings: Any, keyring: LiveKeyring | None =
     job = RetentionJob(app.state.engine, settings.data_dir, rs, metrics=getattr(app.state, "metrics", None),
                        spool_pending=spool.pending if spool is not None else None)
     app.state.retention = job
-    inner = app.router.lifespan_context
     stop = threading.Event()
 
     def key_chores() -> None:
@@ -198,21 +195,12 @@ def install_retention(app: FastAPI, settings: Any, keyring: LiveKeyring | None =
             except Exception:  # noqa: BLE001
                 log.exception("key retirement / session purge failed")
 
-    @asynccontextmanager
-    async def lifespan(app_: FastAPI) -> AsyncIterator[Any]:
-        async with inner(app_) as maybe_state:
-            job.start()
-            if keyring is not None:
-                keyring.start_watch()
-            chores = threading.Thread(target=key_chores, name="gcs-key-chores", daemon=True)
-            chores.start()
-            try:
-                yield maybe_state
-            finally:
-                stop.set()
-                job.stop()
-                if keyring is not None:
-                    keyring.stop_watch()
+    def start_chores() -> None:
+        threading.Thread(target=key_chores, name="gcs-key-chores", daemon=True).start()
 
-    app.router.lifespan_context = lifespan
+    life = Lifecycle.of(app)
+    life.add("retention job", job.start, job.stop)
+    if keyring is not None:
+        life.add("vehicle key directory watch", keyring.start_watch, keyring.stop_watch)
+    life.add("key retirement and session purge (hourly)", start_chores, stop.set)
     return job

@@ -12,7 +12,7 @@
                             connected viewers): a status line for operators, a probe for tests;
 
 and, unless disabled, starts the live 3D view (:mod:`gcs.viz3d`) with the app and stops it
-with the app, by wrapping the app's lifespan. The page talks only to ``/api/v1`` of the same
+with the app, as a step of the app's lifecycle (:class:`gcs.api.lifecycle.Lifecycle`). The page talks only to ``/api/v1`` of the same
 origin (docs/api.md) and to the 3D view's port on the same host; a Content-Security-Policy
 header on the page makes the browser refuse anything else.
 
@@ -27,14 +27,14 @@ from __future__ import annotations
 import dataclasses
 import logging
 import os
-from collections.abc import AsyncIterator
-from contextlib import asynccontextmanager
 from pathlib import Path
 from typing import Any
 
 from fastapi import FastAPI, HTTPException, Request
 from fastapi.responses import FileResponse, JSONResponse, Response
 from fastapi.staticfiles import StaticFiles
+
+from gcs.api.lifecycle import Lifecycle
 
 __all__ = ["STATIC_DIR", "SWAGGER_DIR", "mount_api_docs", "mount_dashboard"]
 
@@ -199,20 +199,8 @@ def mount_dashboard(app: FastAPI, viz3d: str | None = None) -> None:
     app.mount("/ui", StaticFiles(directory=STATIC_DIR), name="dashboard-ui")
     app.state.dashboard = state
 
-    if address is None:
-        return
-    inner = app.router.lifespan_context
-
-    @asynccontextmanager
-    async def lifespan_with_viz3d(app_: FastAPI) -> AsyncIterator[Any]:
-        async with inner(app_) as maybe_state:
-            _start_viz3d(app_, state, address)
-            try:
-                yield maybe_state
-            finally:
-                _stop_viz3d(state)
-
-    app.router.lifespan_context = lifespan_with_viz3d
+    if address is not None:
+        Lifecycle.of(app).add("3D view", lambda: _start_viz3d(app, state, address), lambda: _stop_viz3d(state))
 
 
 def _start_viz3d(app: FastAPI, state: dict[str, Any], address: tuple[str, int]) -> None:

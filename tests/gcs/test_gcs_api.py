@@ -29,7 +29,7 @@ def _fly(station, world: SyntheticWorld, vehicle: str = "uav1", n: int = 60, sta
     for i in range(n):
         f = world.frame(vehicle, i, start + i * step)
         f.t_sensor = t0 + i / 15
-        f.metadata["home"] = {"lat": HOME[0], "lon": HOME[1], "alt": HOME[2]}
+        f.metadata.setdefault("telemetry", {})["home"] = {"lat": HOME[0], "lon": HOME[1], "alt": HOME[2]}  # the contract: telemetry.home
         station.submit(f)
         time.sleep(0.005)
     assert station.idle(30)

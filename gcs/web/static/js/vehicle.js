@@ -5,34 +5,28 @@ import { $, el, fmt, num, pick, setText } from './util.js';
 
 const ACK_TIMEOUT_MS = 12000;  // the receiver retries for a few seconds before it reports a timeout
 
-/** Telemetry values under the names the aircraft may use (docs/protocol.md, MAVLink). */
+/**
+ * The panel's values from a `telemetry` object: one shape, the contract's Telemetry
+ * (onboard/contract/frame.py; typedef in ./types/contract.js, generated from the model).
+ * Heading falls back to `yaw` (rad), altitude to `-local_ned[2]`, speed to `|velocity_ned|`
+ * (north, east): the same object's other fields, not other names.
+ * @param {import('./types/contract.js').Telemetry | null | undefined} t
+ */
 export function readTelemetry(t) {
   t = t || {};
-  let heading = num(pick(t, 'heading_deg', 'heading', 'hdg'));
-  if (heading === null) {
-    const yaw = num(pick(t, 'yaw_deg'));
-    const yawRad = num(pick(t, 'yaw', 'attitude.yaw'));
-    heading = yaw !== null ? yaw : yawRad !== null ? (yawRad * 180) / Math.PI : null;
-  }
+  let heading = num(t.heading_deg);
+  if (heading === null && num(t.yaw) !== null) heading = (num(t.yaw) * 180) / Math.PI;
   if (heading !== null) heading = ((heading % 360) + 360) % 360;
-  let alt = num(pick(t, 'altitude_m', 'altitude', 'relative_alt_m', 'relative_alt', 'alt', 'alt_m'));
-  if (alt === null) {
-    const ned = pick(t, 'local_ned', 'position_ned', 'ned');
-    if (Array.isArray(ned) && ned.length >= 3) alt = -Number(ned[2]);
+  let alt = num(t.altitude_m);
+  if (alt === null && Array.isArray(t.local_ned) && t.local_ned.length === 3) alt = -Number(t.local_ned[2]);
+  let speed = num(t.ground_speed_mps);
+  if (speed === null && Array.isArray(t.velocity_ned) && t.velocity_ned.length === 3) {
+    speed = Math.hypot(Number(t.velocity_ned[0]), Number(t.velocity_ned[1]));
   }
-  let speed = num(pick(t, 'ground_speed_mps', 'ground_speed', 'groundspeed', 'speed'));
-  if (speed === null) {
-    const vel = pick(t, 'velocity_ned', 'vel_ned', 'velocity');
-    if (Array.isArray(vel) && vel.length >= 2) speed = Math.hypot(Number(vel[0]), Number(vel[1]));
-  }
-  let battery = num(pick(t, 'battery_pct', 'battery_remaining', 'battery.remaining', 'battery.percent', 'battery'));
-  if (battery !== null && battery >= 0 && battery <= 1 && pick(t, 'battery_pct') === undefined) battery *= 100;
-  const voltage = num(pick(t, 'battery_v', 'voltage', 'battery.voltage'));
-  const armedRaw = pick(t, 'armed', 'is_armed');
   return {
-    mode: pick(t, 'mode', 'flight_mode', 'mode_name') ?? null,
-    armed: armedRaw === undefined ? null : Boolean(armedRaw),
-    alt, heading, speed, battery, voltage,
+    mode: t.mode ?? null,
+    armed: t.armed === undefined || t.armed === null ? null : Boolean(t.armed),
+    alt, heading, speed, battery: num(t.battery_pct), voltage: num(t.battery_v),
   };
 }
 
@@ -150,13 +144,13 @@ export class VehiclePanel {
     setText('tm-voltage', v.battery !== null && v.voltage !== null ? `${v.voltage.toFixed(1)} V` : '');
     $('#tm-battery-meter').value = v.battery ?? 0;
     if (nav) {
-      const state = String(pick(nav, 'state', 'mode', 'phase') ?? '—');
+      const state = String(nav.state ?? '—');
       const pill = $('#nav-state');
       pill.textContent = state;
       pill.className = `pill ${NAV_PILL[state.toLowerCase()] || 'pill-muted'}`;
-      setText('nav-reason', String(pick(nav, 'reason', 'why', 'detail') ?? '—'));
-      const seen = pick(nav, 'pipeline', 'pipeline_visible', 'pipe_in_view');
-      setText('nav-pipeline', seen === undefined ? '—' : seen ? 'in view' : 'not in view');
+      setText('nav-reason', String(nav.reason ?? '—'));
+      const seen = nav.pipeline;
+      setText('nav-pipeline', seen === undefined || seen === null ? '—' : seen ? 'in view' : 'not in view');
     }
   }
 
