@@ -54,10 +54,15 @@ ENC_JSON = 0
 ENC_ZLIB_JSON = 1
 ENC_DICT_JSON = 2
 
-# Preset DEFLATE dictionary of protocol version 1 (never change it within a version): the
-# compact JSON of a typical metadata object, so that key names and common values cost a
-# back-reference instead of literals. docs/protocol.md reproduces it byte for byte.
-META_ZDICT = (
+ENC_DICT_V2_JSON = 3
+
+# Preset DEFLATE dictionaries (never change one once published): the compact JSON of a typical
+# metadata object, so that key names and common values cost a back-reference instead of
+# literals. docs/protocol.md reproduces both byte for byte. Encoding 2 (META_ZDICT_V1) is the
+# first one, whose telemetry keys (vx, vy, vz, rssi, gps_fix, local) nothing sends; encoding 3
+# (META_ZDICT) has exactly the keys of the contract (onboard.contract.FrameMetadata; checked by
+# tests/test_api_schemas.py). Senders use encoding 3; receivers read both.
+META_ZDICT_V1 = (
     b'{"index":0,"stamp":0.0,"telemetry":{"lat":0.0,"lon":0.0,"alt":0.0,"rel_alt":0.0,"roll":0.0,'
     b'"pitch":0.0,"yaw":0.0,"vx":0.0,"vy":0.0,"vz":0.0,"mode":"GUIDED","armed":true,"battery_v":0.0,'
     b'"battery_pct":0,"rssi":0,"gps_fix":3,"local":[0.0,0.0,0.0]},"detection":{"frame":0,"pipeline":true,'
@@ -67,6 +72,18 @@ META_ZDICT = (
     b'"cross_track_m":0.0,"offset_m":0.0},"pose":[0.0,0.0,0.0,0.0,0.0,0.0,1.0],"link":{"q":80,"kbps":0.0},'
     b'"truncated":false}'
 )
+META_ZDICT = (
+    b'{"index":0,"stamp":0.0,"telemetry":{"mode":"GUIDED","armed":true,"altitude_m":0.0,"heading_deg":0.0,'
+    b'"ground_speed_mps":0.0,"local_ned":[0.0,0.0,0.0],"velocity_ned":[0.0,0.0,0.0],"roll":0.0,"pitch":0.0,'
+    b'"yaw":0.0,"battery_v":0.0,"battery_pct":0,"lat":0.0,"lon":0.0,"alt":0.0,"rel_alt":0.0,'
+    b'"home":{"lat":0.0,"lon":0.0,"alt":0.0},"heartbeat_age_s":0.0},"detection":{"frame":0,"pipeline":true,'
+    b'"ms":0.0,"plane":[0.0,0.0,0.0,0.0],"segments":[{"endpoints":[[0.0,0.0,0.0],[0.0,0.0,0.0]],'
+    b'"height":0.0,"score":0.0}],"reason":"no valid depth"},"navigator":{"state":"following","reason":"",'
+    b'"offset_m":0.0,"frame":"world","agl_m":0.0,"current":[0.0,0.0],"target":[0.0,0.0],"future":[0.0,0.0],'
+    b'"heading_deg":0.0,"cross_track_m":0.0,"tad_m":0.0,"proximity_m":0.0,"leg":0,"pipeline":true},'
+    b'"pose":[0.0,0.0,0.0,0.0,0.0,0.0,1.0],"link":{"q":80,"kbps":0.0},"truncated":false,"flight":""}'
+)
+_ZDICTS = {ENC_DICT_JSON: META_ZDICT_V1, ENC_DICT_V2_JSON: META_ZDICT}
 MAX_JSON = 64 * 1024  # decompressed size limit of any JSON body
 _REC = struct.Struct(">IddBBH")  # 24 bytes
 _CMD = struct.Struct(">IdB")
@@ -91,14 +108,14 @@ def _json_default(o: Any) -> Any:
 def encode_json_body(obj: Any, dictionary: bool = False) -> tuple[int, bytes]:
     """``(encoding, bytes)``: the smallest of plain JSON and compressed JSON.
 
-    ``dictionary``: compress with the metadata preset dictionary (encoding 2) instead of
+    ``dictionary``: compress with the metadata preset dictionary (encoding 3) instead of
     plain zlib (encoding 1).
     """
     raw = _dumps(obj)
     if len(raw) > 64:
         if dictionary:
             co = zlib.compressobj(9, zlib.DEFLATED, -15, 9, zlib.Z_DEFAULT_STRATEGY, META_ZDICT)
-            comp, enc = co.compress(raw) + co.flush(), ENC_DICT_JSON
+            comp, enc = co.compress(raw) + co.flush(), ENC_DICT_V2_JSON
         else:
             comp, enc = zlib.compress(raw, 6), ENC_ZLIB_JSON
         if len(comp) < len(raw):
@@ -108,8 +125,8 @@ def encode_json_body(obj: Any, dictionary: bool = False) -> tuple[int, bytes]:
 
 def decode_json_body(encoding: int, data: bytes | memoryview) -> Any:
     """Inverse of :func:`encode_json_body`; raises :class:`ProtocolError`."""
-    if encoding in (ENC_ZLIB_JSON, ENC_DICT_JSON):
-        d = zlib.decompressobj() if encoding == ENC_ZLIB_JSON else zlib.decompressobj(-15, zdict=META_ZDICT)
+    if encoding in (ENC_ZLIB_JSON, ENC_DICT_JSON, ENC_DICT_V2_JSON):
+        d = zlib.decompressobj() if encoding == ENC_ZLIB_JSON else zlib.decompressobj(-15, zdict=_ZDICTS[encoding])
         try:
             raw = d.decompress(bytes(data), MAX_JSON + 1)
         except zlib.error as exc:
@@ -180,7 +197,7 @@ def decode_meta(body: memoryview) -> list[FrameMeta]:
         pos += _REC.size
         if pos + length > len(body):
             raise ProtocolError("META payload truncated")
-        if enc not in (ENC_JSON, ENC_ZLIB_JSON, ENC_DICT_JSON) or parts & ~(PART_DEPTH | PART_RGB):
+        if enc not in (ENC_JSON, ENC_ZLIB_JSON, ENC_DICT_JSON, ENC_DICT_V2_JSON) or parts & ~(PART_DEPTH | PART_RGB):
             raise ProtocolError("META record with unknown encoding or parts")
         if not (math.isfinite(t_sensor) and math.isfinite(t_sent)):
             raise ProtocolError("META record with non-finite timestamps")
