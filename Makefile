@@ -66,6 +66,8 @@ models: setup
 lint: setup
 	$(PY) -m ruff check onboard gcs tests bench
 	$(VENV)/bin/lint-imports --no-cache
+	$(PY) -m mypy
+	$(PY) -m gcs.api.typegen --check
 
 clean:
 	rm -rf $(VENV) .pytest_cache .ruff_cache var out

@@ -101,7 +101,7 @@ def create_app(settings: GCSSettings | None = None, *, receiver_factory: Receive
     from gcs.auth import install_auth, install_retention, live_keyring
 
     keyring = live_keyring(settings)
-    station.keyring = keyring  # type: ignore[attr-defined] - the receiver's (default_receiver)
+    station.keyring = keyring  # type: ignore[attr-defined]  # the receiver's (default_receiver)
     app.state.keyring = keyring
     if settings.open:
         log.warning("--open: operator authentication is OFF (lab use only)")

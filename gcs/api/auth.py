@@ -38,7 +38,7 @@ async def login(request: Request, body: LoginBody) -> JSONResponse:
 def logout(request: Request, who: Viewer) -> JSONResponse:
     store = _store(request)
     cookie = request.cookies.get(store.settings.cookie_name)
-    ended = bool(cookie) and store.revoke_session(cookie)
+    ended = bool(cookie and store.revoke_session(cookie))
     _audit(request, "auth.logout", who.name, 200, {"session_ended": ended})
     resp = JSONResponse({"ok": True, "session_ended": ended})
     resp.delete_cookie(store.settings.cookie_name, path="/", httponly=True, samesite="strict")

@@ -29,7 +29,7 @@ def list_flights(request: Request, _: Viewer, vehicle: Annotated[str | None, Que
         total = s.execute(select(func.count()).select_from(stmt.subquery())).scalar_one()
         rows = list(s.execute(stmt.order_by(Flight.started_at.desc(), Flight.id.desc())
                               .offset(offset).limit(limit)).scalars())
-        counts: dict[Any, int] = dict(s.execute(select(Alert.flight_id, func.count()).where(  # type: ignore[arg-type]
+        counts: dict[Any, int] = dict(s.execute(select(Alert.flight_id, func.count()).where(
             Alert.flight_id.in_([f.id for f in rows])).group_by(Alert.flight_id)).all()) if rows else {}
         return {"items": [q.flight_to_dict(f, counts.get(f.id, 0)) for f in rows], "total": total,
                 "limit": limit, "offset": offset}

@@ -48,7 +48,7 @@ class FragHeader(NamedTuple):
     fec: int
     cols: int
     frag_size: int
-    index: int
+    index: int  # type: ignore[assignment]  # a field named like tuple.index
     depth_codec: int
     rgb_codec: int
     depth_len: int
@@ -224,8 +224,8 @@ class BundleAssembler:
                     progress = True
             if self.n_col:
                 miss = self.rows - have2.sum(axis=0)
-                for c in np.flatnonzero((miss == 1) & self.have_col):
-                    r = int(np.argmin(have2[:, c]))
+                for c in np.flatnonzero((miss == 1) & self.have_col):  # type: ignore[assignment]
+                    r = int(np.argmin(have2[:, c]))  # type: ignore[assignment]
                     cell = r * self.cols + c
                     block = words.reshape(self.rows, self.cols, -1)[:, c]
                     words[cell] = np.bitwise_xor.reduce(block, axis=0) ^ self.colpar[c].view(np.uint64)

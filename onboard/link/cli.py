@@ -193,8 +193,8 @@ def stream_main(argv: list[str]) -> int:
         stats = link.stats()
         link.close()
         source.close()
-        for s, h in old.items():
-            signal.signal(s, h)
+        for sig, h in old.items():
+            signal.signal(sig, h)
     log.info("done: %d frames, %d with images, %d datagrams, %.1f MB", stats["frames_submitted"],
              stats["images_sent"], stats["datagrams_sent"], stats["bytes_sent"] / 1e6)
     if args.stats_json:

@@ -35,7 +35,7 @@ import numpy as np
 try:  # optional on the aircraft, always installed on the ground station
     import zstandard as _zstd
 except ImportError:  # pragma: no cover - exercised only on minimal installs
-    _zstd = None
+    _zstd = None  # type: ignore[assignment]
 try:
     import lz4.block as _lz4
 except ImportError:  # pragma: no cover
@@ -217,7 +217,7 @@ def _vle_unpack(data: bytes) -> np.ndarray:
     nib = np.empty((b.shape[0], 4, 2), dtype=np.uint8)
     np.right_shift(b, 4, out=nib[:, :, 0])
     np.bitwise_and(b, 15, out=nib[:, :, 1])
-    nib = nib.reshape(-1)
+    nib = nib.reshape(-1)  # type: ignore[assignment]
     ends = np.flatnonzero(nib < 8)
     if ends.size == 0:
         return np.zeros(0, dtype=np.int32)
@@ -242,7 +242,7 @@ def rvl_decode(data: bytes, num_pixels: int) -> np.ndarray:
     if num_pixels == 0:
         return out
     vals = _vle_unpack(data)
-    mv = memoryview(vals)
+    mv = memoryview(vals)  # type: ignore[arg-type]
     size = vals.size
     hdr: list[int] = []
     p = 0

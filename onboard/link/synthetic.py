@@ -31,7 +31,7 @@ def synthetic_camera(width: int = 640, height: int = 480) -> CameraModel:
     return CameraModel(
         depth=DepthIntrinsics(width, height, 570.3 * s, 570.3 * s, (width - 1) / 2, (height - 1) / 2, 1000.0, 0.5, 4.0),
         rgb=Intrinsics(width, height, 525.0 * s, 525.0 * s, (width - 1) / 2, (height - 1) / 2),
-        depth_to_rgb=Extrinsics(np.eye(3), [0.025, 0.0, 0.0]),
+        depth_to_rgb=Extrinsics(np.eye(3), np.array([0.025, 0.0, 0.0])),
     )
 
 
