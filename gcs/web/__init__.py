@@ -142,6 +142,16 @@ def mount_dashboard(app: FastAPI, viz3d: str | None = None) -> None:
         raise RuntimeError(f"{STATIC_DIR}: dashboard files are missing (broken installation)")
     state: dict[str, Any] = {"viz3d": None, "bridge": None}
     address = _viz3d_address(app, viz3d)
+    _add_page_routes(app, state)
+    _add_live_routes(app, state)
+    app.mount("/ui", StaticFiles(directory=STATIC_DIR), name="dashboard-ui")
+    app.state.dashboard = state
+    if address is not None:
+        Lifecycle.of(app).add("3D view", lambda: _start_viz3d(app, state, address), lambda: _stop_viz3d(state))
+
+
+def _add_page_routes(app: FastAPI, state: dict[str, Any]) -> None:
+    """``/`` (the page, its CSP naming the 3D view's port) and ``/ui/config.json``."""
 
     @app.get("/", include_in_schema=False)
     async def dashboard_index(request: Request) -> FileResponse:
@@ -160,6 +170,10 @@ def mount_dashboard(app: FastAPI, viz3d: str | None = None) -> None:
             {"viz3d_port": scene.server.get_port() if scene is not None else None, "api": "/api/v1"},
             headers={"Cache-Control": "no-store"},
         )
+
+
+def _add_live_routes(app: FastAPI, state: dict[str, Any]) -> None:
+    """``/ui/live/{vehicle}/{kind}.jpg`` (latest frames) and ``/ui/viz3d.json`` (3D view status)."""
 
     @app.get("/ui/live/{vehicle_id}/{kind}.jpg", include_in_schema=False)
     def dashboard_live_frame(request: Request, vehicle_id: str, kind: str) -> Response:
@@ -195,12 +209,6 @@ def mount_dashboard(app: FastAPI, viz3d: str | None = None) -> None:
         body.update(running=True, port=scene.server.get_port(), clients=len(scene.server.get_clients()),
                     vehicle=getattr(bridge, "vehicle", None), frames_drawn=getattr(bridge, "frames_drawn", 0))
         return JSONResponse(body, headers={"Cache-Control": "no-store"})
-
-    app.mount("/ui", StaticFiles(directory=STATIC_DIR), name="dashboard-ui")
-    app.state.dashboard = state
-
-    if address is not None:
-        Lifecycle.of(app).add("3D view", lambda: _start_viz3d(app, state, address), lambda: _stop_viz3d(state))
 
 
 def _start_viz3d(app: FastAPI, state: dict[str, Any], address: tuple[str, int]) -> None:
