@@ -103,3 +103,25 @@ def test_the_agent_builds_contract_models() -> None:
     assert "battery_pct" not in d  # 300 % is refused by the contract (and logged), the rest is sent
     assert Telemetry.model_validate(d).altitude_m == 3.0 and d["home"] == {"lat": 47.0, "lon": 8.0, "alt": 400.0}
     assert list(d)[:3] == ["mode", "armed", "altitude_m"]  # the wire order of the fields
+
+
+def test_calibration_mission_and_commands_match_the_contract() -> None:
+    from onboard.contract import CameraCalibration, CommandMessage, Mission, SetOffsetParams, SetStreamParams
+    from onboard.link.messages import Command, decode_json_body, encode_command, validate_command
+    from onboard.link.synthetic import synthetic_camera
+
+    cam = synthetic_camera(64, 48).to_dict()
+    assert CameraCalibration.model_validate(cam).model_extra == {}
+    assert Mission.model_validate(Mission().model_dump(mode="json")) == Mission()
+    body = encode_command(Command(5, "set_offset", {"offset_m": 0.3}, 1.0))
+    msg = CommandMessage.model_validate(decode_json_body(body[12], body[13:]))
+    assert msg.cmd == "set_offset" and SetOffsetParams.model_validate(msg.params).offset_m == 0.3
+    # the link's own check and the contract agree on set_stream's parameters
+    for params in ({"fps": 10}, {"jpeg_quality": None}, {"fps": 0}, {"bogus": 1}, {"rgb": "yes"}):
+        link_ok = validate_command("set_stream", params) is None
+        try:
+            SetStreamParams.model_validate(params)
+            model_ok = True
+        except ValueError:
+            model_ok = False
+        assert link_ok == model_ok, params

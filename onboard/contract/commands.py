@@ -24,14 +24,14 @@ AckResult = Literal["accepted", "rejected", "unsupported", "failed", "no_route",
 class SetOffsetParams(WireModel):
     """``set_offset``: the cross-follow offset, metres, + = right of the pipe."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", strict=True)
     offset_m: float = Field(ge=-1000, le=1000)
 
 
 class SetStreamParams(WireModel):
     """``set_stream``: any of these (applied by the link itself)."""
 
-    model_config = ConfigDict(extra="forbid")
+    model_config = ConfigDict(extra="forbid", strict=True)
     fps: float | None = Field(None, ge=0.1, le=120)
     jpeg_quality: int | None = Field(None, ge=1, le=100, description="null = adaptive")
     max_kbps: float | None = Field(None, ge=8, le=1e7)
