@@ -16,11 +16,47 @@ from pydantic import BaseModel, ConfigDict, Field
 from onboard.contract import CommandAckEvent, Home, NavigatorState, Telemetry
 
 __all__ = [
-    "AlertHistory", "AlertOut", "AlertPosition", "AuditEntryOut", "AuditPage", "CommandAccepted",
-    "CommandAckEvent", "FlightOut", "HealthOut", "KeyIssued", "KeyList", "KeyOut", "KeyRetired", "KeyRotated",
-    "LoggedIn", "LoggedOut", "Me", "ObservationOut", "Page", "RetentionOut", "RetentionReportOut",
-    "RetentionSettingsOut", "RetentionUpdated", "RouteAlert", "RouteOut", "StatusChangeOut", "TokenCreated", "TokenList",
-    "TokenOut", "UserList", "UserOut", "UserRemoved", "VehicleDetail", "VehicleOut",
+    "AlertHistory",
+    "AlertOut",
+    "AlertPosition",
+    "AlertStatusEvent",
+    "AuditEntryOut",
+    "AuditPage",
+    "CommandAccepted",
+    "CommandAckEvent",
+    "FlightOut",
+    "FrameEvent",
+    "FrameIntruder",
+    "HealthOut",
+    "ImageSize",
+    "KeyIssued",
+    "KeyList",
+    "KeyOut",
+    "KeyRetired",
+    "KeyRotated",
+    "LinkEvent",
+    "LoggedIn",
+    "LoggedOut",
+    "Me",
+    "ObservationOut",
+    "Page",
+    "RetentionOut",
+    "RetentionReportOut",
+    "RetentionSettingsOut",
+    "RetentionUpdated",
+    "RouteAlert",
+    "RouteOut",
+    "StatusChangeOut",
+    "TelemetryEvent",
+    "TokenCreated",
+    "TokenList",
+    "TokenOut",
+    "UserList",
+    "UserOut",
+    "UserRemoved",
+    "VehicleDetail",
+    "VehicleEvent",
+    "VehicleOut",
 ]
 
 T = TypeVar("T")
@@ -352,3 +388,68 @@ class RetentionUpdated(ApiModel):
 class RetentionOut(ApiModel):
     settings: RetentionSettingsOut
     last: RetentionReportOut | None = None
+
+
+# --------------------------------------------------------------------- events
+class VehicleEvent(ApiModel):
+    """``vehicle.online`` / ``vehicle.offline``."""
+
+    vehicle_id: str
+    flight_id: int | None = None
+
+
+class TelemetryEvent(ApiModel):
+    """``telemetry``: the vehicle's latest telemetry and navigator state (the contract's shapes)."""
+
+    vehicle_id: str
+    telemetry: Telemetry | None = None
+    navigator: NavigatorState | None = None
+
+
+class LinkEvent(ApiModel):
+    """``link``: the receiver's statistics of one vehicle's link (docs/api.md)."""
+
+    vehicle_id: str
+    stats: dict[str, Any]
+
+
+class ImageSize(ApiModel):
+    width: int
+    height: int
+
+
+class FrameIntruder(ApiModel):
+    """An intruder on a frame, for the live overlay (RGB pixels)."""
+
+    track: str | None = None
+    alert_id: int | None = None
+    class_: str | None = Field(None, alias="class")
+    score: float
+    bbox: list[int] = Field(description="x, y, w, h in RGB pixels")
+    in_row: bool | None = None
+    distance_to_pipeline: float | None = None
+
+
+class FrameEvent(ApiModel):
+    """``frame``: overlay geometry of the latest frame in RGB pixels (``gcs.station.frame_event_data``)."""
+
+    vehicle_id: str
+    flight_id: int | None = None
+    frame: int
+    t_sensor: float
+    latency_ms: float | None = None
+    detect_ms: float | None = None
+    image: ImageSize | None = None
+    pipeline: bool
+    segments_px: list[list[list[float]]] = Field(description="pipe centre lines [[u, v], [u, v]]")
+    row_px: list[list[list[float]]] = Field(description="right-of-way quadrilaterals [[u, v] x 4]")
+    intruders: list[FrameIntruder]
+    stale: bool = False
+    complete: bool = True
+
+
+class AlertStatusEvent(ApiModel):
+    """``alert.status``: an operator changed an alert."""
+
+    alert: AlertOut
+    change: StatusChangeOut

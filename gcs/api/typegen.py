@@ -28,6 +28,7 @@ MODELS: list[type[BaseModel]] = [
     schemas.AlertOut, schemas.AlertHistory, schemas.VehicleOut, schemas.VehicleDetail, schemas.RouteOut,
     schemas.CommandAccepted, schemas.FlightOut, schemas.HealthOut, schemas.Me, schemas.TokenOut,
     schemas.TokenList, schemas.UserList, schemas.KeyList, schemas.RetentionOut, schemas.AuditEntryOut,
+    schemas.VehicleEvent, schemas.TelemetryEvent, schemas.LinkEvent, schemas.FrameEvent, schemas.AlertStatusEvent,
 ]
 
 

@@ -53,6 +53,13 @@
  */
 
 /**
+ * ``alert.status``: an operator changed an alert.
+ * @typedef {Object} AlertStatusEvent
+ * @property {AlertOut} alert
+ * @property {StatusChangeOut} change
+ */
+
+/**
  * @typedef {Object} AuditEntryOut
  * @property {number} id
  * @property {number} at
@@ -142,6 +149,36 @@
  */
 
 /**
+ * ``frame``: overlay geometry of the latest frame in RGB pixels (``gcs.station.frame_event_data``).
+ * @typedef {Object} FrameEvent
+ * @property {string} vehicle_id
+ * @property {(number | null)} [flight_id]
+ * @property {number} frame
+ * @property {number} t_sensor
+ * @property {(number | null)} [latency_ms]
+ * @property {(number | null)} [detect_ms]
+ * @property {(ImageSize | null)} [image]
+ * @property {boolean} pipeline
+ * @property {Array<Array<Array<number>>>} segments_px pipe centre lines [[u, v], [u, v]]
+ * @property {Array<Array<Array<number>>>} row_px right-of-way quadrilaterals [[u, v] x 4]
+ * @property {Array<FrameIntruder>} intruders
+ * @property {boolean} [stale]
+ * @property {boolean} [complete]
+ */
+
+/**
+ * An intruder on a frame, for the live overlay (RGB pixels).
+ * @typedef {Object} FrameIntruder
+ * @property {(string | null)} [track]
+ * @property {(number | null)} [alert_id]
+ * @property {(string | null)} [class]
+ * @property {number} score
+ * @property {Array<number>} bbox x, y, w, h in RGB pixels
+ * @property {(boolean | null)} [in_row]
+ * @property {(number | null)} [distance_to_pipeline]
+ */
+
+/**
  * The metadata object of one frame (docs/protocol.md §4). Every key is optional for a receiver.
  * @typedef {Object} FrameMetadata
  * @property {(number | null)} [index] source frame index
@@ -176,6 +213,12 @@
  */
 
 /**
+ * @typedef {Object} ImageSize
+ * @property {number} width
+ * @property {number} height
+ */
+
+/**
  * Pinhole intrinsics, pixels.
  * @typedef {Object} IntrinsicsModel
  * @property {number} width
@@ -203,6 +246,13 @@
  * @property {(number | null)} [retire_at]
  * @property {(number | null)} [retired_at]
  * @property {(string | null)} [retired_by]
+ */
+
+/**
+ * ``link``: the receiver's statistics of one vehicle's link (docs/api.md).
+ * @typedef {Object} LinkEvent
+ * @property {string} vehicle_id
+ * @property {Object<string, *>} stats
  */
 
 /**
@@ -360,6 +410,14 @@
  */
 
 /**
+ * ``telemetry``: the vehicle's latest telemetry and navigator state (the contract's shapes).
+ * @typedef {Object} TelemetryEvent
+ * @property {string} vehicle_id
+ * @property {(Telemetry | null)} [telemetry]
+ * @property {(NavigatorState | null)} [navigator]
+ */
+
+/**
  * @typedef {Object} TokenList
  * @property {Array<TokenOut>} items
  * @property {Object<string, string>} scopes every scope and what it allows
@@ -414,6 +472,13 @@
  * @property {(number | null)} [frames]
  * @property {(number | null)} [detect_ms]
  * @property {number} [active_alerts]
+ */
+
+/**
+ * ``vehicle.online`` / ``vehicle.offline``.
+ * @typedef {Object} VehicleEvent
+ * @property {string} vehicle_id
+ * @property {(number | null)} [flight_id]
  */
 
 /**
