@@ -12,6 +12,7 @@ from gcs_synthetic import Box, SyntheticWorld
 from sqlalchemy import func, select
 from sqlalchemy.orm import Session
 
+from gcs.api import schemas
 from gcs.app import create_app
 from gcs.config import GCSSettings
 from gcs.db import queries as q
@@ -43,12 +44,16 @@ def test_answers_equal_the_helpers_dicts(tmp_path: Path) -> None:
             assert {x["id"] for x in page["items"]} == {x.id for x in alerts}
             for item in page["items"]:
                 assert item == _plain(q.alert_to_dict(s.get(Alert, item["id"])))
+                # every key is declared in the model (a new key must be added to gcs/api/schemas.py)
+                assert not schemas.AlertOut.model_validate(item).model_extra
             (fl,) = s.execute(select(Flight)).scalars().all()
             n = s.execute(select(func.count()).select_from(Alert).where(Alert.flight_id == fl.id)).scalar_one()
             assert c.get(f"/api/v1/flights/{fl.id}").json() == _plain(q.flight_to_dict(fl, n))
             assert c.get("/api/v1/flights").json()["items"] == [_plain(q.flight_to_dict(fl, n))]
         assert c.get("/api/v1/vehicles/uav1/route").json() == _plain(st.route("uav1"))
         v = c.get("/api/v1/vehicles/uav1").json()
+        assert not schemas.VehicleDetail.model_validate(v).model_extra
+        assert not schemas.FlightOut.model_validate(c.get("/api/v1/flights").json()["items"][0]).model_extra
         assert v["telemetry"] == {"mode": "GUIDED", "home": {"lat": 52.0, "lon": -0.6, "alt": 100.0}, "battery": 0.9}
         assert set(v) == {"id", "name", "online", "first_seen", "last_seen", "flight_id", "telemetry", "fps",
                           "latency_ms", "navigator", "link", "frames", "detect_ms", "active_alerts"}
