@@ -71,20 +71,25 @@ def validate_lenient(cls: type[M], data: Any, max_rounds: int = 8) -> tuple[M, l
     """
     if not isinstance(data, dict):
         return cls.model_validate({}), ["<root>"]
+    try:
+        return cls.model_validate(data), []  # the common case: no copy
+    except ValidationError as exc:
+        first = exc
     work: dict[str, Any] = copy.deepcopy(data)
     dropped: list[str] = []
     for _ in range(max_rounds):
+        removed = False
+        for err in first.errors():
+            loc = tuple(err["loc"])
+            if _drop_path(work, loc, err["type"] == "missing"):
+                name = ".".join(str(p) for p in loc)
+                if name not in dropped:
+                    dropped.append(name)
+                removed = True
+        if not removed:
+            break
         try:
             return cls.model_validate(work), dropped
         except ValidationError as exc:
-            removed = False
-            for err in exc.errors():
-                loc = tuple(err["loc"])
-                if _drop_path(work, loc, err["type"] == "missing"):
-                    name = ".".join(str(p) for p in loc)
-                    if name not in dropped:
-                        dropped.append(name)
-                    removed = True
-            if not removed:
-                break
+            first = exc
     return cls.model_validate({}), [*dropped, "<root>"]
