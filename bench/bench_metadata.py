@@ -6,13 +6,16 @@ A realistic record in the contract's shape (onboard.contract.FrameMetadata: a 3-
 detection, the 18 telemetry fields the agent sends, 14 navigator fields, pose, link), 200 of
 them with random segments: mean bytes as plain JSON, zlib, DEFLATE with the first preset
 dictionary (encoding 2) and with the contract's dictionary (encoding 3, what senders use).
-Deterministic (seeded); no timing.
+Then the ground station's contract check of one record (``gcs.metadata.MetadataIngest.parse``),
+microseconds per record (median of 5 runs of 2000; pin with ``taskset -c 1``).
 """
 
 from __future__ import annotations
 
 import json
 import logging
+import statistics
+import timeit
 import zlib
 
 import numpy as np
@@ -56,6 +59,12 @@ def main() -> None:
             "dictionary v2 (encoding 3, sent)": [deflate(r, META_ZDICT) for r in raws]}
     for name, sizes in rows.items():
         log.info("%-34s mean %6.1f bytes  max %4d", name, float(np.mean(sizes)), max(sizes))
+    from gcs.metadata import MetadataIngest
+    from gcs.metrics import Registry
+
+    ingest, rec = MetadataIngest(Registry()), realistic_record(1)
+    runs = [timeit.timeit(lambda: ingest.parse("uav1", rec), number=2000) / 2000 * 1e6 for _ in range(5)]
+    log.info("contract check at ingest            median %6.1f us per record", statistics.median(runs))
 
 
 if __name__ == "__main__":
