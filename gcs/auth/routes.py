@@ -1,12 +1,11 @@
-"""HTTP routes of authentication and administration (docs/api.md "Authentication").
+"""Login and the request bodies of authentication and administration (docs/api.md "Authentication").
 
-- ``GET /login`` (form), ``POST /login`` (form post), ``POST /api/v1/auth/login`` (JSON): check
-  the password (rate limited), start a session and set the HttpOnly, SameSite=Strict cookie;
-- ``POST /api/v1/auth/logout``, ``GET /api/v1/auth/me``;
-- ``/api/v1/auth/tokens``: the caller's API tokens (admins: everyone's with ``?all=true``):
-  list, create (the secret is returned once), revoke;
-- ``/api/v1/admin/...`` (admin): operator accounts, the audit trail, vehicle link keys
-  (issue, rotate, retire), retention (settings, last report, run now).
+- :data:`form_router`: ``GET /login`` (form), ``POST /login`` (form post): check the password
+  (rate limited, :func:`_do_login`), start a session and set the HttpOnly, SameSite=Strict cookie;
+- the JSON routes are :mod:`gcs.api.auth` (``/api/v1/auth/login|logout|me|tokens``) and
+  :mod:`gcs.api.admin` (``/api/v1/admin/...``: operator accounts, the audit trail, vehicle link
+  keys, retention); their bodies (:class:`LoginBody`, :class:`TokenBody`, ...), path checks
+  and audit helper are here.
 
 Every state change writes an audit row naming the operator (these routes write a detailed one
 and mark the request so :class:`~gcs.auth.backend.AuditMiddleware` does not add a second).
@@ -18,15 +17,15 @@ import html
 import logging
 import math
 from dataclasses import dataclass
-from typing import Annotated, Any, Literal
+from typing import Any, Literal
 from urllib.parse import parse_qs
 
 import anyio
-from fastapi import APIRouter, Depends, HTTPException, Request, Response
+from fastapi import APIRouter, HTTPException, Request, Response
 from fastapi.responses import HTMLResponse, RedirectResponse
 from pydantic import BaseModel, Field
 
-from gcs.auth.deps import current_principal, require, require_scope
+from gcs.auth.deps import current_principal
 from gcs.auth.policy import SCOPES
 from gcs.auth.ratelimit import DEVICE_COOKIE, LoginLimiter
 from gcs.auth.store import AuthStore
@@ -36,11 +35,7 @@ __all__ = ["form_router"]
 
 log = logging.getLogger(__name__)
 
-API = "/api/v1"
 Role = Literal["viewer", "operator", "admin"]
-Viewer = Annotated[Any, Depends(require("viewer"))]
-TokensUser = Annotated[Any, Depends(require_scope("tokens:manage", "viewer"))]
-Admin = Annotated[Any, Depends(require_scope("admin", "admin"))]
 
 
 class LoginBody(BaseModel):
