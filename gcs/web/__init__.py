@@ -191,7 +191,7 @@ def _add_live_routes(app: FastAPI, state: dict[str, Any]) -> None:
         st = station.vehicle(vehicle_id) if station is not None else None
         last = getattr(st, "last_frame", None)
         data = None
-        if last is not None:
+        if last is not None and station is not None:
             data = station.latest_jpeg(vehicle_id) if kind == "rgb" else station.latest_depth_jpeg(vehicle_id)
         if data is None:
             return Response(status_code=204, headers={"Cache-Control": "no-store"})
