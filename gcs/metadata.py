@@ -4,7 +4,9 @@ Every frame's metadata (docs/protocol.md §4) becomes one :class:`onboard.contra
 here, before the station reads anything from it. What does not validate (a malformed pose, a
 ``battery_pct`` of 300, telemetry that is not an object) is left out of the model, logged once
 per vehicle and field, and counted in ``gcs_metadata_invalid_total{vehicle, field}``; the rest
-of the frame is still processed.
+of the frame is still processed. Keys the contract does not know are kept (docs/protocol.md
+§12: newer aircraft may add some), logged once per vehicle and key and counted in
+``gcs_metadata_unknown_total{vehicle, field}``.
 """
 
 from __future__ import annotations
@@ -20,7 +22,7 @@ from gcs.metrics import Registry
 from onboard.contract import FrameMetadata, validate_lenient
 from onboard.geometry import Pose
 
-__all__ = ["MetadataIngest", "home_of", "pose_of"]
+__all__ = ["MetadataIngest", "home_of", "pose_of", "unknown_keys"]
 
 log = logging.getLogger(__name__)
 
@@ -34,6 +36,8 @@ class MetadataIngest:
     def __init__(self, metrics: Registry) -> None:
         self.m_invalid = metrics.counter("gcs_metadata_invalid_total",
                                          "metadata parts left out because they do not match the contract")
+        self.m_unknown = metrics.counter("gcs_metadata_unknown_total",
+                                         "metadata keys the contract does not know (kept)")
         self._logged: set[tuple[str, str]] = set()
         self._lock = threading.Lock()
 
@@ -44,17 +48,37 @@ class MetadataIngest:
         meta, dropped = validate_lenient(FrameMetadata, raw)
         for name in dropped:
             self.m_invalid.inc(vehicle=vehicle_id, field=name.split(".", 2)[0] if name != "<root>" else name)
-            self._log_once(vehicle_id, name, raw)
+            if self._first(vehicle_id, name):
+                log.warning("vehicle %s: metadata %s does not match the contract (left out; counted in "
+                            "gcs_metadata_invalid_total): %.200r", vehicle_id, name, _at(raw, name))
+        for name in unknown_keys(meta):
+            first = self._first(vehicle_id, "?" + name)
+            with self._lock:  # bounded label set: a flood of made-up keys is counted as "other"
+                label = name if (vehicle_id, "?" + name) in self._logged else "other"
+            self.m_unknown.inc(vehicle=vehicle_id, field=label)
+            if first:
+                log.info("vehicle %s: metadata key %s is not in the contract (kept; counted in "
+                         "gcs_metadata_unknown_total)", vehicle_id, name)
         return meta
 
-    def _log_once(self, vehicle_id: str, name: str, raw: Any) -> None:
+    def _first(self, vehicle_id: str, name: str) -> bool:
+        """True the first time (vehicle, name) is seen (bounded: later pairs are only counted)."""
         with self._lock:
             key = (vehicle_id, name)
             if key in self._logged or len(self._logged) >= MAX_LOGGED:
-                return
+                return False
             self._logged.add(key)
-        log.warning("vehicle %s: metadata %s does not match the contract (left out; counted in "
-                    "gcs_metadata_invalid_total): %.200r", vehicle_id, name, _at(raw, name))
+            return True
+
+
+def unknown_keys(meta: FrameMetadata) -> list[str]:
+    """Dotted names of the keys the contract does not declare (top level and its objects)."""
+    names = [str(k)[:64] for k in (meta.model_extra or {})]
+    for section in ("telemetry", "navigator", "detection", "link"):
+        sub = getattr(meta, section)
+        if sub is not None and sub.model_extra:
+            names += [f"{section}.{str(k)[:64]}" for k in sub.model_extra]
+    return names[:32]
 
 
 def _at(raw: Any, dotted: str) -> Any:

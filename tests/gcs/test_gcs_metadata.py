@@ -36,6 +36,17 @@ def test_malformed_parts_are_left_out_logged_once_and_counted(caplog) -> None:
     assert ingest.parse("uav1", "garbage").model_dump() == {}
 
 
+def test_unknown_keys_are_kept_and_counted() -> None:
+    reg = Registry()
+    ingest = MetadataIngest(reg)
+    for _ in range(3):
+        meta = ingest.parse("uav1", {"index": 1, "wind": 3, "telemetry": {"mode": "AUTO", "battery": 0.9}})
+    assert meta.telemetry is not None and meta.telemetry.wire() == {"mode": "AUTO", "battery": 0.9}
+    counter = reg.get("gcs_metadata_unknown_total")
+    assert counter is not None and counter.value(vehicle="uav1", field="wind") == 3
+    assert counter.value(vehicle="uav1", field="telemetry.battery") == 3
+
+
 def test_a_frame_with_malformed_metadata_is_still_processed(tmp_path: Path) -> None:
     world = SyntheticWorld(boxes=[Box(1.0, 0.09)])
     engine = make_engine(f"sqlite:///{tmp_path / 'gcs.db'}")
