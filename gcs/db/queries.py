@@ -254,11 +254,6 @@ def flight_to_dict(f: Flight, alerts: int | None = None) -> dict[str, Any]:
     }
 
 
-def vehicle_row_to_dict(v: Vehicle) -> dict[str, Any]:
-    return {"id": v.id, "name": v.name, "first_seen": iso(v.first_seen), "last_seen": iso(v.last_seen),
-            "telemetry": v.last_telemetry}
-
-
 def list_alerts(session: Session, flt: AlertFilter) -> tuple[list[Alert], int]:
     """``(page, total)`` for a filter."""
     if flt.near is None:
