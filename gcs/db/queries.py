@@ -19,7 +19,7 @@ from typing import Any
 from sqlalchemy import Select, func, select
 from sqlalchemy.orm import Session
 
-from gcs.db.models import ALERT_STATUSES, Alert, AlertObservation, AlertStatusChange, Flight, LinkStat, Vehicle
+from gcs.db.models import ALERT_STATUSES, Alert, AlertObservation, AlertStatusChange, Flight, LinkStat
 
 __all__ = [
     "ALLOWED_TRANSITIONS",
