@@ -12,7 +12,7 @@
                             connected viewers): a status line for operators, a probe for tests;
 
 and, unless disabled, starts the live 3D view (:mod:`gcs.viz3d`) with the app and stops it
-with the app, by wrapping the app's lifespan. The page talks only to ``/api/v1`` of the same
+with the app, as a step of the app's lifecycle (:class:`gcs.api.lifecycle.Lifecycle`). The page talks only to ``/api/v1`` of the same
 origin (docs/api.md) and to the 3D view's port on the same host; a Content-Security-Policy
 header on the page makes the browser refuse anything else.
 
@@ -27,14 +27,14 @@ from __future__ import annotations
 import dataclasses
 import logging
 import os
-from collections.abc import AsyncIterator
-from contextlib import asynccontextmanager
 from pathlib import Path
 from typing import Any
 
 from fastapi import FastAPI, HTTPException, Request
 from fastapi.responses import FileResponse, JSONResponse, Response
 from fastapi.staticfiles import StaticFiles
+
+from gcs.api.lifecycle import Lifecycle
 
 __all__ = ["STATIC_DIR", "SWAGGER_DIR", "mount_api_docs", "mount_dashboard"]
 
@@ -142,6 +142,16 @@ def mount_dashboard(app: FastAPI, viz3d: str | None = None) -> None:
         raise RuntimeError(f"{STATIC_DIR}: dashboard files are missing (broken installation)")
     state: dict[str, Any] = {"viz3d": None, "bridge": None}
     address = _viz3d_address(app, viz3d)
+    _add_page_routes(app, state)
+    _add_live_routes(app, state)
+    app.mount("/ui", StaticFiles(directory=STATIC_DIR), name="dashboard-ui")
+    app.state.dashboard = state
+    if address is not None:
+        Lifecycle.of(app).add("3D view", lambda: _start_viz3d(app, state, address), lambda: _stop_viz3d(state))
+
+
+def _add_page_routes(app: FastAPI, state: dict[str, Any]) -> None:
+    """``/`` (the page, its CSP naming the 3D view's port) and ``/ui/config.json``."""
 
     @app.get("/", include_in_schema=False)
     async def dashboard_index(request: Request) -> FileResponse:
@@ -161,6 +171,10 @@ def mount_dashboard(app: FastAPI, viz3d: str | None = None) -> None:
             headers={"Cache-Control": "no-store"},
         )
 
+
+def _add_live_routes(app: FastAPI, state: dict[str, Any]) -> None:
+    """``/ui/live/{vehicle}/{kind}.jpg`` (latest frames) and ``/ui/viz3d.json`` (3D view status)."""
+
     @app.get("/ui/live/{vehicle_id}/{kind}.jpg", include_in_schema=False)
     def dashboard_live_frame(request: Request, vehicle_id: str, kind: str) -> Response:
         """Latest frame of a vehicle for the live view: RGB (``rgb``) or depth colour map
@@ -177,7 +191,7 @@ def mount_dashboard(app: FastAPI, viz3d: str | None = None) -> None:
         st = station.vehicle(vehicle_id) if station is not None else None
         last = getattr(st, "last_frame", None)
         data = None
-        if last is not None:
+        if last is not None and station is not None:
             data = station.latest_jpeg(vehicle_id) if kind == "rgb" else station.latest_depth_jpeg(vehicle_id)
         if data is None:
             return Response(status_code=204, headers={"Cache-Control": "no-store"})
@@ -195,24 +209,6 @@ def mount_dashboard(app: FastAPI, viz3d: str | None = None) -> None:
         body.update(running=True, port=scene.server.get_port(), clients=len(scene.server.get_clients()),
                     vehicle=getattr(bridge, "vehicle", None), frames_drawn=getattr(bridge, "frames_drawn", 0))
         return JSONResponse(body, headers={"Cache-Control": "no-store"})
-
-    app.mount("/ui", StaticFiles(directory=STATIC_DIR), name="dashboard-ui")
-    app.state.dashboard = state
-
-    if address is None:
-        return
-    inner = app.router.lifespan_context
-
-    @asynccontextmanager
-    async def lifespan_with_viz3d(app_: FastAPI) -> AsyncIterator[Any]:
-        async with inner(app_) as maybe_state:
-            _start_viz3d(app_, state, address)
-            try:
-                yield maybe_state
-            finally:
-                _stop_viz3d(state)
-
-    app.router.lifespan_context = lifespan_with_viz3d
 
 
 def _start_viz3d(app: FastAPI, state: dict[str, Any], address: tuple[str, int]) -> None:
