@@ -27,11 +27,14 @@ $(MAVPROXY):
 	$(MAVPROXY_VENV)/bin/pip install -q pymavlink pyserial pynmeagps defusedxml numpy
 
 # System packages the tests use: Chromium for the dashboard's browser tests, docker-compose to
-# validate docker-compose.yml (no daemon needed), Caddy for the TLS reverse-proxy test. PostgreSQL comes from scripts/postgres.sh.
+# validate docker-compose.yml (no daemon needed), Caddy for the TLS reverse-proxy test, poppler's
+# pdftoppm to check the patrol report's PDF and Pango for WeasyPrint (gcs.report). PostgreSQL comes from scripts/postgres.sh.
 system-deps: open3d-deps
 	@scripts/apt-install.sh /usr/bin/chromium chromium
 	@scripts/apt-install.sh /usr/bin/docker-compose docker-compose
 	@scripts/apt-install.sh /usr/bin/caddy caddy
+	@scripts/apt-install.sh pdftoppm poppler-utils
+	@ldconfig -p 2>/dev/null | grep -q 'libpango-1.0.so.0 ' || scripts/apt-install.sh libpango-1.0.so.0 libpango-1.0-0 libpangoft2-1.0-0
 
 # Open3D (tests/render2's ray caster, the benchmark's plane peer) links libusb-1.0, which a fresh
 # Debian does not have: without it `import open3d` fails ("libusb-1.0.so.0: cannot open shared object").

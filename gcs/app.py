@@ -728,6 +728,9 @@ def create_app(settings: GCSSettings | None = None, *, receiver_factory: Receive
     install_problem_handlers(app)
     install_auth(app, settings, keyring)
     app.include_router(build_router())
+    from gcs.api.geo import router as geo_router  # routes, patrol record, reports (issue #16)
+
+    app.include_router(geo_router)
     app.add_api_route("/healthz", healthz, methods=["GET"], include_in_schema=False)
     app.add_api_route("/metrics", metrics, methods=["GET"], include_in_schema=False)
     if settings.dashboard if dashboard is None else dashboard:
@@ -759,7 +762,10 @@ def _install_http_guards(app: FastAPI, settings: GCSSettings) -> None:
     else:
         mount_api_docs(app, f"{API}/docs", f"{API}/openapi.json")
     app.add_middleware(SecurityHeaders)
-    app.add_middleware(BodyLimit, max_bytes=settings.max_body_bytes, metrics=app.state.metrics)
+    from gcs.api.geo import upload_limits
+
+    app.add_middleware(BodyLimit, max_bytes=settings.max_body_bytes, metrics=app.state.metrics,
+                       overrides=upload_limits(settings))  # only POST /api/v1/routes: a bounded route file
 
 
 def private_data_dir(settings: GCSSettings) -> None:

@@ -21,6 +21,8 @@ COMMANDS: dict[str, tuple[str, str]] = {
     "users": ("gcs.auth.cli:users_main", "operator accounts: add | list | remove | passwd | set-role | disable | enable"),
     "tokens": ("gcs.auth.cli:tokens_main", "API tokens: create | list | revoke"),
     "keys": ("gcs.auth.cli:keys_main", "vehicle link keys: issue | rotate | retire | list"),
+    "routes": ("gcs.geo.cli:routes_main", "pipeline routes from GIS files: import | list | delete"),
+    "report": ("gcs.geo.cli:report_main", "patrol report of a flight: FLIGHT_ID --out FILE.html|FILE.pdf"),
     "demo": ("gcs.demo:demo_main", "the whole system: ground station + simulated aircraft with intruders, until Ctrl-C"),
 }
 

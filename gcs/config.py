@@ -27,6 +27,7 @@ __all__ = [
     "DetectSettings",
     "EventSettings",
     "GCSSettings",
+    "GeoSettings",
     "RetentionSettings",
     "load_settings",
     "parse_hostport",
@@ -108,6 +109,20 @@ class EventSettings(BaseModel):
     subscriber_queue: int = Field(500, ge=10, description="events buffered per subscriber before it is dropped")
 
 
+class GeoSettings(BaseModel):
+    """Routes from GIS files, the patrol record and reports (issue #16; env ``GCS_GEO__*``)."""
+
+    max_upload_bytes: int = Field(
+        16 * 1024 * 1024, ge=1024, le=256 * 1024 * 1024, description="largest route file accepted by POST "
+        "/api/v1/routes, bytes (the one route with a body limit above max_body_bytes; 16 MiB holds a 1000 km "
+        "route at 10 m spacing as GeoJSON)")
+    max_vertices: int = Field(200_000, ge=2, description="most vertices in an imported route")
+    track_period_s: float = Field(0.5, gt=0, description="one stored track point per this period, s (0.5 = 2 Hz)")
+    coverage_step_m: float = Field(
+        1.0, gt=0, description="route sampling step of the coverage computation, full-size m (stretches and gaps "
+        "are exact to this)")
+
+
 class GCSSettings(BaseSettings):
     """Everything the ground station needs to run."""
 
@@ -148,6 +163,7 @@ class GCSSettings(BaseSettings):
     events: EventSettings = Field(default_factory=EventSettings)
     auth: AuthSettings = Field(default_factory=AuthSettings)
     retention: RetentionSettings = Field(default_factory=RetentionSettings)
+    geo: GeoSettings = Field(default_factory=GeoSettings)
 
     @field_validator("http", "udp")
     @classmethod

@@ -4,7 +4,10 @@
   route, dependency or middleware inside it has read it — at once when ``Content-Length`` says
   so, and for a streamed (chunked) body as soon as the bytes received pass the limit: the app
   never gets more than ``max_bytes`` plus one chunk of the server's read buffer. Counted in
-  ``gcs_http_body_too_large_total``; not audited (the caller may be anonymous).
+  ``gcs_http_body_too_large_total``; not audited (the caller may be anonymous). ``overrides``
+  maps an exact ``(METHOD, path)`` to its own, explicit limit (the route-file upload,
+  ``POST /api/v1/routes``: ``GCSSettings.geo.max_upload_bytes``); every other request keeps
+  ``max_bytes``.
 - :class:`SecurityHeaders`: ``X-Content-Type-Options: nosniff`` and ``Referrer-Policy:
   same-origin`` on every response; every HTML response also gets a Content-Security-Policy
   (a strict default when the route set none) that always carries ``frame-ancestors 'none'``,
@@ -34,9 +37,11 @@ class _TooLarge(Exception):  # noqa: N818 - internal signal, never leaves BodyLi
 class BodyLimit:
     """See module doc. ``metrics``: a :class:`gcs.metrics.Registry` (optional)."""
 
-    def __init__(self, app: ASGIApp, max_bytes: int, metrics: Any = None):
+    def __init__(self, app: ASGIApp, max_bytes: int, metrics: Any = None,
+                 overrides: dict[tuple[str, str], int] | None = None):
         self.app = app
         self.max_bytes = int(max_bytes)
+        self.overrides = {(m.upper(), p): int(n) for (m, p), n in (overrides or {}).items()}
         self.m_refused = metrics.counter("gcs_http_body_too_large_total",
                                          "requests refused with 413: body over the limit") if metrics else None
 
@@ -44,9 +49,10 @@ class BodyLimit:
         if scope["type"] != "http":
             await self.app(scope, receive, send)
             return
+        limit = self.overrides.get((scope.get("method", ""), scope.get("path", "")), self.max_bytes)
         declared = _content_length(scope)
-        if declared is not None and declared > self.max_bytes:
-            await self._refuse(scope, send)
+        if declared is not None and declared > limit:
+            await self._refuse(scope, send, limit)
             return
         seen = 0
         state = {"refused": False, "started": False}
@@ -56,7 +62,7 @@ class BodyLimit:
             message = await receive()
             if message["type"] == "http.request":
                 seen += len(message.get("body", b""))
-                if seen > self.max_bytes:
+                if seen > limit:
                     state["refused"] = True
                     raise _TooLarge
             return message
@@ -71,13 +77,13 @@ class BodyLimit:
         with contextlib.suppress(_TooLarge):
             await self.app(scope, limited_receive, guarded_send)
         if state["refused"] and not state["started"]:
-            await self._refuse(scope, send)
+            await self._refuse(scope, send, limit)
 
-    async def _refuse(self, scope: Scope, send: Send) -> None:
+    async def _refuse(self, scope: Scope, send: Send, limit: int) -> None:
         if self.m_refused is not None:
             self.m_refused.inc()
         body = json.dumps({"type": "about:blank", "title": "Content Too Large", "status": 413,
-                           "detail": f"request body over {self.max_bytes} bytes", "instance": scope.get("path", "")})
+                           "detail": f"request body over {limit} bytes", "instance": scope.get("path", "")})
         data = body.encode()
         await send({"type": "http.response.start", "status": 413, "headers": [
             (b"content-type", b"application/problem+json"), (b"content-length", str(len(data)).encode()),

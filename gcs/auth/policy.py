@@ -33,7 +33,9 @@ SCOPES: dict[str, str] = {
     "alerts:write": "change an alert's status or add a note",
     "vehicles:read": "vehicles, their telemetry, frames and routes",
     "vehicles:command": "send commands to vehicles",
-    "flights:read": "flights",
+    "flights:read": "flights, their track, coverage and patrol reports",
+    "routes:read": "pipeline routes (GeoJSON)",
+    "routes:write": "import and delete pipeline routes",
     "events:read": "the live event stream (SSE / WebSocket)",
     "metrics:read": "Prometheus metrics",
     "tokens:manage": "list, create and revoke API tokens",
@@ -44,10 +46,11 @@ SCOPES: dict[str, str] = {
 
 #: the scopes a token of each role may hold
 ROLE_SCOPES: dict[str, frozenset[str]] = {
-    "viewer": frozenset({"alerts:read", "alerts:export", "vehicles:read", "flights:read", "events:read",
+    "viewer": frozenset({"alerts:read", "alerts:export", "vehicles:read", "flights:read", "routes:read", "events:read",
                          "metrics:read", "tokens:manage", "dashboard", "docs"}),
     "operator": frozenset({"alerts:read", "alerts:export", "alerts:write", "vehicles:read", "vehicles:command",
-                           "flights:read", "events:read", "metrics:read", "tokens:manage", "dashboard", "docs"}),
+                           "flights:read", "routes:read", "routes:write", "events:read", "metrics:read",
+                           "tokens:manage", "dashboard", "docs"}),
     "admin": frozenset(SCOPES),
 }
 
@@ -66,6 +69,8 @@ _RULES: list[tuple[re.Pattern[str], re.Pattern[str], str | None]] = [
         (r"^POST$", rf"^{_API}/vehicles/[^/]+/commands$", "vehicles:command"),
         (r"^(GET|HEAD)$", rf"^{_API}/vehicles(/.*)?$", "vehicles:read"),
         (r"^(GET|HEAD)$", rf"^{_API}/flights(/.*)?$", "flights:read"),
+        (r"^(GET|HEAD)$", rf"^{_API}/routes(/.*)?$", "routes:read"),
+        (r"^(POST|PUT|DELETE)$", rf"^{_API}/routes(/.*)?$", "routes:write"),
         (r".*", rf"^{_API}/(events|ws)$", "events:read"),
         (r".*", rf"^({_API})?/metrics$", "metrics:read"),
         (r"^(GET|HEAD)$", rf"^{_API}/(openapi\.json|docs(/.*)?)$", "docs"),

@@ -312,3 +312,6 @@ class VehicleKey(Base):
     retired_at: Mapped[float | None] = mapped_column(Double)
     retired_by: Mapped[str | None] = mapped_column(String(128))
     note: Mapped[str | None] = mapped_column(Text)
+
+
+from gcs.db import geo as _geo_tables  # noqa: E402,F401 - registers routes / track_points (issue #16) on Base

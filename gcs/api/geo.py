@@ -1,0 +1,164 @@
+"""HTTP routes of the geographic picture (issue #16): pipeline routes, a flight's track and coverage,
+the patrol report.
+
+- ``GET /routes`` (FeatureCollection), ``GET /routes/{id}`` (Feature), ``POST /routes`` (operator:
+  a GeoJSON / KML / GPX file or a zipped shapefile, as a multipart ``file`` field or as the raw
+  body with ``?format=``), ``DELETE /routes/{id}`` (operator);
+- ``GET /flights/{id}/track.geojson``, ``GET /flights/{id}/coverage``;
+- ``GET /flights/{id}/report.html`` and ``/report.pdf``.
+
+The route upload is the one request allowed a body above ``GCSSettings.max_body_bytes``: up to
+``GCSSettings.geo.max_upload_bytes`` plus 64 KiB of multipart framing, enforced by
+:class:`gcs.auth.guards.BodyLimit` before anything reads it. A refused file is a 422 whose detail
+is the one-line ``"<file>: <reason>"`` of :class:`gcs.geo.formats.RouteFileError`; nothing is stored.
+"""
+
+from __future__ import annotations
+
+import asyncio
+import logging
+import re
+from typing import Annotated, Any, Literal
+
+from fastapi import APIRouter, Depends, HTTPException, Query, Request
+from fastapi import Path as FastAPIPath
+from pydantic import BaseModel, Field
+from sqlalchemy.orm import Session
+
+from gcs.auth.deps import require_scope
+from gcs.db.geo import Route
+from gcs.geo.formats import FORMATS, RouteFileError, RouteLimits, parse_route_file
+from gcs.geo.store import RouteParams, list_routes, route_feature, save_route
+
+__all__ = ["UPLOAD_FRAMING_BYTES", "router", "upload_limits"]
+
+log = logging.getLogger(__name__)
+
+API = "/api/v1"
+router = APIRouter(prefix=API, tags=["routes"])
+RowId = Annotated[int, FastAPIPath(ge=1, le=2**63 - 1)]
+Reader = Annotated[Any, Depends(require_scope("routes:read", "viewer"))]
+Writer = Annotated[Any, Depends(require_scope("routes:write", "operator"))]
+FlightReader = Annotated[Any, Depends(require_scope("flights:read", "viewer"))]
+#: multipart boundary and part headers around an uploaded file, bytes (a few hundred in practice)
+UPLOAD_FRAMING_BYTES = 64 * 1024
+
+
+def upload_limits(settings: Any) -> dict[tuple[str, str], int]:
+    """``BodyLimit`` overrides: ``POST /api/v1/routes`` may carry a route file (module doc)."""
+    return {("POST", f"{API}/routes"): int(settings.geo.max_upload_bytes) + UPLOAD_FRAMING_BYTES}
+
+
+# ------------------------------------------------------------------ models
+class LineGeometry(BaseModel):
+    """GeoJSON LineString / MultiLineString, WGS84 ``[lon, lat]`` degrees."""
+
+    type: Literal["LineString", "MultiLineString"]
+    coordinates: list[Any]
+
+
+class RouteProperties(BaseModel):
+    id: int
+    name: str
+    diameter_m: float = Field(description="pipe outer diameter, m")
+    height_m: float = Field(description="pipe axis above the ground, m")
+    row_width_m: float = Field(description="right-of-way width (both sides), m")
+    length_m: float = Field(description="route length, m")
+    created_at: str = Field(description="ISO 8601 UTC")
+
+
+class RouteFeature(BaseModel):
+    type: Literal["Feature"] = "Feature"
+    id: int
+    geometry: LineGeometry
+    bbox: list[float] = Field(description="[min_lon, min_lat, max_lon, max_lat]")
+    properties: RouteProperties
+
+
+class RouteCollection(BaseModel):
+    type: Literal["FeatureCollection"] = "FeatureCollection"
+    features: list[RouteFeature]
+
+
+class Deleted(BaseModel):
+    id: int
+    deleted: bool
+
+
+def _session(request: Request) -> Session:
+    return Session(request.app.state.engine, expire_on_commit=False)
+
+
+def _route_or_404(s: Session, route_id: int) -> Route:
+    row = s.get(Route, route_id)
+    if row is None:
+        raise HTTPException(404, f"route {route_id} not found")
+    return row
+
+
+# ------------------------------------------------------------------ routes
+@router.get("/routes", response_model=RouteCollection, summary="Stored pipeline routes (GeoJSON)")
+def get_routes(request: Request, _: Reader) -> dict[str, Any]:
+    with _session(request) as s:
+        return {"type": "FeatureCollection", "features": [route_feature(r) for r in list_routes(s)]}
+
+
+@router.get("/routes/{route_id}", response_model=RouteFeature, summary="One stored route (GeoJSON Feature)")
+def get_route(request: Request, route_id: RowId, _: Reader) -> dict[str, Any]:
+    with _session(request) as s:
+        return route_feature(_route_or_404(s, route_id))
+
+
+@router.delete("/routes/{route_id}", response_model=Deleted, summary="Delete a stored route")
+def delete_route(request: Request, route_id: RowId, who: Writer) -> dict[str, Any]:
+    with _session(request) as s:
+        s.delete(_route_or_404(s, route_id))
+        s.commit()
+    log.info("%s deleted route %d", getattr(who, "name", "?"), route_id)
+    return {"id": route_id, "deleted": True}
+
+
+_SAFE_NAME = re.compile(r"[^A-Za-z0-9._ -]+")
+
+
+async def _upload(request: Request, fmt: str | None) -> tuple[bytes, str]:
+    """The uploaded file's bytes and a printable file name (multipart ``file`` field or raw body)."""
+    ctype = request.headers.get("content-type", "")
+    if ctype.startswith("multipart/form-data"):
+        form = await request.form(max_files=1, max_fields=8)
+        up = form.get("file")
+        if up is None or isinstance(up, str):
+            raise HTTPException(422, "multipart upload without a 'file' part")
+        data, filename = await up.read(), up.filename or f"upload.{fmt or 'geojson'}"
+        await form.close()
+    else:
+        data, filename = await request.body(), f"upload.{fmt or 'geojson'}"
+    name = _SAFE_NAME.sub("_", filename.rsplit("/", 1)[-1].rsplit("\\", 1)[-1])[:120] or "upload"
+    return data, name
+
+
+@router.post("/routes", response_model=RouteFeature, status_code=201, summary="Import a route from a GIS file")
+async def post_route(
+    request: Request, who: Writer,
+    format: Annotated[Literal["geojson", "kml", "gpx", "shp"] | None, Query(
+        description=f"file format ({', '.join(FORMATS)}); default: from the file name")] = None,
+    name: Annotated[str | None, Query(max_length=200)] = None,
+    diameter_m: Annotated[float | None, Query(gt=0, le=20)] = None,
+    height_m: Annotated[float | None, Query(ge=0, le=100)] = None,
+    row_width_m: Annotated[float | None, Query(gt=0, le=1000)] = None,
+) -> dict[str, Any]:
+    data, filename = await _upload(request, format)
+    settings = request.app.state.settings
+    limits = RouteLimits(settings.geo.max_upload_bytes, settings.geo.max_vertices)
+    try:
+        parsed = await asyncio.to_thread(parse_route_file, data, filename, format, limits)
+    except RouteFileError as exc:
+        log.info("route import refused: %s", exc)
+        raise HTTPException(422, str(exc)) from exc
+    params = RouteParams(name, diameter_m, height_m, row_width_m)
+    mission = getattr(request.app.state.station, "fallback_mission", None)
+    with _session(request) as s:
+        row = save_route(s, parsed, params, filename, getattr(who, "name", None), mission)
+        log.info("%s imported route %d %r (%s, %d vertices, %.0f m)", getattr(who, "name", "?"), row.id, row.name,
+                 parsed.format, row.vertices, row.length_m)
+        return route_feature(row)

@@ -1,0 +1,8 @@
+"""Fixtures of the geographic-picture tests (issue #16): the in-process app with accounts."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "hardening"))
