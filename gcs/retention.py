@@ -11,6 +11,8 @@ What may go, and what never does:
   deleted. Older than ``closed_alert_days`` (off by default): the alert row itself is deleted,
   with its observations, status changes and files;
 - link statistics rows older than ``link_stats_days`` are deleted;
+- patrol-record track points (``track_points``, issue #16) older than ``track_days`` are deleted
+  (their flight's alerts and its row stay; coverage of that flight then shrinks accordingly);
 - audit trail rows (``audit_log``) older than ``audit_days`` (default 400 days: a year of
   accountability plus a margin) are deleted, so the trail cannot grow without bound;
 - disk budget: when the files under ``DATA_DIR/snapshots`` exceed ``max_snapshot_mb``, the
@@ -62,6 +64,8 @@ class RetentionSettings(BaseModel):
     snapshot_days: float | None = Field(30.0, gt=0, description="closed alerts' snapshots kept this long (None = forever)")
     observation_days: float | None = Field(30.0, gt=0, description="closed alerts' sampled observations kept this long")
     link_stats_days: float | None = Field(30.0, gt=0, description="link statistics rows kept this long")
+    track_days: float | None = Field(400.0, gt=0, description="flights' track points (patrol record) kept this "
+                                     "long: a year of daily patrols to compare (None = forever)")
     closed_alert_days: float | None = Field(None, gt=0, description="closed alerts themselves deleted after (None = never)")
     audit_days: float | None = Field(400.0, gt=0, description="audit trail rows kept this long (None = forever)")
     max_snapshot_mb: float | None = Field(None, gt=0, description="disk budget of DATA_DIR/snapshots, MB (None = none)")
@@ -79,6 +83,7 @@ class RetentionReport:
     snapshot_bytes_freed: int = 0
     observations_deleted: int = 0
     link_stats_deleted: int = 0
+    track_points_deleted: int = 0
     audit_deleted: int = 0
     alerts_deleted: int = 0
     orphans_deleted: int = 0
@@ -192,6 +197,8 @@ class RetentionJob:
                 steps.append(("observations", lambda: self._observations(now - s.observation_days * DAY, rep)))
             if s.link_stats_days is not None:
                 steps.append(("link_stats", lambda: self._link_stats(now - s.link_stats_days * DAY, rep)))
+            if s.track_days is not None:
+                steps.append(("track_points", lambda: self._track_points(now - s.track_days * DAY, rep)))
             if s.audit_days is not None:
                 steps.append(("audit", lambda: self._audit(now - s.audit_days * DAY, rep)))
             steps.append(("orphans", lambda: self._orphans(now, rep)))
@@ -208,7 +215,7 @@ class RetentionJob:
             self.m_runs.inc(outcome="error" if rep.errors else "ok")
             for kind, n in (("snapshot", rep.snapshots_deleted), ("observation", rep.observations_deleted),
                             ("link_stat", rep.link_stats_deleted), ("audit_row", rep.audit_deleted),
-                            ("alert", rep.alerts_deleted),
+                            ("alert", rep.alerts_deleted), ("track_point", rep.track_points_deleted),
                             ("orphan_file", rep.orphans_deleted)):
                 if n:
                     self.m_deleted.inc(n, kind=kind)
@@ -276,14 +283,23 @@ class RetentionJob:
             rep.observations_deleted += len(ids)
 
     def _link_stats(self, cutoff: float, rep: RetentionReport) -> None:
+        rep.link_stats_deleted += self._delete_rows_before(LinkStat, cutoff)
+
+    def _delete_rows_before(self, model: Any, cutoff: float) -> int:
+        """Delete rows of ``model`` whose ``t`` < ``cutoff``, ``batch`` per transaction; the count."""
+        n = 0
         while True:
             with Session(self.engine) as s, s.begin():
-                ids = list(s.execute(select(LinkStat.id).where(LinkStat.t < cutoff)
-                                     .limit(self.settings.batch)).scalars())
+                ids = list(s.execute(select(model.id).where(model.t < cutoff).limit(self.settings.batch)).scalars())
                 if not ids:
-                    return
-                s.execute(delete(LinkStat).where(LinkStat.id.in_(ids)))
-            rep.link_stats_deleted += len(ids)
+                    return n
+                s.execute(delete(model).where(model.id.in_(ids)))
+            n += len(ids)
+
+    def _track_points(self, cutoff: float, rep: RetentionReport) -> None:
+        from gcs.db.geo import TrackPoint
+
+        rep.track_points_deleted += self._delete_rows_before(TrackPoint, cutoff)
 
     def _audit(self, cutoff: float, rep: RetentionReport) -> None:
         while True:

@@ -171,6 +171,7 @@ class VehicleState:
     _last_frame_event: float = -1e9
     _last_telemetry_event: float = -1e9
     _last_track_t: float = -1e9
+    _last_patrol_t: float = -1e9  # sensor time of the last stored track point (patrol record, issue #16)
     _jpeg_cache: tuple[int, bytes] | None = None
     pipeline_detector: Any = None  # ground-side fallback when the aircraft sends no detection
     restored: list = field(default_factory=list)  # alerts of a resumed flight, loaded into the tracker
@@ -469,6 +470,7 @@ class GroundStation:
             st.track.append((now, *map(float, pose.t)))
         self._maybe_publish_telemetry(st, now)
         self._submit_flight(st, frame)
+        self._record_track(st, frame, pose, now)
         depth = getattr(frame, "depth", None)
         if depth is None or not self._ensure_pipeline(st, frame):
             self.m_skipped.inc(vehicle=st.vehicle_id)
@@ -663,6 +665,27 @@ class GroundStation:
             st._last_vehicle_op = now
             tel = dict(st.telemetry) if st.telemetry else None
             self.writer.submit(Op("vehicle", {"id": st.vehicle_id, "last_seen": now, "last_telemetry": _jsonable(tel)}))
+
+    def _record_track(self, st: VehicleState, frame: FrameLike, pose: Pose | None, now: float) -> None:
+        """The patrol record (:mod:`gcs.geo.record`): one track point per ``geo.track_period_s`` of
+        sensor time to the database writer, off the detection path (the writer's thread stores it)."""
+        t_sensor = float(frame.t_sensor)
+        if 0.0 <= t_sensor - st._last_patrol_t < self.settings.geo.track_period_s:
+            return
+        from gcs.geo.record import track_point_data
+
+        meta = getattr(frame, "metadata", None) or {}
+        world = st.detector.world_frame if st.detector is not None else "ned"
+        link = meta.get("link") if isinstance(meta.get("link"), dict) else st.link
+        home = st.home or home_from_metadata(meta)
+        if home is None and self.settings.home_lat is not None and self.settings.home_lon is not None:
+            home = Home(self.settings.home_lat, self.settings.home_lon, self.settings.home_alt)
+        data = track_point_data(st.vehicle_id, st.flight_key, now, t_sensor, pose, world, home,
+                                getattr(frame, "camera", None) or st.camera or self.fallback_camera,
+                                st.telemetry, link if isinstance(link, dict) else None)
+        if data is not None:
+            st._last_patrol_t = t_sensor
+            self.writer.submit(Op("track", data))
 
     def _maybe_publish_telemetry(self, st: VehicleState, now: float) -> None:
         if now - st._last_telemetry_event < 1.0 / self.settings.events.telemetry_hz:

@@ -18,10 +18,12 @@ from __future__ import annotations
 import asyncio
 import logging
 import re
+from dataclasses import asdict
 from typing import Annotated, Any, Literal
 
 from fastapi import APIRouter, Depends, HTTPException, Query, Request
 from fastapi import Path as FastAPIPath
+from fastapi.responses import JSONResponse
 from pydantic import BaseModel, Field
 from sqlalchemy.orm import Session
 
@@ -162,3 +164,92 @@ async def post_route(
         log.info("%s imported route %d %r (%s, %d vertices, %.0f m)", getattr(who, "name", "?"), row.id, row.name,
                  parsed.format, row.vertices, row.length_m)
         return route_feature(row)
+
+
+# ------------------------------------------------------------ patrol record
+class GeoJSONResponse(JSONResponse):
+    media_type = "application/geo+json"
+
+
+class TrackGeometry(BaseModel):
+    type: Literal["LineString"] = "LineString"
+    coordinates: list[list[float]] = Field(description="[lon, lat, alt_m] per vertex (WGS84)")
+
+
+class TrackProperties(BaseModel):
+    flight_id: int
+    vehicle_id: str
+    times: list[float] = Field(description="Unix seconds per vertex")
+    modes: list[str | None] = Field(description="flight mode per vertex")
+    height_m: list[float | None] = Field(description="camera height above home per vertex, m")
+    speed_mps: list[float | None]
+    heading_deg: list[float | None]
+    battery_pct: list[float | None]
+    link_q: list[float | None] = Field(description="link quality 0..100 per vertex")
+    footprint_m: list[float | None] = Field(description="camera footprint radius on the ground per vertex, m")
+
+
+class TrackFeature(BaseModel):
+    type: Literal["Feature"] = "Feature"
+    geometry: TrackGeometry
+    properties: TrackProperties
+
+
+class TrackCollection(BaseModel):
+    type: Literal["FeatureCollection"] = "FeatureCollection"
+    features: list[TrackFeature]
+
+
+class StretchGeometry(BaseModel):
+    type: Literal["LineString"] = "LineString"
+    coordinates: list[list[float]]
+
+
+class Stretch(BaseModel):
+    from_m: float = Field(description="start, metres along the route")
+    to_m: float
+    t_start: float = Field(description="first time a footprint covered it, Unix s")
+    t_end: float
+    geometry: StretchGeometry
+
+
+class Gap(BaseModel):
+    from_m: float
+    to_m: float
+
+
+class CoverageOut(BaseModel):
+    flight_id: int
+    route_id: int | None = Field(description="the route patrolled (null: no stored route near the track)")
+    route_length_m: float
+    covered_m: float
+    stretches: list[Stretch]
+    gaps: list[Gap]
+
+
+@router.get("/flights/{flight_id}/track.geojson", response_model=TrackCollection, response_class=GeoJSONResponse,
+            tags=["flights"], summary="The flight's stored track (GeoJSON, 2 Hz) with telemetry per vertex")
+def get_track(request: Request, flight_id: RowId, _: FlightReader) -> dict[str, Any]:
+    from gcs.geo.patrol import FlightNotFoundError, track_feature, track_points
+
+    with _session(request) as s:
+        try:
+            flight, pts = track_points(s, flight_id)
+        except FlightNotFoundError as exc:
+            raise HTTPException(404, str(exc)) from exc
+        return track_feature(flight, pts)
+
+
+@router.get("/flights/{flight_id}/coverage", response_model=CoverageOut, tags=["flights"],
+            summary="Which stretches of the route the camera footprint covered, with times; the gaps")
+def get_coverage(request: Request, flight_id: RowId, _: FlightReader,
+                 route_id: Annotated[int | None, Query(ge=1, le=2**63 - 1)] = None) -> dict[str, Any]:
+    from gcs.geo.patrol import FlightNotFoundError, RouteNotFoundError, flight_coverage
+
+    step = request.app.state.settings.geo.coverage_step_m
+    with _session(request) as s:
+        try:
+            route, cov = flight_coverage(s, flight_id, route_id, step)
+        except (FlightNotFoundError, RouteNotFoundError) as exc:
+            raise HTTPException(404, str(exc)) from exc
+    return {"flight_id": flight_id, "route_id": None if route is None else route.id, **asdict(cov)}

@@ -71,3 +71,7 @@ class TrackPoint(Base):
     battery_v: Mapped[float | None] = mapped_column(Double)
     link_q: Mapped[float | None] = mapped_column(Double, doc="link quality 0..100 (the sender's q)")
     footprint_m: Mapped[float | None] = mapped_column(Double, doc="radius of the ground disc the camera sees, m")
+    fp_north: Mapped[float | None] = mapped_column(Double, doc="centre of that disc, local NED, m")
+    fp_east: Mapped[float | None] = mapped_column(Double)
+    fp_lat: Mapped[float | None] = mapped_column(Double, doc="centre of that disc, WGS84 degrees")
+    fp_lon: Mapped[float | None] = mapped_column(Double)

@@ -80,7 +80,7 @@ class OpResult:
 
 @dataclass
 class Op:
-    """One write: ``kind`` in vehicle | flight | alert | observation | link."""
+    """One write: ``kind`` in vehicle | flight | alert | observation | link | track."""
 
     kind: str
     data: dict[str, Any]
@@ -523,6 +523,15 @@ class DBWriter:
             raise IntegrityError("observation of an unknown alert", None, Exception("no such alert"))
         d["alert_id"] = aid
         self._upsert(conn, AlertObservation.__table__, d, ("alert_id", "seq"), ())
+        return None
+
+    def _op_track(self, conn: Connection, d: dict[str, Any]) -> int | None:
+        """A patrol-record track point (:mod:`gcs.geo.record`); idempotent on (flight, t)."""
+        from gcs.db.geo import TrackPoint
+
+        flight_key = d.pop("flight_key")
+        d["flight_id"] = self._flight_id(conn, d.pop("vehicle_id"), flight_key, float(d["t"]))
+        self._upsert(conn, TrackPoint.__table__, d, ("flight_id", "t"), ())
         return None
 
     def _op_link(self, conn: Connection, d: dict[str, Any]) -> int | None:

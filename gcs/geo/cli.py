@@ -124,12 +124,12 @@ def report_main(argv: list[str]) -> int:
     if suffix not in (".html", ".pdf"):
         print(f"gcs report: {args.out}: the output must end in .html or .pdf", file=sys.stderr)
         return 2
-    from gcs.report.patrol import FlightNotFound, build_report, render_html, render_pdf
+    from gcs.report.patrol import FlightNotFoundError, build_report, render_html, render_pdf
 
     settings, engine = _open(args)
     try:
         rep = build_report(engine, settings, args.flight_id, args.route)
-    except FlightNotFound as exc:
+    except FlightNotFoundError as exc:
         print(f"gcs report: {exc}", file=sys.stderr)
         return 1
     data = render_pdf(rep) if suffix == ".pdf" else render_html(rep).encode()

@@ -60,6 +60,10 @@ def upgrade() -> None:
     sa.Column('battery_v', sa.Double(), nullable=True),
     sa.Column('link_q', sa.Double(), nullable=True),
     sa.Column('footprint_m', sa.Double(), nullable=True),
+    sa.Column('fp_north', sa.Double(), nullable=True),
+    sa.Column('fp_east', sa.Double(), nullable=True),
+    sa.Column('fp_lat', sa.Double(), nullable=True),
+    sa.Column('fp_lon', sa.Double(), nullable=True),
     sa.ForeignKeyConstraint(['flight_id'], ['flights.id'], name=op.f('fk_track_points_flight_id_flights'), ondelete='CASCADE'),
     sa.PrimaryKeyConstraint('id', name=op.f('pk_track_points')),
     sa.UniqueConstraint('flight_id', 't', name='uq_track_points_flight_t')
