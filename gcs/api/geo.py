@@ -23,7 +23,7 @@ from typing import Annotated, Any, Literal
 
 from fastapi import APIRouter, Depends, HTTPException, Query, Request
 from fastapi import Path as FastAPIPath
-from fastapi.responses import JSONResponse
+from fastapi.responses import HTMLResponse, JSONResponse, Response
 from pydantic import BaseModel, Field
 from sqlalchemy.orm import Session
 
@@ -253,3 +253,40 @@ def get_coverage(request: Request, flight_id: RowId, _: FlightReader,
         except (FlightNotFoundError, RouteNotFoundError) as exc:
             raise HTTPException(404, str(exc)) from exc
     return {"flight_id": flight_id, "route_id": None if route is None else route.id, **asdict(cov)}
+
+
+# ------------------------------------------------------------------ report
+#: the report page is self-contained: inline CSS, inline SVG, data: thumbnails; nothing else loads
+REPORT_CSP = "default-src 'none'; style-src 'unsafe-inline'; img-src data:; base-uri 'none'; form-action 'none'"
+
+
+def _report(request: Request, flight_id: int, route_id: int | None) -> Any:
+    from gcs.geo.patrol import FlightNotFoundError, RouteNotFoundError
+    from gcs.report.patrol import build_report
+
+    try:
+        return build_report(request.app.state.engine, request.app.state.settings, flight_id, route_id)
+    except (FlightNotFoundError, RouteNotFoundError) as exc:
+        raise HTTPException(404, str(exc)) from exc
+
+
+RouteQuery = Annotated[int | None, Query(ge=1, le=2**63 - 1, description="route id (default: the one patrolled)")]
+
+
+@router.get("/flights/{flight_id}/report.html", response_class=HTMLResponse, tags=["flights"],
+            summary="Patrol report of the flight (self-contained HTML)")
+def get_report_html(request: Request, flight_id: RowId, _: FlightReader, route_id: RouteQuery = None) -> HTMLResponse:
+    from gcs.report.patrol import render_html
+
+    html = render_html(_report(request, flight_id, route_id))
+    return HTMLResponse(html, headers={"Content-Security-Policy": REPORT_CSP, "Cache-Control": "no-store"})
+
+
+@router.get("/flights/{flight_id}/report.pdf", response_class=Response, tags=["flights"],
+            responses={200: {"content": {"application/pdf": {}}}}, summary="Patrol report of the flight (PDF)")
+def get_report_pdf(request: Request, flight_id: RowId, _: FlightReader, route_id: RouteQuery = None) -> Response:
+    from gcs.report.patrol import render_pdf
+
+    pdf = render_pdf(_report(request, flight_id, route_id))
+    return Response(pdf, media_type="application/pdf", headers={
+        "Content-Disposition": f'inline; filename="patrol-flight-{flight_id}.pdf"', "Cache-Control": "no-store"})

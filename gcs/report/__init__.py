@@ -1,0 +1,1 @@
+"""Reports of the ground station: the patrol report of a flight (:mod:`gcs.report.patrol`)."""
