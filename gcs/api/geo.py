@@ -120,6 +120,42 @@ def delete_route(request: Request, route_id: RowId, who: Writer) -> dict[str, An
     return {"id": route_id, "deleted": True}
 
 
+class MissionOut(BaseModel):
+    """``mission.json`` for flying a stored route (full scale; ``route`` in local NED around home)."""
+
+    model_config = {"extra": "allow"}
+
+    pipe_diameter: float
+    pipe_max_height: float
+    row_distance: float
+    min_visible_length: float
+    scale: str
+    route: dict[str, Any] = Field(description="load_route form: up, pipelines [{points [[n, e, d]], height}]")
+
+
+def _home(value: str) -> tuple[float, float, float]:
+    try:
+        vals = [float(x) for x in value.split(",")]
+        lat, lon, alt = vals[0], vals[1], (vals[2] if len(vals) > 2 else 0.0)
+    except (ValueError, IndexError) as exc:
+        raise HTTPException(422, "home: expected LAT,LON[,ALT]") from exc
+    if len(vals) > 3 or not (-90 <= lat <= 90 and -180 <= lon <= 180 and abs(alt) < 1e5):
+        raise HTTPException(422, "home: expected LAT,LON[,ALT] within range")
+    return lat, lon, alt
+
+
+@router.get("/routes/{route_id}/mission", response_model=MissionOut,
+            summary="mission.json for flying the route from a home (route in the aircraft's local NED frame)")
+def get_route_mission(request: Request, route_id: RowId, _: Reader,
+                      home: Annotated[str, Query(max_length=64, description="LAT,LON[,ALT] of the autopilot's home")]
+                      ) -> dict[str, Any]:
+    from gcs.geo.mission import mission_from_route
+
+    where = _home(home)
+    with _session(request) as s:
+        return mission_from_route(_route_or_404(s, route_id), where)
+
+
 _SAFE_NAME = re.compile(r"[^A-Za-z0-9._ -]+")
 
 

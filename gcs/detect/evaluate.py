@@ -26,6 +26,10 @@ Alerts: the detections are replayed through :class:`gcs.alerts.tracker.AlertTrac
 positions from ``local_ned``), each alert is attributed to the labelled object most of its
 observations matched, and we count alerts per in-ROW intruder (the simulated flights pass over
 each once, so the target is exactly one).
+
+Alert positions (issue #16): the horizontal distance from each attributed alert's world position to
+its object's labelled centre carried into the world by the recorded pose
+(:mod:`gcs.geo.georef`): mean and p95, in the recording's metres and at full size.
 """
 
 from __future__ import annotations
@@ -43,6 +47,7 @@ from gcs.alerts.tracker import AlertTracker
 from gcs.config import AlertSettings
 from gcs.detect.ground import mission_scale
 from gcs.detect.types import Intruder
+from gcs.geo.georef import alert_position_errors, error_summary, truth_world_positions
 from onboard.camera import CameraModel, load_camera
 from onboard.dataset import read_labels, read_list
 from onboard.mission import mission_for_flight
@@ -72,6 +77,9 @@ class Evaluation:
     fp_frames: list[int] = field(default_factory=list)
     fn_frames: list[int] = field(default_factory=list)
     phases: dict[str, Evaluation] = field(default_factory=dict)  # the same figures per flight phase
+    geo_errors: list[float] = field(default_factory=list)  # alert position errors, recording metres
+    geo_errors_full: list[float] = field(default_factory=list)  # the same at full size (/ mission scale)
+    scale: float = 1.0
 
     def count_frame(self, present: bool, ignored: bool, detected: bool, frame: int, ms: float) -> None:
         """Count one frame: present / left out / absent, detected or not (module doc)."""
@@ -139,6 +147,8 @@ class Evaluation:
             "intruders": self.intruders, "alerts": self.alerts, "exactly_one": self.exactly_one,
             "missed": self.missed, "duplicated": self.duplicated, "false_alerts": self.false_alerts,
             "fp_frames": self.fp_frames[:50], "fn_frames": self.fn_frames[:50],
+            "alert_position": error_summary(self.geo_errors, self.scale),
+            "alert_position_full_scale": error_summary(self.geo_errors_full),
             **({"phases": {k: v.to_json() for k, v in self.phases.items()}} if self.phases else {}),
         }
 
@@ -243,6 +253,7 @@ def evaluate_flight(flight: str | Path, detections: str | Path, min_visible: flo
     track_truth: dict[str, collections.Counter] = collections.defaultdict(collections.Counter)
     confirmed: dict[str, str] = {}  # alert (track key) -> phase of the frame that confirmed it
     in_row_ids: set[int] = set()
+    positions: dict[str, np.ndarray] = {}  # alert (track key) -> its latest world position
     for lab in labels:
         f = int(lab["frame"])
         det = by_frame.get(f)
@@ -274,10 +285,12 @@ def evaluate_flight(flight: str | Path, detections: str | Path, min_visible: flo
         for tev in tracker.update(intr, t_frame, t_frame, f):
             if tev.kind == "new":
                 confirmed[tev.track.key] = phase
+        _note_positions(tracker, positions)
         for obj, j in zip(intr, match, strict=True):
             for tr in tracker.tracks:
                 if tr.last_intruder is obj:
                     track_truth[tr.key][None if j is None else int(objs[j]["id"])] += 1
+    _score_positions(ev, flight, labels, positions, track_truth, mission_scale(mission))
     alerts_per_id: collections.Counter = collections.Counter()
     for k, phase in confirmed.items():
         votes = track_truth.get(k)
@@ -298,6 +311,26 @@ def evaluate_flight(flight: str | Path, detections: str | Path, min_visible: flo
     return ev
 
 
+def _note_positions(tracker: AlertTracker, positions: dict[str, np.ndarray]) -> None:
+    for tr in tracker.tracks:
+        if tr.confirmed and tr.world_pos is not None:
+            positions[tr.key] = np.array(tr.world_pos, dtype=np.float64)
+
+
+def _score_positions(ev: Evaluation, flight: Path, labels: list[dict[str, Any]], positions: dict[str, np.ndarray],
+                     track_truth: dict[str, collections.Counter], scale: float) -> None:
+    """Alert position errors against the labelled objects (module doc, :mod:`gcs.geo.georef`)."""
+    truth_of = {}
+    for k in positions:
+        votes = track_truth.get(k)
+        tid = votes.most_common(1)[0][0] if votes else None
+        if tid is not None:
+            truth_of[k] = int(tid)
+    ev.scale = scale
+    ev.geo_errors = alert_position_errors(positions, truth_of, truth_world_positions(flight, labels))
+    ev.geo_errors_full = [e / scale for e in ev.geo_errors]
+
+
 def merge(results: list[Evaluation]) -> Evaluation:
     out = Evaluation("all")
     for r in results:
@@ -305,6 +338,7 @@ def merge(results: list[Evaluation]) -> Evaluation:
                   "exactly_one", "missed", "duplicated", "false_alerts"):
             setattr(out, k, getattr(out, k) + getattr(r, k))
         out.ms.extend(r.ms)
+        out.geo_errors_full.extend(r.geo_errors_full)
         out.confusion.update(r.confusion)
         for name, pe in r.phases.items():
             mine = out.phase(name)
@@ -331,6 +365,13 @@ def format_phases(ev: Evaluation) -> str:
 
 def _pct(v: float) -> str:
     return "   n/a" if math.isnan(v) else f"{100 * v:6.2f}%"
+
+
+def _geo(summary: dict[str, Any]) -> str:
+    """``mean / p95`` horizontal alert position error, full-size metres (``-`` without alerts)."""
+    if not summary["n"]:
+        return "-"
+    return f"{summary['mean_m']:.2f} / {summary['p95_m']:.2f}"
 
 
 def format_report(ev: Evaluation, parts: list[Evaluation] | None = None) -> str:
@@ -360,6 +401,7 @@ def format_report(ev: Evaluation, parts: list[Evaluation] | None = None) -> str:
     row("intruders with 1 alert", lambda r: str(r.exactly_one))
     row("  missed / duplicated", lambda r: f"{r.missed} / {r.duplicated}")
     row("false alerts", lambda r: str(r.false_alerts))
+    row("alert pos. err mean/p95 m", lambda r: _geo(error_summary(r.geo_errors_full)))
     if ev.confusion:
         classes = sorted({t for t, _ in ev.confusion} | {p for _, p in ev.confusion})
         lines.append("")

@@ -49,10 +49,14 @@ def _routes_parser() -> argparse.ArgumentParser:
     imp.add_argument("--diameter", type=float, help="pipe outer diameter, m (default: the mission's, full size)")
     imp.add_argument("--height", type=float, help="pipe axis above the ground, m (default: the mission's)")
     imp.add_argument("--row-width", type=float, help="right-of-way width, m (default: the mission's)")
+    ms = sub.add_parser("mission", help="mission.json for flying a stored route from a home (local NED route)")
+    ms.add_argument("route_id", type=int)
+    ms.add_argument("--home", required=True, help="LAT,LON[,ALT] of the autopilot's home")
+    ms.add_argument("--out", type=Path, required=True, help="mission.json to write (onboard --mission FILE)")
     ls = sub.add_parser("list", help="stored routes")
     rm = sub.add_parser("delete", help="delete a stored route")
     rm.add_argument("route_id", type=int)
-    for q in (imp, ls, rm):
+    for q in (imp, ms, ls, rm):
         _common(q)
     return p
 
@@ -83,6 +87,19 @@ def _import(args: argparse.Namespace) -> int:
     return 0
 
 
+def _write_mission(route: Any, home: str, out: Path) -> int:
+    from gcs.geo.mission import mission_from_route
+
+    try:
+        vals = [float(x) for x in home.split(",")]
+        where = (vals[0], vals[1], vals[2] if len(vals) > 2 else 0.0)
+    except (ValueError, IndexError) as exc:
+        raise ValueError(f"--home {home!r}: expected LAT,LON[,ALT]") from exc
+    out.write_text(json.dumps(mission_from_route(route, where), indent=1))
+    print(f"{out}: mission for route {route.id} from home {where[0]:.7f},{where[1]:.7f}")
+    return 0
+
+
 def routes_main(argv: list[str]) -> int:
     """``python -m gcs routes ...`` (module doc)."""
     from gcs.geo.formats import RouteFileError
@@ -104,6 +121,8 @@ def routes_main(argv: list[str]) -> int:
             if row is None:
                 print(f"gcs routes: route {args.route_id} not found", file=sys.stderr)
                 return 1
+            if args.cmd == "mission":
+                return _write_mission(row, args.home, args.out)
             s.delete(row)
             s.commit()
             return 0

@@ -104,3 +104,17 @@ def test_upload_bound_is_explicit_and_only_for_this_route(tmp_path: Path) -> Non
         # every other route keeps the 64 KiB limit
         r = c.patch("/api/v1/alerts/1", content=b"{" + b" " * 100_000 + b"}", headers={"content-type": "application/json"})
         assert r.status_code == 413
+
+
+def test_mission_of_a_route(app: Any) -> None:
+    c = login(app, "vera")
+    rid = login(app, "otto").post("/api/v1/routes", files={"file": ("m.kml", kml_bytes())},
+                                  params={"row_width_m": 20, "height_m": 2.0}).json()["id"]
+    r = c.get(f"/api/v1/routes/{rid}/mission", params={"home": "47.85,12.12,480"})
+    assert r.status_code == 200, r.text
+    m = r.json()
+    assert m["row_distance"] == 10 and m["route"]["home"] == {"lat": 47.85, "lon": 12.12, "alt": 480.0}
+    first = m["route"]["pipelines"][0]["points"][0]
+    assert first == pytest.approx([0.0, 0.0, -2.0], abs=1e-3)  # the line starts at home (routefiles.LAT0/LON0)
+    assert c.get(f"/api/v1/routes/{rid}/mission", params={"home": "91,0"}).status_code == 422
+    assert c.get(f"/api/v1/routes/{rid}/mission", params={"home": "x"}).status_code == 422

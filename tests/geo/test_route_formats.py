@@ -131,3 +131,26 @@ def test_zip_bomb_is_refused() -> None:
     with zipfile.ZipFile(out, "w", compression=zipfile.ZIP_DEFLATED) as z:
         z.writestr("line.shp", b"\0" * (2 * 1024 * 1024))
     _refused(out.getvalue(), "bomb.zip", "unpacks", limits=RouteLimits(max_bytes=1024 * 1024))
+
+
+def test_mission_from_a_stored_route_is_the_rgb_methods_known_route() -> None:
+    import pymap3d
+
+    from gcs.db.geo import Route
+    from gcs.geo.formats import RouteLines
+    from gcs.geo.mission import mission_from_route
+    from gcs.geo.store import _geometry
+    from onboard.mission import Mission
+    from onboard.perception.rgb_method import load_route
+
+    route = Route(id=7, name="r", geometry=_geometry(RouteLines([PTS]).lines), diameter_m=1.2, height_m=2.0,
+                  row_width_m=20.0, length_m=2000.0)
+    home = (47.849, 12.121, 480.0)
+    m = Mission.model_validate(json.loads(json.dumps(mission_from_route(route, home))))
+    assert m.row_distance == 10.0 and m.pipe_diameter == 1.2 and m.pipe_max_height == pytest.approx(2.6)
+    r = load_route(None, m)
+    (poly,) = r.polylines
+    assert poly.shape == (len(PTS), 3) and np.allclose(r.heights[0], 2.0) and np.allclose(r.up, [0, 0, -1])
+    lat, lon, _ = pymap3d.ned2geodetic(poly[:, 0], poly[:, 1], poly[:, 2] + 2.0, *home)
+    np.testing.assert_allclose(np.column_stack([lon, lat]), PTS, atol=1e-7)  # 1 cm
+    assert np.all(np.abs(poly[:, 2] + 2.0) < 0.5)  # on the ground at home height (Earth curvature over 2 km)
