@@ -13,6 +13,9 @@ Starts, each in its own process group:
    dashboard's commands (loiter, resume, RTL, offset); its report is written on exit to
    ``DATA_DIR/flight/report.json`` (CSV and plot beside it);
 
+stores the scenario's pipeline route (WGS84 around the simulator's origin, the autopilot's home)
+as a route of the ground station (``GET /api/v1/routes``: the map shows it, coverage is computed
+against it), writes each completed flight's patrol report to ``DATA_DIR/flight/patrol-FLIGHT.pdf``,
 prints the dashboard and 3D-view URLs, reports when the first live frame and the first alert
 reach the ground station, and on Ctrl-C / SIGTERM stops every child: SIGTERM to each process
 group (the agent then writes its report and stops its autopilot), then SIGKILL to whatever is
@@ -177,6 +180,73 @@ def flight_completed(report: Path) -> bool:
         return False
 
 
+def scenario_route_geojson(scenario: str) -> tuple[bytes, dict[str, float]]:
+    """The scenario's pipeline centre lines as GeoJSON (WGS84 around the simulated autopilot's
+    origin = home, :class:`onboard.sim.autopilot.SimAutopilot`) and its pipe sizes (metres, the
+    scenario's own scale: the track and footprints are in the same metres)."""
+    import inspect
+
+    import numpy as np
+    import pymap3d
+
+    from onboard.sim.autopilot import SimAutopilot
+    from onboard.sim.scenarios import get_scenario
+
+    lat0, lon0, alt0 = inspect.signature(SimAutopilot.__init__).parameters["origin"].default
+    sc = get_scenario(scenario)
+    lines = []
+    for pipe in sc.scene.pipelines:
+        ne = np.asarray(pipe.route, dtype=np.float64)
+        lat, lon, _ = pymap3d.ned2geodetic(ne[:, 0], ne[:, 1], np.zeros(len(ne)), lat0, lon0, alt0)
+        lines.append(np.column_stack([lon, lat]).round(9).tolist())
+    m = sc.mission or {}
+    height = float(np.mean(np.atleast_1d(sc.scene.pipelines[0].height)))
+    sizes = {"diameter_m": float(m.get("pipe_diameter", sc.scene.pipelines[0].diameter)), "height_m": height,
+             "row_width_m": 2.0 * float(m.get("row_distance", 0.15))}
+    geom = {"type": "MultiLineString", "coordinates": lines} if len(lines) > 1 else {"type": "LineString",
+                                                                                       "coordinates": lines[0]}
+    return json.dumps({"type": "Feature", "properties": {"name": f"{scenario} pipeline"}, "geometry": geom}).encode(), sizes
+
+
+def store_scenario_route(http: str, scenario: str) -> int | None:
+    """POST the scenario's route to the (``--open``) ground station; its id, None on failure."""
+    import urllib.parse
+
+    try:
+        body, sizes = scenario_route_geojson(scenario)
+    except (ValueError, KeyError, IndexError) as exc:
+        log.warning("scenario %s: no route to store (%s)", scenario, exc)
+        return None
+    query = urllib.parse.urlencode({"format": "geojson", "name": f"{scenario} pipeline", **sizes})
+    req = urllib.request.Request(f"http://{http}/api/v1/routes?{query}", data=body, method="POST",  # noqa: S310
+                                 headers={"content-type": "application/geo+json"})
+    try:
+        with urllib.request.urlopen(req, timeout=10.0) as r:  # noqa: S310 - loopback URL we built
+            return int(json.loads(r.read())["id"])
+    except (urllib.error.URLError, OSError, ValueError, KeyError) as exc:
+        log.warning("could not store the %s route: %s", scenario, exc)
+        return None
+
+
+def save_patrol_report(http: str, out_dir: Path) -> Path | None:
+    """The newest flight's patrol report (PDF) into ``out_dir``; its path, None on failure."""
+    flights = _get_json(f"http://{http}/api/v1/flights?limit=1")
+    items = flights.get("items") if isinstance(flights, dict) else None
+    if not items:
+        return None
+    fid = int(items[0]["id"])
+    try:
+        with urllib.request.urlopen(f"http://{http}/api/v1/flights/{fid}/report.pdf", timeout=60.0) as r:  # noqa: S310
+            data = r.read()
+    except (urllib.error.URLError, OSError, TimeoutError) as exc:
+        log.warning("patrol report of flight %d failed: %s", fid, exc)
+        return None
+    out_dir.mkdir(parents=True, exist_ok=True)
+    path = out_dir / f"patrol-{fid}.pdf"
+    path.write_bytes(data)
+    return path
+
+
 def _make_key(path: Path, vehicle: str) -> Path:
     from onboard.link.auth import generate_key, write_key_file
 
@@ -227,6 +297,7 @@ def demo_main(argv: list[str]) -> int:
             print(f"demo: the ground station did not start; see {gcs.log_path}", file=sys.stderr)
             return 1
         t_gcs = time.monotonic() - t0
+        route_id = store_scenario_route(args.http, args.scenario)
         air_argv = aircraft_argv(py, args.scenario, args.udp, key, data_dir, args.aircraft_arg, args.end_hold)
         group.start("aircraft", air_argv, logs)
         cfg = _get_json(f"http://{args.http}/ui/config.json")
@@ -237,6 +308,8 @@ def demo_main(argv: list[str]) -> int:
         print(f"  3D view    http://{host}:{port}/" if port else "  3D view    (off)")
         print(f"  REST API   http://{args.http}/api/v1/docs")
         print(f"  logs       {logs}/   -- Ctrl-C stops everything", flush=True)
+        if route_id is not None:
+            print(f"  route      http://{args.http}/api/v1/routes/{route_id} (the {args.scenario} pipeline, WGS84)")
         first: float | None = None
         alert_seen = False
         air = group.children[-1]
@@ -244,6 +317,9 @@ def demo_main(argv: list[str]) -> int:
         flights = 1
         while not stop["now"]:
             if not air_done and air.proc is not None and air.proc.poll() is not None:
+                report = save_patrol_report(args.http, data_dir / "flight")
+                if report is not None:
+                    print(f"  patrol report {report}", flush=True)
                 if math.isfinite(args.end_hold) and flight_completed(data_dir / "flight" / "report.json"):
                     flights += 1
                     print(f"  flight {flights - 1} completed; flying the route again (flight {flights})", flush=True)
