@@ -3,6 +3,8 @@
 Lengths are metres along the route, measured in a local ENU tangent plane at the route's first
 vertex (pymap3d ``geodetic2enu`` on the WGS84 ellipsoid): for a 50 km route the flattening
 error is below 1e-4 relative (``(L / 2R)^2``), far under the vertex spacing of any GIS file.
+Lengths are taken on the ellipsoid surface (GIS lines carry no height): 1.6e-5 shorter per 100 m
+of terrain height, 8 cm over 5 km at 1000 m.
 """
 
 from __future__ import annotations
