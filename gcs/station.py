@@ -409,12 +409,32 @@ class GroundStation:
         if rebuild:
             st.pipeline_detector = None
             st.detector = InterferenceDetector(cam, mission, self._get_classifier(), self.settings.detect, home=home)
+            self._seed_stored_routes(st)
             if st.tracker is None:
                 st.tracker = AlertTracker(self.settings.alerts, key_prefix=f"{st.vehicle_id}:{st.flight_key}:",
                                           scale=mission_scale(mission), row_distance=mission.row_distance)
                 self._restore_tracks(st, float(frame.t_sensor))
             self._submit_flight(st, frame, force=True)
         return True
+
+    def _seed_stored_routes(self, st: VehicleState) -> None:
+        """Stored pipeline routes near home into the new detector's route memory (issue #16,
+        :func:`gcs.geo.mission.seed_route_memory`): the right-of-way where the pipe is out of view."""
+        if st.home is None or st.detector is None or st.detector.world_frame != "ned":
+            return
+        try:
+            from gcs.geo.mission import seed_route_memory
+            from gcs.geo.store import list_routes
+
+            with Session(self.engine) as s:
+                routes = list_routes(s)
+            n = seed_route_memory(st.detector.route, routes, (st.home.lat, st.home.lon, st.home.alt),
+                                  st.last_t_sensor)
+        except Exception as exc:  # noqa: BLE001 - a database hiccup must not stop detection
+            log.warning("vehicle %s: stored routes not loaded (%s)", st.vehicle_id, exc)
+            return
+        if n:
+            log.info("vehicle %s: %d stored route segments as the known right-of-way", st.vehicle_id, n)
 
     def _restore_tracks(self, st: VehicleState, t_now: float) -> None:
         restored: list[Alert] = st.restored

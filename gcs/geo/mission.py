@@ -47,3 +47,34 @@ def mission_from_route(route: Route, home: tuple[float, float, float],
     return {"pipe_diameter": route.diameter_m, "pipe_max_height": round(route.height_m + route.diameter_m / 2, 4),
             "row_distance": route.row_width_m / 2.0, "min_visible_length": round(mvl, 3), "scale": "full scale",
             "route": route_to_local(route, home)}
+
+
+#: stored routes farther than this from home are not this flight's (m); a day's patrol is tens of km
+SEED_RADIUS_M = 50_000.0
+
+
+def route_segments_ned(route: Route, home: tuple[float, float, float]) -> Any:
+    """``(M, 2, 3)`` centre-line segments of ``route`` in local NED around ``home`` (metres)."""
+    segs = []
+    for p in route_to_local(route, home)["pipelines"]:
+        pts = np.asarray(p["points"], dtype=np.float64)
+        segs.append(np.stack([pts[:-1], pts[1:]], axis=1))
+    return np.concatenate(segs) if segs else np.zeros((0, 2, 3))
+
+
+def seed_route_memory(memory: Any, routes: list[Route], home: tuple[float, float, float], t: float) -> int:
+    """Put the stored routes near ``home`` into a detector's route memory
+    (:class:`gcs.detect.row.RouteMemory`, world frame = local NED): the right-of-way is then known
+    where the pipe is out of view (thesis 5.2: the ROW decision needs the centre line). The seeded
+    segments carry a time far in the future, so the memory's age limit never drops them (and, as
+    the memory expires from its oldest entry, nor the flight's own segments while they are stored
+    first: the memory stays bounded by ``max_segments``). Returns the number of segments seeded."""
+    from onboard.geometry import Pose
+
+    segs = [s for r in routes for s in [route_segments_ned(r, home)]
+            if len(s) and float(np.min(np.hypot(s[:, :, 0], s[:, :, 1]))) <= SEED_RADIUS_M]
+    if not segs:
+        return 0
+    world = np.concatenate(segs)
+    memory.add(world, t + 1e9, Pose(t=np.zeros(3), q=np.array([0.0, 0.0, 0.0, 1.0])))
+    return int(len(world))

@@ -119,3 +119,21 @@ def test_retention_deletes_old_track_points_and_keeps_the_flight(tmp_path: Any) 
         assert rep.track_points_deleted >= 2 and count() == 0 and not rep.errors
         with Session(engine) as s:
             assert s.execute(select(func.count()).select_from(Flight)).scalar_one() == 1
+
+
+def test_stored_route_near_home_is_the_detectors_known_right_of_way(tmp_path: Any) -> None:
+    app = make_app(tmp_path, home_lat=HOME[0], home_lon=HOME[1], home_alt=HOME[2])
+    add_people(app)
+    with TestClient(app):
+        r = login(app, "otto").post("/api/v1/routes", content=_route_geojson(0.0, 3.0),
+                                    params={"format": "geojson", "height_m": 0.05})
+        assert r.status_code == 201
+        login(app, "otto").post("/api/v1/routes", content=_route_geojson(90_000.0, 90_010.0),
+                                params={"format": "geojson"})  # 90 km away: not this flight's
+        fly(app, n=10)
+        segs = app.state.station.vehicle("uav1").detector.route.world_segments()
+        seeded = segs[segs[:, 0, 0] >= -1e-6]
+        assert len(seeded) >= 30 and np.all(seeded[..., 0] <= 3.0 + 1e-3)  # the near route, not the far one
+        assert seeded[..., 0].max() >= 3.0 - 1e-3  # 10 frames fly 0.2 m: only the stored route reaches 3 m
+        np.testing.assert_allclose(seeded[..., 1], 0.0, atol=1e-3)  # on the pipe (east = 0)
+        np.testing.assert_allclose(seeded[..., 2], -0.05, atol=1e-3)  # its centre line, 5 cm up
