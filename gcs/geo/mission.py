@@ -66,9 +66,9 @@ def seed_route_memory(memory: Any, routes: list[Route], home: tuple[float, float
     """Put the stored routes near ``home`` into a detector's route memory
     (:class:`gcs.detect.row.RouteMemory`, world frame = local NED): the right-of-way is then known
     where the pipe is out of view (thesis 5.2: the ROW decision needs the centre line). The seeded
-    segments carry a time far in the future, so the memory's age limit never drops them (and, as
-    the memory expires from its oldest entry, nor the flight's own segments while they are stored
-    first: the memory stays bounded by ``max_segments``). Returns the number of segments seeded."""
+    segments carry a time far in the future, so the memory's age limit never drops them; as the
+    memory ages out from its oldest entry, the flight's own segments stored after the seeds are
+    then kept too, bounded by ``max_segments`` alone. Returns the number of segments seeded."""
     from onboard.geometry import Pose
 
     segs = [s for r in routes for s in [route_segments_ned(r, home)]
