@@ -237,7 +237,8 @@ def _read_gpx(data: bytes, name: str, limits: RouteLimits) -> RouteLines:
              for trk in gpx.tracks for seg in trk.segments]
     lines += [np.array([[p.longitude, p.latitude] for p in rte.points], dtype=np.float64).reshape(-1, 2)
               for rte in gpx.routes]
-    title = gpx.name or next((t.name for t in [*gpx.tracks, *gpx.routes] if t.name), None)
+    names: list[str | None] = [t.name for t in gpx.tracks] + [r.name for r in gpx.routes]
+    title = gpx.name or next((n for n in names if n), None)
     return RouteLines(lines, title)
 
 

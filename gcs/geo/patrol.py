@@ -50,7 +50,7 @@ def track_feature(flight: Flight, pts: list[TrackPoint]) -> dict[str, Any]:
     other telemetry per vertex (``height_m``, ``speed_mps``, ``heading_deg``, ``battery_pct``,
     ``link_q``, ``footprint_m``)."""
     geo = [p for p in pts if p.lat is not None and p.lon is not None]
-    coords = [[round(p.lon, 8), round(p.lat, 8), _r(p.alt, 2) if p.alt is not None else 0.0] for p in geo]
+    coords = [[round(float(p.lon or 0.0), 8), round(float(p.lat or 0.0), 8), _r(p.alt, 2) or 0.0] for p in geo]
     props: dict[str, Any] = {"flight_id": flight.id, "vehicle_id": flight.vehicle_id,
                              "times": [round(p.t, 3) for p in geo], "modes": [p.mode for p in geo]}
     for k in ("height_m", "speed_mps", "heading_deg", "battery_pct", "link_q", "footprint_m"):

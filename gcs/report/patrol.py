@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from sqlalchemy import Engine, select
+from sqlalchemy import Engine, func, select
 from sqlalchemy.orm import Session
 
 from gcs.db.models import Alert
@@ -31,6 +31,9 @@ from gcs.report.svgmap import STATUS_COLOURS, flight_map_svg
 __all__ = ["FlightNotFoundError", "PatrolReport", "build_report", "format_distance", "render_html", "render_pdf"]
 
 TEMPLATES = Path(__file__).resolve().parent / "templates"
+#: alerts listed (with thumbnails) in one report; past it the table says how many more there are (a
+#: report must render in seconds: 500 thumbnails are ~5 MB of page)
+MAX_REPORT_ALERTS = 500
 
 
 @dataclass
@@ -42,6 +45,7 @@ class PatrolReport:
     coverage: Coverage
     telemetry: dict[str, Any]
     alerts: list[dict[str, Any]] = field(default_factory=list)
+    alerts_total: int = 0
     map_svg: str = ""
     generated_at: str = ""
 
@@ -81,7 +85,8 @@ def _thumbnail_uri(settings: Any, rel: str | None) -> str | None:
 
 
 def _alert_rows(s: Session, settings: Any, flight_id: int) -> list[dict[str, Any]]:
-    rows = s.execute(select(Alert).where(Alert.flight_id == flight_id).order_by(Alert.first_seen, Alert.id)).scalars()
+    rows = s.execute(select(Alert).where(Alert.flight_id == flight_id).order_by(Alert.first_seen, Alert.id)
+                     .limit(MAX_REPORT_ALERTS)).scalars()
     out = []
     for n, a in enumerate(rows, start=1):
         out.append({"n": n, "id": a.id, "class": a.class_name, "status": a.status, "first_seen": _iso(a.first_seen),
@@ -98,6 +103,7 @@ def build_report(engine: Engine, settings: Any, flight_id: int, route_id: int | 
         flight, pts = track_points(s, flight_id)
         route, cov = flight_coverage(s, flight_id, route_id, settings.geo.coverage_step_m)
         alerts = _alert_rows(s, settings, flight_id)
+        total = int(s.execute(select(func.count()).select_from(Alert).where(Alert.flight_id == flight_id)).scalar_one())
     end = max([flight.last_frame_at] + [p.t for p in pts[-1:]])
     finfo = {"id": flight.id, "vehicle_id": flight.vehicle_id, "key": flight.key, "start": _iso(flight.started_at),
              "end": _iso(end), "duration_s": max(0.0, end - flight.started_at), "frames": flight.frames}
@@ -107,8 +113,8 @@ def build_report(engine: Engine, settings: Any, flight_id: int, route_id: int | 
                      dtype=np.float64).reshape(-1, 2)
     lines = route_lines(route) if route is not None else []
     stretches = [np.asarray(st["geometry"]["coordinates"], dtype=np.float64) for st in cov.stretches]
-    svg = flight_map_svg(lines, rinfo["row_width_m"] if rinfo else 0.0, track, stretches, alerts)
-    return PatrolReport(finfo, rinfo, cov, _telemetry_summary(pts), alerts, svg,
+    svg = flight_map_svg(lines, route.row_width_m if route is not None else 0.0, track, stretches, alerts)
+    return PatrolReport(finfo, rinfo, cov, _telemetry_summary(pts), alerts, total, svg,
                         time.strftime("%Y-%m-%d %H:%M:%S UTC", time.gmtime()))
 
 
