@@ -700,9 +700,13 @@ class GroundStation:
         home = st.home or home_from_metadata(meta)
         if home is None and self.settings.home_lat is not None and self.settings.home_lon is not None:
             home = Home(self.settings.home_lat, self.settings.home_lon, self.settings.home_alt)
-        data = track_point_data(st.vehicle_id, st.flight_key, now, t_sensor, pose, world, home,
-                                getattr(frame, "camera", None) or st.camera or self.fallback_camera,
-                                st.telemetry, link if isinstance(link, dict) else None)
+        try:
+            data = track_point_data(st.vehicle_id, st.flight_key, now, t_sensor, pose, world, home,
+                                    getattr(frame, "camera", None) or st.camera or self.fallback_camera,
+                                    st.telemetry, link if isinstance(link, dict) else None)
+        except (TypeError, ValueError, AttributeError) as exc:  # odd telemetry: no point, never a crash
+            log.debug("vehicle %s: no track point (%s)", st.vehicle_id, exc)
+            return
         if data is not None:
             st._last_patrol_t = t_sensor
             self.writer.submit(Op("track", data))
