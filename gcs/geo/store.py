@@ -69,7 +69,7 @@ def line_lengths(lines: list[np.ndarray]) -> list[float]:
 
 
 def _geometry(lines: list[np.ndarray]) -> dict[str, Any]:
-    coords = [np.round(a, 8).tolist() for a in lines]
+    coords = [np.round(a, 9).tolist() for a in lines]  # 0.1 mm: a 1:50 rig route keeps its shape
     if len(coords) == 1:
         return {"type": "LineString", "coordinates": coords[0]}
     return {"type": "MultiLineString", "coordinates": coords}
