@@ -4,7 +4,9 @@
 
 Records the simulator's ``flight5`` (test rig 1:50) and ``fullscale`` scenarios (skipped when
 already recorded in ``--out``), runs ``python -m gcs detect`` and ``python -m gcs evaluate`` on each
-and prints the ``alert_position`` figures (rig metres, and full-size = rig / 0.02).
+and prints the ``alert_position`` figures (rig metres, and full-size = rig / 0.02); then runs the
+RGB method on the rig flight with the known route taken from a stored WGS84 route
+(:func:`rgb_with_stored_route`) and prints its Table 7-2 sensitivity / specificity.
 
 ``--no-noise-floor`` is an experiment, not the product: it runs the detection with the ground
 station's depth-noise model floor removed (``DepthNoise`` k = 0, so each frame's *measured* noise
@@ -48,6 +50,35 @@ def measure(scenario: str, out: Path, resolution: float, no_floor: bool) -> dict
             "alert_position": ev["alert_position"], "alert_position_full_scale": ev["alert_position_full_scale"]}
 
 
+def rgb_with_stored_route(out: Path) -> str:
+    """The RGB method (thesis 4.2) on the rig flight with its known route taken from a *stored* route:
+    the scenario's route in WGS84 (as the demo stores it), brought back to local NED around the
+    simulator's home by :func:`gcs.geo.mission.mission_from_route`. Returns Table 7-2's lines."""
+    import inspect
+
+    from gcs.db.geo import Route
+    from gcs.demo import scenario_route_geojson
+    from gcs.geo.formats import parse_route_file
+    from gcs.geo.mission import mission_from_route
+    from gcs.geo.store import line_geometry
+    from onboard.sim.autopilot import SimAutopilot
+
+    body, sizes = scenario_route_geojson("flight5")
+    route = Route(id=1, name="flight5", geometry=line_geometry(parse_route_file(body, "flight5.geojson").lines),
+                  length_m=0.0, **sizes)
+    home = inspect.signature(SimAutopilot.__init__).parameters["origin"].default
+    mission = mission_from_route(route, home)
+    rig = json.loads((out / "flight5" / "mission.json").read_text())  # the rig's own sizes and scale
+    mission.update({k: rig[k] for k in ("pipe_diameter", "pipe_max_height", "row_distance", "min_visible_length",
+                                        "scale")})
+    mfile, dets = out / "flight5-route-mission.json", out / "flight5-rgb.jsonl"
+    mfile.write_text(json.dumps(mission))
+    _run([PY, "-m", "onboard", "detect", str(out / "flight5"), "--method", "rgb", "--mission", str(mfile),
+          "--out", str(dets)])
+    table = _run([PY, "-m", "onboard", "evaluate", str(out / "flight5"), str(dets)]).splitlines()
+    return "\n".join(line for line in table if "sensitivity" in line or "Table 7-2" in line)
+
+
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", type=Path, default=ROOT / "var" / "georef")
@@ -57,6 +88,7 @@ def main() -> int:
     a.out.mkdir(parents=True, exist_ok=True)
     for scenario in ("flight5", "fullscale"):
         print(json.dumps(measure(scenario, a.out, a.resolution, a.no_noise_floor)), flush=True)
+    print(rgb_with_stored_route(a.out), flush=True)
     return 0
 
 

@@ -21,7 +21,7 @@ from sqlalchemy.orm import Session
 from gcs.db.geo import Route
 from gcs.geo.formats import RouteLines
 
-__all__ = ["RouteParams", "enu_lines", "line_lengths", "list_routes", "mission_defaults", "route_feature",
+__all__ = ["RouteParams", "enu_lines", "line_geometry", "line_lengths", "list_routes", "mission_defaults", "route_feature",
            "route_lines", "save_route"]
 
 
@@ -68,7 +68,8 @@ def line_lengths(lines: list[np.ndarray]) -> list[float]:
     return [float(np.sum(np.hypot(*np.diff(a, axis=0).T))) for a in metric]
 
 
-def _geometry(lines: list[np.ndarray]) -> dict[str, Any]:
+def line_geometry(lines: list[np.ndarray]) -> dict[str, Any]:
+    """GeoJSON LineString (one line) or MultiLineString of lon/lat lines."""
     coords = [np.round(a, 9).tolist() for a in lines]  # 0.1 mm: a 1:50 rig route keeps its shape
     if len(coords) == 1:
         return {"type": "LineString", "coordinates": coords[0]}
@@ -95,7 +96,7 @@ def save_route(s: Session, parsed: RouteLines, params: RouteParams, source_file:
             d[k] = float(v)
     allpts = np.concatenate(parsed.lines)
     name = params.name or parsed.name or (source_file or "route")
-    row = Route(name=str(name)[:200], geometry=_geometry(parsed.lines), length_m=float(sum(line_lengths(parsed.lines))),
+    row = Route(name=str(name)[:200], geometry=line_geometry(parsed.lines), length_m=float(sum(line_lengths(parsed.lines))),
                 vertices=int(len(allpts)), min_lon=float(allpts[:, 0].min()), min_lat=float(allpts[:, 1].min()),
                 max_lon=float(allpts[:, 0].max()), max_lat=float(allpts[:, 1].max()),
                 source_file=(source_file or None) and str(source_file)[:255], source_format=parsed.format,

@@ -139,11 +139,11 @@ def test_mission_from_a_stored_route_is_the_rgb_methods_known_route() -> None:
     from gcs.db.geo import Route
     from gcs.geo.formats import RouteLines
     from gcs.geo.mission import mission_from_route
-    from gcs.geo.store import _geometry
+    from gcs.geo.store import line_geometry
     from onboard.mission import Mission
     from onboard.perception.rgb_method import load_route
 
-    route = Route(id=7, name="r", geometry=_geometry(RouteLines([PTS]).lines), diameter_m=1.2, height_m=2.0,
+    route = Route(id=7, name="r", geometry=line_geometry(RouteLines([PTS]).lines), diameter_m=1.2, height_m=2.0,
                   row_width_m=20.0, length_m=2000.0)
     home = (47.849, 12.121, 480.0)
     m = Mission.model_validate(json.loads(json.dumps(mission_from_route(route, home))))
