@@ -18,6 +18,7 @@ from __future__ import annotations
 import asyncio
 import logging
 import re
+import threading
 from dataclasses import asdict
 from typing import Annotated, Any, Literal
 
@@ -306,6 +307,9 @@ def _report(request: Request, flight_id: int, route_id: int | None) -> Any:
         raise HTTPException(404, str(exc)) from exc
 
 
+#: one PDF at a time: WeasyPrint takes seconds for a long flight (bench/bench_geo.py), and a viewer
+#: must not be able to tie up every core with parallel requests
+_PDF_SLOT = threading.BoundedSemaphore(1)
 RouteQuery = Annotated[int | None, Query(ge=1, le=2**63 - 1, description="route id (default: the one patrolled)")]
 
 
@@ -323,6 +327,11 @@ def get_report_html(request: Request, flight_id: RowId, _: FlightReader, route_i
 def get_report_pdf(request: Request, flight_id: RowId, _: FlightReader, route_id: RouteQuery = None) -> Response:
     from gcs.report.patrol import render_pdf
 
-    pdf = render_pdf(_report(request, flight_id, route_id))
+    if not _PDF_SLOT.acquire(blocking=False):
+        raise HTTPException(503, "another patrol report is being rendered; retry shortly", headers={"Retry-After": "5"})
+    try:
+        pdf = render_pdf(_report(request, flight_id, route_id))
+    finally:
+        _PDF_SLOT.release()
     return Response(pdf, media_type="application/pdf", headers={
         "Content-Disposition": f'inline; filename="patrol-flight-{flight_id}.pdf"', "Cache-Control": "no-store"})
