@@ -110,6 +110,9 @@ def create_app(settings: GCSSettings | None = None, *, receiver_factory: Receive
     install_auth(app, settings, keyring)
     for router in ROUTERS:
         app.include_router(router)
+    from gcs.api.geo import router as geo_router  # routes, patrol record, reports (issue #16)
+
+    app.include_router(geo_router)
     _add_station_steps(app, settings, receiver_factory)
     if settings.dashboard if dashboard is None else dashboard:
         _mount_dashboard(app, settings)
@@ -202,7 +205,10 @@ def _install_http_guards(app: FastAPI, settings: GCSSettings) -> None:
     else:
         mount_api_docs(app, f"{API}/docs", f"{API}/openapi.json")
     app.add_middleware(SecurityHeaders)
-    app.add_middleware(BodyLimit, max_bytes=settings.max_body_bytes, metrics=app.state.metrics)
+    from gcs.api.geo import upload_limits
+
+    app.add_middleware(BodyLimit, max_bytes=settings.max_body_bytes, metrics=app.state.metrics,
+                       overrides=upload_limits(settings))  # only POST /api/v1/routes: a bounded route file
 
 
 def private_data_dir(settings: GCSSettings) -> None:
