@@ -636,7 +636,7 @@ class GroundStation:
         meta = getattr(frame, "metadata", None) or {}
         world = st.detector.world_frame if st.detector is not None else "ned"
         link = meta.get("link") if isinstance(meta.get("link"), dict) else st.link
-        home = st.home or home_from_metadata(meta)
+        home = st.home  # set from the validated metadata (gcs.metadata.home_of) by _ensure_pipeline
         if home is None and self.settings.home_lat is not None and self.settings.home_lon is not None:
             home = Home(self.settings.home_lat, self.settings.home_lon, self.settings.home_alt)
         try:
