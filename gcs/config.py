@@ -27,6 +27,7 @@ __all__ = [
     "DetectSettings",
     "EventSettings",
     "GCSSettings",
+    "MapSettings",
     "RetentionSettings",
     "load_settings",
     "parse_hostport",
@@ -108,6 +109,34 @@ class EventSettings(BaseModel):
     subscriber_queue: int = Field(500, ge=10, description="events buffered per subscriber before it is dropped")
 
 
+class MapSettings(BaseModel):
+    """The dashboard map's basemaps (issue #16). Neither set: a plain metric grid, and the page
+    asks nothing of any other machine (its CSP forbids it).
+
+    ``tiles``: an online XYZ tile URL template (``https://{s}.tile.example.org/{z}/{x}/{y}.png``;
+    ``{s}`` only as the host's first label, ``{-y}`` for TMS rows; a RESTful WMTS endpoint written
+    with ``{z}``/``{x}``/``{y}`` for TileMatrix/TileCol/TileRow). Its origin, and only it, is added
+    to the page's ``img-src``. ``mbtiles``: an offline MBTiles archive (SQLite, raster tiles)
+    served by the ground station itself at ``/api/v1/tiles/{z}/{x}/{y}``.
+    """
+
+    tiles: str | None = Field(None, description="online XYZ tile URL template ({z}, {x}, {y}; optional {s}, {-y})")
+    attribution: str = Field("", max_length=500, description="attribution text shown under the online tiles")
+    subdomains: str = Field("abc", pattern=r"^[a-z0-9]{1,10}$", description="values of {s} in the tile URL")
+    max_zoom: int = Field(19, ge=0, le=24, description="deepest zoom level of the online tiles")
+    mbtiles: Path | None = Field(None, description="offline MBTiles archive served at /api/v1/tiles/{z}/{x}/{y}")
+
+    @field_validator("tiles")
+    @classmethod
+    def _check_tiles(cls, v: str | None) -> str | None:
+        if v is None or not v.strip():
+            return None
+        from gcs.api.tiles import tile_origin
+
+        tile_origin(v.strip())  # raises ValueError with the reason
+        return v.strip()
+
+
 class GCSSettings(BaseSettings):
     """Everything the ground station needs to run."""
 
@@ -148,6 +177,7 @@ class GCSSettings(BaseSettings):
     events: EventSettings = Field(default_factory=EventSettings)
     auth: AuthSettings = Field(default_factory=AuthSettings)
     retention: RetentionSettings = Field(default_factory=RetentionSettings)
+    map: MapSettings = Field(default_factory=MapSettings)
 
     @field_validator("http", "udp")
     @classmethod

@@ -117,10 +117,25 @@ def _csp(request: Request, viz3d_port: int | None) -> str:
     frame_src = " ".join(f"{scheme}://{h}:{viz3d_port}" for h in sorted(hosts) for scheme in ("http", "https")) \
         if viz3d_port else "'none'"
     return (
-        "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' blob: data:; "
+        f"default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' blob: data:{_tile_src(request)}; "
         f"connect-src 'self'; frame-src {frame_src}; object-src 'none'; base-uri 'self'; form-action 'self'; "
         "frame-ancestors 'none'"
     )
+
+
+def _tile_src(request: Request) -> str:
+    """The online basemap's origin for ``img-src`` (setting ``map.tiles``), else nothing: without
+    a configured tile server the page may load images from this ground station only."""
+    template = getattr(getattr(getattr(request.app.state, "settings", None), "map", None), "tiles", None)
+    if not template:
+        return ""
+    from gcs.api.tiles import tile_origin
+
+    try:
+        return " " + tile_origin(template)
+    except ValueError as exc:
+        log.error("%s: the page loads no online tiles", exc)
+        return ""
 
 
 def _authenticate(request: Request) -> None:

@@ -50,7 +50,7 @@ def test_1_page_loads_without_errors_or_outside_requests(page_and_log, station: 
     page.wait_for_function("() => document.getElementById('conn-status').textContent.includes('live')", timeout=20_000)
     assert page.title().startswith("PipeWatch GCS")
     # structure an operator relies on (labelled controls, landmarks)
-    for sel in ("#live-canvas", "#vehicle-panel", "#alert-list", "#map-svg", "#viz3d-frame", "#export-csv",
+    for sel in ("#live-canvas", "#vehicle-panel", "#alert-list", "#map-view", "#viz3d-frame", "#export-csv",
                 "#cmd-loiter", "#cmd-resume", "#cmd-rtl", "#cmd-offset"):
         assert page.locator(sel).count() == 1, sel
     assert page.locator("#live-nosignal").is_visible()

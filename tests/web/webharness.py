@@ -54,7 +54,7 @@ class Station:
             return json.loads(r.read())
 
 
-def start_station(tmp: Path) -> Station:
+def start_station(tmp: Path, env: dict[str, str] | None = None) -> Station:
     from onboard.link.auth import generate_key, write_key_file
 
     key = tmp / "uav1.key"
@@ -66,7 +66,7 @@ def start_station(tmp: Path) -> Station:
     child = group.start(
         "gcs", [sys.executable, "-m", "gcs", "serve", "--open", "--http", http, "--udp", udp,
                 "--data-dir", str(tmp / "var"), "--key-file", str(key)],
-        tmp / "logs", env={"GCS_VIZ3D": f"127.0.0.1:{viz}"},
+        tmp / "logs", env={"GCS_VIZ3D": f"127.0.0.1:{viz}", **(env or {})},
     )
     if not wait_for_http(f"http://{http}/healthz", 60.0, ok=(200, 503), alive=child):
         group.stop()

@@ -2,6 +2,7 @@
 
 import { AlertsPanel } from './alerts.js';
 import { EventStream, api, dropUrlToken, loginUrl, setUnauthorizedHandler } from './api.js';
+import { FlightHistory } from './history.js';
 import { LiveView } from './live.js';
 import { CourseMap } from './map.js';
 import { $, el, setText } from './util.js';
@@ -13,11 +14,12 @@ const live = new LiveView();
 const vehicle = new VehiclePanel();
 const alerts = new AlertsPanel({ onSelect: () => {} });
 const map = new CourseMap({ onAlertClick: (id) => alerts.openDetail(id), onRoute: (id, data) => vehicle.onTrack(id, data.track) });
+const flightHistory = new FlightHistory(map);
 const stream = new EventStream();
 const vehicles = new Map();
 let current = null;
 
-window.gcs = { live, vehicle, alerts, map, stream, vehicles };  // for the console and the tests
+window.gcs = { live, vehicle, alerts, map, flightHistory, stream, vehicles };  // for the console and the tests
 
 // -------------------------------------------------------------------- auth
 // Not logged in (or the session ended): the server's login form, which comes back here.

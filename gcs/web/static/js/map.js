@@ -1,240 +1,450 @@
-// Course map: tile-free SVG plot of the accumulated pipeline route, the UAV track and the alerts
-// in the flight's local NED frame (north up, east right, metres). Drag to pan, wheel to zoom,
-// "Fit" (or f) to frame all data. Nothing is loaded from outside the GCS.
+// Course map (issue #16): Leaflet (vendored, canvas renderer) with the operator's basemap — the
+// ground station's offline MBTiles archive or a configured XYZ server, else a plain metric grid —
+// the stored pipeline routes with their right-of-way band, the aircraft with its heading and
+// track, the alerts coloured by status with snapshot pop-ups, and the patrolled stretches.
+//
+// Frames: with a home position (telemetry or flight) everything is WGS84 on Web Mercator; a
+// vehicle without one (rig flights, local NED only) gets a plain grid in metres (L.CRS.Simple,
+// lat = north, lng = east). Labels are tooltips on hover, never permanent: nothing overlaps.
 
+import * as L from '../vendor/leaflet/leaflet-src.esm.js';
 import { api } from './api.js';
+import { nedToGeodetic, readHome } from './geo.js';
+import {
+  alertPopup, alertStyle, bandPixels, cursorControl, gridLayer, setUavHeading, toggleControl, uavMarker,
+} from './maplayers.js';
 import { $, num, pick } from './util.js';
-
-const SVG_NS = 'http://www.w3.org/2000/svg';
-
-function s(tag, attrs = {}, text) {
-  const n = document.createElementNS(SVG_NS, tag);
-  for (const [k, v] of Object.entries(attrs)) if (v !== undefined && v !== null) n.setAttribute(k, String(v));
-  if (text !== undefined) n.textContent = text;
-  return n;
-}
-
-function niceStep(span) {
-  const raw = span / 5;
-  const p = 10 ** Math.floor(Math.log10(raw));
-  for (const m of [1, 2, 5, 10]) if (m * p >= raw) return m * p;
-  return 10 * p;
-}
-
-function fmtLen(m) {
-  if (m >= 1000) return `${(m / 1000).toFixed(m >= 10000 ? 0 : 1)} km`;
-  if (m >= 1) return `${m.toFixed(m >= 10 ? 0 : 1)} m`;
-  return `${(m * 100).toFixed(m >= 0.1 ? 0 : 1)} cm`;
-}
+import { readTelemetry } from './vehicle.js';
 
 export function alertNed(a) {
   const p = pick(a, 'position.local_ned', 'local_ned', 'ned');
   return Array.isArray(p) && p.length >= 2 ? p.map(Number) : null;
 }
 
+const POLL_MS = 2000;
+const ROUTES_MS = 30000;
+
 export class CourseMap {
   constructor({ onAlertClick, onRoute } = {}) {
-    this.svg = $('#map-svg');
+    this.el = $('#map-view');
     this.onAlertClick = onAlertClick || (() => {});
     this.onRoute = onRoute || (() => {});
     this.vehicle = null;
-    this.data = { pipeline: [], track: [], alerts: [] };
-    this.extraAlerts = new Map();
-    this.uav = null;             // [n, e, d] from telemetry
-    this.heading = null;
-    this.view = null;            // {cx, cy, scale}: centre in (east, north), pixels per metre
+    this.home = null;
+    this.flightId = null;
+    this.follow = false;
     this.userMoved = false;
-    this.bind();
-    new ResizeObserver(() => this.render()).observe(this.svg);
-    setInterval(() => this.poll(), 2000);
-  }
-
-  bind() {
+    this.basemaps = { online: null, offline: null };
+    this.live = { pipeline: [], track: [], alerts: [] };
+    this.routes = { type: 'FeatureCollection', features: [] };
+    this.coverage = null;
+    this.alerts = new Map();       // id -> alert (panel's full records win)
+    this.markers = new Map();      // id -> circle marker
+    this.uav = null;               // {latlng, heading}
+    this.frozen = false;           // history replay owns the track, aircraft and alerts
+    this.updates = [];             // [{t: ms epoch, lat, lng}] of aircraft marker moves (latency probe)
+    window.__gcsMapUpdates = this.updates;
     $('#map-fit').addEventListener('click', () => this.fit());
-    let drag = null;
-    this.svg.addEventListener('pointerdown', (ev) => {
-      if (ev.target.closest('.map-alert')) return;
-      drag = { x: ev.clientX, y: ev.clientY };
-      this.svg.setPointerCapture(ev.pointerId);
-    });
-    this.svg.addEventListener('pointermove', (ev) => {
-      if (!drag || !this.view) return;
-      this.view.cx -= (ev.clientX - drag.x) / this.view.scale;
-      this.view.cy += (ev.clientY - drag.y) / this.view.scale;
-      drag = { x: ev.clientX, y: ev.clientY };
-      this.userMoved = true;
-      this.render();
-    });
-    this.svg.addEventListener('pointerup', () => { drag = null; });
-    this.svg.addEventListener('wheel', (ev) => {
-      if (!this.view) return;
-      ev.preventDefault();
-      const f = Math.exp(-ev.deltaY * 0.0015);
-      const r = this.svg.getBoundingClientRect();
-      const [e, n] = this.toWorld(ev.clientX - r.left, ev.clientY - r.top);
-      this.view.scale *= f;
-      const [e2, n2] = this.toWorld(ev.clientX - r.left, ev.clientY - r.top);
-      this.view.cx += e - e2;
-      this.view.cy += n - n2;
-      this.userMoved = true;
-      this.render();
-    }, { passive: false });
+    this.ready = this.loadConfig().then(() => this.build('geo'));
+    setInterval(() => this.poll(), POLL_MS);
+    setInterval(() => this.loadRoutes(), ROUTES_MS);
   }
 
+  async loadConfig() {
+    try { this.basemaps = await api('/map/config'); } catch (err) { console.warn('map config failed', err); }
+    await this.loadRoutes();
+  }
+
+  // --------------------------------------------------------------- the map itself
+  /** (Re)create the Leaflet map for frame ``mode`` ('geo' | 'local'), with every layer. */
+  build(mode) {
+    const prev = this.map && this.mode === 'geo' ? [this.map.getCenter(), this.map.getZoom()] : null;
+    if (this.map) this.map.remove();
+    this.mode = mode;
+    const local = mode === 'local';
+    this.map = L.map(this.el, {
+      crs: local ? L.CRS.Simple : L.CRS.EPSG3857, preferCanvas: true, zoomSnap: 0.25, zoomControl: true,
+      minZoom: local ? -12 : 2, maxZoom: local ? 9 : 22, attributionControl: true, worldCopyJump: false,
+    });
+    this.map.attributionControl.setPrefix('');
+    this.renderer = L.canvas({ padding: 0.5, tolerance: 4 });
+    this.addBasemap(local);
+    L.control.scale({ imperial: false, maxWidth: 140, position: 'bottomright' }).addTo(this.map);
+    cursorControl(local).addTo(this.map);
+    toggleControl({ id: 'map-follow', text: 'Follow', title: 'Keep the aircraft in view', pressed: this.follow,
+      onChange: (on) => { this.follow = on; if (on) this.centreOnUav(); } }).addTo(this.map);
+    this.makeLayers();
+    this.map.on('zoomend', () => this.restyleBands());
+    this.map.on('dragstart', () => { this.userMoved = true; if (this.follow) this.setFollow(false); });
+    this.map.setView(...this.initialView(local, prev));
+    $('#map-frame').textContent = local ? 'local NED · metres, north up' : this.basemapName();
+    this.el.dataset.mode = mode;
+    this.redrawAll();
+    if (!this.userMoved) this.fit(false);
+  }
+
+  /** [centre, zoom] of a new map: home, else the previous geographic view, else the archive's centre. */
+  initialView(local, prev) {
+    const c = this.basemaps.offline && this.basemaps.offline.center;
+    if (local) return [[0, 0], 0];
+    if (this.home) return [[this.home.lat, this.home.lon], 15];
+    if (prev) return prev;
+    return c ? [[c[1], c[0]], c[2]] : [[0, 0], 3];
+  }
+
+  addBasemap(local) {
+    const { online, offline } = this.basemaps || {};
+    this.grid = gridLayer(local ? 1 : 1 / Math.cos(((this.home ? this.home.lat : 0) * Math.PI) / 180));
+    this.grid.addTo(this.map);
+    if (local) return;
+    const layers = {};
+    if (offline) {
+      layers[`Offline: ${offline.name}`] = L.tileLayer(offline.url, {
+        // below the archive's levels the grid shows (scaling z=min tiles down would ask for millions)
+        minZoom: offline.min_zoom, maxNativeZoom: offline.max_zoom, maxZoom: 22,
+        attribution: offline.attribution, className: 'map-tiles-offline', crossOrigin: false,
+      });
+    }
+    if (online) {
+      layers.Online = L.tileLayer(online.url, {
+        maxNativeZoom: online.max_zoom, maxZoom: 22, subdomains: online.subdomains, attribution: online.attribution,
+        className: 'map-tiles-online', referrerPolicy: 'no-referrer',
+      });
+    }
+    const names = Object.keys(layers);
+    if (!names.length) return;
+    layers[names[0]].addTo(this.map);
+    if (names.length > 1) L.control.layers(layers, {}, { position: 'topleft' }).addTo(this.map);
+  }
+
+  basemapName() {
+    const { online, offline } = this.basemaps || {};
+    if (offline) return `WGS84 · offline tiles (${offline.name})`;
+    if (online) return 'WGS84 · online tiles';
+    return 'WGS84 · plain grid (no basemap configured)';
+  }
+
+  makeLayers() {
+    const r = this.renderer;
+    this.bands = L.layerGroup().addTo(this.map);
+    this.routeLines = L.layerGroup().addTo(this.map);
+    this.coverageLayer = L.layerGroup().addTo(this.map);
+    this.pipeline = L.layerGroup().addTo(this.map);
+    this.trackLine = L.polyline([], { renderer: r, color: '#4ade80', weight: 2, opacity: 0.9, interactive: false, smoothFactor: 1.5 }).addTo(this.map);
+    this.alertLayer = L.layerGroup().addTo(this.map);
+    this.markers = new Map();
+    this.uavLayer = null;
+  }
+
+  redrawAll() {
+    this.drawRoutes();
+    this.drawCoverage();
+    this.drawLive();
+    this.drawAlerts();
+    this.drawUav();
+  }
+
+  // ------------------------------------------------------------------ coordinates
+  /** Local NED (m) -> the map's LatLng, or null when this frame cannot place it. */
+  ned(n, e, d = 0) {
+    if (![n, e].every(Number.isFinite)) return null;
+    if (this.mode === 'local') return L.latLng(n, e);
+    if (!this.home) return null;
+    const [lat, lon] = nedToGeodetic(this.home, n, e, d);
+    return L.latLng(lat, lon);
+  }
+
+  /** GeoJSON [lon, lat] -> LatLng (WGS84 only: nothing in the local frame). */
+  lonlat(c) {
+    return this.mode === 'local' || !Array.isArray(c) ? null : L.latLng(Number(c[1]), Number(c[0]));
+  }
+
+  alertLatLng(a) {
+    const lat = num(pick(a, 'position.lat', 'lat'));
+    const lon = num(pick(a, 'position.lon', 'lon'));
+    if (this.mode !== 'local' && lat !== null && lon !== null) return L.latLng(lat, lon);
+    const p = alertNed(a);
+    return p ? this.ned(p[0], p[1], p[2] || 0) : null;
+  }
+
+  // ---------------------------------------------------------------------- routes
+  async loadRoutes() {
+    if (!this.basemaps.routes) return;
+    try {
+      const fc = await api('/routes');
+      if (fc && Array.isArray(fc.features)) this.setRoutes(fc);
+    } catch (err) {
+      if (err.status !== 404) console.warn('routes load failed', err);
+    }
+  }
+
+  /** Stored routes (GeoJSON FeatureCollection, WGS84): centre line, right-of-way band, tooltip. */
+  setRoutes(fc) {
+    this.routes = fc;
+    if (this.map) this.drawRoutes();
+  }
+
+  drawRoutes() {
+    this.bands.clearLayers();
+    this.routeLines.clearLayers();
+    let n = 0;
+    for (const f of this.routes.features || []) {
+      for (const line of lineParts(f.geometry)) {
+        const pts = line.map((c) => this.lonlat(c)).filter(Boolean);
+        if (pts.length < 2) continue;
+        const p = f.properties || {};
+        const width = Number(p.row_width_m) > 0 ? Number(p.row_width_m) : 0;  // full width, m
+        if (width) {
+          const band = L.polyline(pts, { renderer: this.renderer, color: '#22d3ee', opacity: 0.18, lineCap: 'butt', interactive: false });
+          band.widthM = width;
+          this.bands.addLayer(band);
+        }
+        const centre = L.polyline(pts, { renderer: this.renderer, color: '#38bdf8', weight: 3.5, opacity: 0.95 });
+        centre.bindTooltip(routeLabel(p), { sticky: true, direction: 'top', className: 'map-tip' });
+        this.routeLines.addLayer(centre);
+        n += 1;
+      }
+    }
+    this.el.dataset.routes = String(n);
+    this.restyleBands();
+  }
+
+  /** Right-of-way bands are metres wide on the ground: their pixel width follows the zoom. */
+  restyleBands() {
+    if (!this.map || !this.bands) return;
+    const lat = this.map.getCenter().lat;
+    this.bands.eachLayer((b) => b.setStyle({ weight: bandPixels(this.map, b.widthM, lat) }));
+  }
+
+  // -------------------------------------------------------------------- coverage
+  /** Patrolled stretches (GET /flights/{id}/coverage) drawn over the route. */
+  setCoverage(cov) {
+    this.coverage = cov;
+    if (this.map) this.drawCoverage();
+  }
+
+  drawCoverage(untilT = Infinity) {
+    this.coverageLayer.clearLayers();
+    const stretches = (this.coverage && this.coverage.stretches) || [];
+    let n = 0;
+    for (const s of stretches) {
+      if (!(Number(s.t_start) <= untilT)) continue;
+      const pts = lineParts(s.geometry).flat().map((c) => this.lonlat(c)).filter(Boolean);
+      if (pts.length < 2) continue;
+      const line = L.polyline(pts, { renderer: this.renderer, color: '#a3e635', weight: 7, opacity: 0.55 });
+      line.bindTooltip(`patrolled ${fmtKm(s.from_m)}–${fmtKm(s.to_m)}`, { sticky: true, className: 'map-tip' });
+      this.coverageLayer.addLayer(line);
+      n += 1;
+    }
+    this.el.dataset.stretches = String(n);
+  }
+
+  // ------------------------------------------------------------ live vehicle data
   setVehicle(id) {
     this.vehicle = id;
-    this.data = { pipeline: [], track: [], alerts: [] };
+    this.live = { pipeline: [], track: [], alerts: [] };
     this.uav = null;
     this.userMoved = false;
-    this.view = null;
+    this.flightId = null;
+    this.home = null;
+    this.localOnly = false;
+    this.geoLive = false;
     this.poll();
   }
 
   async poll() {
-    if (!this.vehicle) { this.render(); return; }
+    if (!this.vehicle || !this.map || this.frozen) return;
     try {
       const r = await api(`/vehicles/${encodeURIComponent(this.vehicle)}/route`);
-      this.data = { pipeline: r.pipeline || [], track: r.track || [], alerts: r.alerts || [] };
-      this.onRoute(this.vehicle, this.data);
-      $('#map-frame').textContent = r.frame === 'local_ned' || !r.frame ? 'local NED · north up' : String(r.frame);
+      this.live = { pipeline: r.pipeline || [], track: r.track || [], alerts: r.alerts || [] };
+      this.onRoute(this.vehicle, this.live);
+      if (r.flight_id != null && r.flight_id !== this.flightId) await this.loadFlight(r.flight_id);
     } catch (err) {
       if (err.status !== 404) console.warn('route load failed', err);
     }
-    if (!this.userMoved) this.fit(false);
-    this.render();
+    this.ensureMode();
+    this.drawLive();
+    this.drawAlerts();
+    if (this.flightId != null) this.loadCoverage(this.flightId);
+    if (!this.userMoved && !this.follow) this.fit(false);
+  }
+
+  async loadFlight(fid) {
+    this.flightId = fid;
+    try {
+      const f = await api(`/flights/${fid}`);
+      this.home = readHome(f.home) || this.home;
+    } catch (err) {
+      if (err.status !== 404) console.warn('flight load failed', err);
+    }
+  }
+
+  async loadCoverage(fid) {
+    if (!this.basemaps.flight_records) return;
+    try { this.setCoverage(await api(`/flights/${fid}/coverage`)); } catch (err) {
+      if (err.status !== 404) console.warn('coverage load failed', err);
+    }
+  }
+
+  /** Geo frame when a home position is known, else the local grid (only with a vehicle). */
+  ensureMode() {
+    if (!this.home && this.vehicle && this.live.track.length && !this.geoLive) this.localOnly = true;
+    const want = this.home || !this.localOnly ? 'geo' : 'local';
+    if (want !== this.mode) this.build(want);
+  }
+
+  drawLive() {
+    this.pipeline.clearLayers();
+    for (const seg of this.live.pipeline) {
+      const pts = seg.map((p) => this.ned(Number(p[0]), Number(p[1]), Number(p[2]) || 0)).filter(Boolean);
+      if (pts.length === 2) this.pipeline.addLayer(L.polyline(pts, { renderer: this.renderer, color: '#ffd60a', weight: 2.5, dashArray: '6 4', interactive: false }));
+    }
+    if (this.frozen) return;
+    const pts = this.live.track.map((t) => this.ned(Number(t[1]), Number(t[2]), Number(t[3]) || 0)).filter(Boolean);
+    this.trackLine.setLatLngs(pts);
+    this.el.dataset.trackPoints = String(pts.length);
+    if (!this.uav && pts.length) this.moveUav(pts.at(-1), null);
   }
 
   onTelemetry(d) {
-    if (!d || d.vehicle_id !== this.vehicle) return;
+    if (!d || d.vehicle_id !== this.vehicle || this.frozen) return;
     const t = d.telemetry || {};
+    const home = readHome(t.home);
+    if (home && (!this.home || home.lat !== this.home.lat || home.lon !== this.home.lon)) { this.home = home; this.ensureMode(); }
+    const { heading } = readTelemetry(t);
+    let ll = null;
+    const lat = num(t.lat);
+    const lon = num(t.lon);
+    if (lat !== null && lon !== null && (lat !== 0 || lon !== 0)) {
+      this.geoLive = true;
+      if (this.mode === 'geo') ll = L.latLng(lat, lon);
+    }
     const ned = pick(t, 'local_ned', 'position_ned', 'ned');
-    if (Array.isArray(ned) && ned.length >= 2) this.uav = ned.map(Number);
-    const h = num(pick(t, 'heading_deg', 'heading', 'hdg'));
-    const yaw = num(pick(t, 'yaw'));
-    this.heading = h !== null ? h : yaw !== null ? (yaw * 180) / Math.PI : this.heading;
+    if (!ll && Array.isArray(ned) && ned.length >= 2) ll = this.ned(Number(ned[0]), Number(ned[1]), Number(ned[2]) || 0);
+    if (!ll && !this.home && !this.geoLive && Array.isArray(ned) && ned.length >= 2) {  // no home: local grid
+      this.localOnly = true;
+      this.ensureMode();
+      ll = this.ned(Number(ned[0]), Number(ned[1]));
+    }
+    if (ll) this.moveUav(ll, heading);
   }
 
-  /** Alerts from the alerts panel (positions may arrive before the route endpoint has them). */
+  /** Put the aircraft at ``latlng`` (heading in degrees, null = keep). */
+  moveUav(latlng, heading) {
+    this.uav = { latlng, heading: heading ?? (this.uav ? this.uav.heading : 0) };
+    this.drawUav();
+    if (this.updates.length >= 2000) this.updates.splice(0, 1000);
+    this.updates.push({ t: Date.now(), lat: latlng.lat, lng: latlng.lng });
+    if (this.follow) this.centreOnUav();
+  }
+
+  drawUav() {
+    if (!this.map) return;
+    if (!this.uav) { if (this.uavLayer) this.uavLayer.remove(); this.uavLayer = null; return; }
+    if (!this.uavLayer) this.uavLayer = uavMarker(this.uav.latlng).addTo(this.map);
+    else this.uavLayer.setLatLng(this.uav.latlng);
+    setUavHeading(this.uavLayer, this.uav.heading);
+    this.el.dataset.uav = `${this.uav.latlng.lat.toFixed(7)},${this.uav.latlng.lng.toFixed(7)}`;
+  }
+
+  centreOnUav() {
+    if (this.uav && this.map) this.map.panTo(this.uav.latlng, { animate: false });
+  }
+
+  setFollow(on) {
+    this.follow = on;
+    const btn = $('#map-follow');
+    if (btn) btn.setAttribute('aria-pressed', String(on));
+  }
+
+  /** The aircraft's track as LatLngs (history replay, benchmarks). */
+  setTrack(latlngs) {
+    this.trackLine.setLatLngs(latlngs);
+    this.el.dataset.trackPoints = String(latlngs.length);
+  }
+
+  // ---------------------------------------------------------------------- alerts
+  /** Alerts from the alerts panel (full records); positions in WGS84 or local NED. */
   setAlerts(alerts) {
-    this.extraAlerts = new Map(alerts.filter((a) => alertNed(a)).map((a) => [String(a.id), a]));
-    this.render();
-  }
-
-  points() {
-    const pts = [];
-    for (const seg of this.data.pipeline) for (const p of seg) pts.push([Number(p[1]), Number(p[0])]);
-    for (const t of this.data.track) pts.push([Number(t[2]), Number(t[1])]);
-    for (const a of this.allAlerts()) { const p = alertNed(a); pts.push([p[1], p[0]]); }
-    if (this.uav) pts.push([this.uav[1], this.uav[0]]);
-    return pts.filter(([e, n]) => Number.isFinite(e) && Number.isFinite(n));
+    this.alerts = new Map(alerts.map((a) => [String(a.id), a]));
+    if (this.map && !this.frozen) this.drawAlerts();
   }
 
   allAlerts() {
-    // The panel's alerts (full records) win over the route endpoint's short ones ({alert_id, ...}).
     const m = new Map();
-    for (const a of this.data.alerts) {
+    for (const a of this.live.alerts) {
       const id = a.id ?? a.alert_id;
-      if (id !== undefined && id !== null && alertNed(a)) m.set(String(id), { ...a, id });
+      if (id !== undefined && id !== null) m.set(String(id), { ...a, id });
     }
-    for (const [id, a] of this.extraAlerts) m.set(id, { ...m.get(id), ...a });
+    for (const [id, a] of this.alerts) m.set(id, { ...m.get(id), ...a });
     return [...m.values()];
   }
 
-  fit(render = true) {
-    const pts = this.points();
-    const r = this.svg.getBoundingClientRect();
-    if (!pts.length || !r.width) return;
-    let [minE, minN, maxE, maxN] = [Infinity, Infinity, -Infinity, -Infinity];
-    for (const [e, n] of pts) { minE = Math.min(minE, e); maxE = Math.max(maxE, e); minN = Math.min(minN, n); maxN = Math.max(maxN, n); }
-    const span = Math.max(maxE - minE, maxN - minN, 0.5);
-    const scale = Math.min((r.width - 60) / Math.max(maxE - minE, span * 0.2), (r.height - 60) / Math.max(maxN - minN, span * 0.2));
-    this.view = { cx: (minE + maxE) / 2, cy: (minN + maxN) / 2, scale: Math.max(scale, 1e-6) };
-    if (render) { this.userMoved = false; this.render(); }
+  /** Markers are kept by id and restyled in place: 1 k alerts, updated every second, stay cheap. */
+  drawAlerts(list = this.allAlerts()) {
+    const seen = new Set();
+    for (const a of list) {
+      const ll = this.alertLatLng(a);
+      if (!ll) continue;
+      const id = String(a.id);
+      seen.add(id);
+      let m = this.markers.get(id);
+      if (!m) {
+        m = L.circleMarker(ll, { renderer: this.renderer, ...alertStyle(a) });
+        m.bindTooltip(`#${id} ${a.class || ''}`, { direction: 'top', offset: [0, -6], className: 'map-tip' });
+        m.on('click', () => m.bindPopup(alertPopup(m.alert, this.onAlertClick), { maxWidth: 200 }).openPopup());
+        this.alertLayer.addLayer(m);
+        this.markers.set(id, m);
+      } else {
+        m.setLatLng(ll);
+        if (m.alert.status !== a.status) m.setStyle(alertStyle(a));
+      }
+      m.alert = a;
+    }
+    for (const [id, m] of this.markers) if (!seen.has(id)) { this.alertLayer.removeLayer(m); this.markers.delete(id); }
+    this.el.dataset.alerts = String(this.markers.size);
   }
 
-  toScreen(e, n) {
-    const r = this.svg.getBoundingClientRect();
-    return [r.width / 2 + (e - this.view.cx) * this.view.scale, r.height / 2 - (n - this.view.cy) * this.view.scale];
+  /** Open the pop-up of alert ``id`` (tests, the alerts panel). Returns false when not on the map. */
+  openAlert(id) {
+    const m = this.markers.get(String(id));
+    if (!m) return false;
+    this.map.panTo(m.getLatLng(), { animate: false });
+    m.fire('click');
+    return true;
   }
 
-  toWorld(x, y) {
-    const r = this.svg.getBoundingClientRect();
-    return [this.view.cx + (x - r.width / 2) / this.view.scale, this.view.cy - (y - r.height / 2) / this.view.scale];
+  // ------------------------------------------------------------------------ view
+  fit(reset = true) {
+    if (!this.map) return;
+    const b = L.latLngBounds([]);
+    for (const g of [this.routeLines, this.coverageLayer, this.pipeline, this.alertLayer]) {
+      g.eachLayer((l) => b.extend(l.getBounds ? l.getBounds() : l.getLatLng()));
+    }
+    if (this.trackLine.getLatLngs().length) b.extend(this.trackLine.getBounds());
+    if (this.uav) b.extend(this.uav.latlng);
+    if (!b.isValid()) return;
+    this.map.fitBounds(b.pad(0.08), { animate: false, maxZoom: this.mode === 'local' ? 9 : 18 });
+    if (reset) this.userMoved = false;
   }
+}
 
-  render() {
-    const svg = this.svg;
-    const r = svg.getBoundingClientRect();
-    if (!r.width || !r.height) return;
-    svg.setAttribute('viewBox', `0 0 ${r.width} ${r.height}`);
-    const kids = [];
-    if (!this.view) {
-      kids.push(s('text', { x: r.width / 2, y: r.height / 2, 'text-anchor': 'middle', fill: '#9fb0c2', 'font-size': 13 },
-        this.vehicle ? 'No course yet' : 'No vehicle'));
-      svg.replaceChildren(...kids);
-      svg.dataset.routeSegments = '0';
-      return;
-    }
-    // grid
-    const [e0, n1] = this.toWorld(0, 0);
-    const [e1, n0] = this.toWorld(r.width, r.height);
-    const step = niceStep(Math.max(e1 - e0, 1e-6));
-    const g = s('g', { class: 'map-grid', stroke: '#1c2635', 'stroke-width': 1 });
-    for (let e = Math.ceil(e0 / step) * step; e <= e1; e += step) { const [x] = this.toScreen(e, 0); g.append(s('line', { x1: x, y1: 0, x2: x, y2: r.height })); }
-    for (let n = Math.ceil(n0 / step) * step; n <= n1; n += step) { const [, y] = this.toScreen(0, n); g.append(s('line', { x1: 0, y1: y, x2: r.width, y2: y })); }
-    kids.push(g);
-    // pipeline route
-    const route = s('g', { class: 'map-route', stroke: '#38bdf8', 'stroke-width': 3.5, 'stroke-linecap': 'round' });
-    for (const seg of this.data.pipeline) {
-      const [a, b] = seg;
-      const [x1, y1] = this.toScreen(Number(a[1]), Number(a[0]));
-      const [x2, y2] = this.toScreen(Number(b[1]), Number(b[0]));
-      route.append(s('line', { x1, y1, x2, y2 }));
-    }
-    kids.push(route);
-    // track
-    if (this.data.track.length > 1) {
-      const d = this.data.track.map((t, i) => { const [x, y] = this.toScreen(Number(t[2]), Number(t[1])); return `${i ? 'L' : 'M'}${x.toFixed(1)},${y.toFixed(1)}`; }).join('');
-      kids.push(s('path', { class: 'map-track', d, fill: 'none', stroke: '#4ade80', 'stroke-width': 2, 'stroke-opacity': 0.9, 'stroke-linejoin': 'round' }));
-    }
-    // alerts
-    const ag = s('g', { class: 'map-alerts' });
-    for (const a of this.allAlerts()) {
-      const p = alertNed(a);
-      const [x, y] = this.toScreen(p[1], p[0]);
-      const open = a.status === 'new' || a.status === 'acknowledged' || a.status === undefined;
-      const colour = a.status === 'acknowledged' ? '#f5a524' : open ? '#f05252' : '#64748b';
-      const m = s('g', { class: 'map-alert', transform: `translate(${x.toFixed(1)},${y.toFixed(1)})`, tabindex: 0, role: 'button', 'aria-label': `Alert ${a.id} ${a.class || ''}`, 'data-alert-id': a.id, cursor: 'pointer' });
-      m.append(s('circle', { r: 7, fill: colour, stroke: '#0b0f14', 'stroke-width': 2 }));
-      m.append(s('text', { x: 10, y: 4, fill: '#e6edf3', 'font-size': 11.5, 'font-weight': 600, 'paint-order': 'stroke', stroke: '#0b0f14', 'stroke-width': 3 }, `#${a.id} ${a.class || ''}`));
-      m.addEventListener('click', () => this.onAlertClick(String(a.id)));
-      m.addEventListener('keydown', (ev) => { if (ev.key === 'Enter') this.onAlertClick(String(a.id)); });
-      ag.append(m);
-    }
-    kids.push(ag);
-    // UAV
-    const last = this.uav || (this.data.track.length ? this.data.track.at(-1).slice(1) : null);
-    if (last) {
-      const [x, y] = this.toScreen(Number(last[1]), Number(last[0]));
-      const hdg = this.heading ?? 0;
-      const u = s('g', { class: 'map-uav', transform: `translate(${x.toFixed(1)},${y.toFixed(1)}) rotate(${hdg})` });
-      u.append(s('path', { d: 'M0,-11 L7,8 L0,4 L-7,8 Z', fill: '#e6edf3', stroke: '#0b0f14', 'stroke-width': 1.5 }));
-      kids.push(u);
-    }
-    // scale bar + north arrow
-    const barM = niceStep((e1 - e0) * 0.9) ;
-    const barPx = barM * this.view.scale;
-    const sb = s('g', { transform: `translate(${r.width - barPx - 16},${r.height - 18})`, fill: '#cfd9e3', 'font-size': 11 });
-    sb.append(s('rect', { x: 0, y: 0, width: barPx, height: 4, fill: '#cfd9e3' }));
-    sb.append(s('text', { x: barPx / 2, y: -5, 'text-anchor': 'middle' }, fmtLen(barM)));
-    kids.push(sb);
-    const na = s('g', { transform: `translate(${r.width - 22},28)`, fill: '#cfd9e3', 'font-size': 11, 'font-weight': 700 });
-    na.append(s('path', { d: 'M0,-14 L5,0 L0,-3 L-5,0 Z' }));
-    na.append(s('text', { x: 0, y: 13, 'text-anchor': 'middle' }, 'N'));
-    kids.push(na);
-    svg.replaceChildren(...kids);
-    svg.dataset.routeSegments = String(this.data.pipeline.length);
-    svg.dataset.trackPoints = String(this.data.track.length);
-    svg.dataset.alerts = String(ag.childElementCount);
-  }
+function lineParts(g) {
+  if (!g) return [];
+  if (g.type === 'LineString') return [g.coordinates];
+  if (g.type === 'MultiLineString') return g.coordinates;
+  return [];
+}
+
+function fmtKm(m) {
+  const v = Number(m);
+  return Number.isFinite(v) ? (v >= 1000 ? `${(v / 1000).toFixed(2)} km` : `${v.toFixed(0)} m`) : '?';
+}
+
+function routeLabel(p) {
+  const parts = [p.name || `route ${p.id}`];
+  if (Number(p.length_m) > 0) parts.push(fmtKm(p.length_m));
+  if (Number(p.diameter_m) > 0) parts.push(`Ø ${Number(p.diameter_m).toFixed(2)} m`);
+  if (Number(p.row_width_m) > 0) parts.push(`right-of-way ${Number(p.row_width_m).toFixed(0)} m`);
+  return parts.join(' · ');
 }
