@@ -179,9 +179,22 @@ def map_config(app: Any) -> MapConfig:
         offline = OfflineTiles(url=TILE_URL, attribution=md.get("attribution", ""), min_zoom=lo, max_zoom=hi,
                                bounds=_floats(md.get("bounds"), 4), center=_floats(md.get("center"), 3),
                                name=md.get("name", mb.path.stem))
-    paths = {getattr(r, "path", "") for r in getattr(app, "routes", [])}
+    paths = _route_paths(getattr(app, "routes", []))
     return MapConfig(online=online, offline=offline, routes="/api/v1/routes" in paths,
                      flight_records="/api/v1/flights/{flight_id}/track.geojson" in paths)
+
+
+def _route_paths(routes: Any, depth: int = 0) -> set[str]:
+    """Every path the app serves (included routers too: FastAPI may keep them as
+    ``_IncludedRouter`` around the original router, whose routes carry the full path)."""
+    out: set[str] = set()
+    for r in routes:
+        if hasattr(r, "path"):
+            out.add(r.path)
+        inner = getattr(r, "original_router", None)
+        if inner is not None and depth < 8:
+            out |= _route_paths(getattr(inner, "routes", []), depth + 1)
+    return out
 
 
 @router.get("/map/config", response_model=MapConfig, summary="The dashboard map's basemaps")

@@ -27,6 +27,12 @@ from webharness import SCREENSHOTS, Station, replay_argv, start_station, stop_pr
 pytestmark = pytest.mark.slow
 
 HOME = {"lat": 53.5503, "lon": 9.9930, "alt": 10.0}
+TILES_LOADED = "() => document.querySelectorAll('#map-view img.leaflet-tile-loaded').length"
+DIAG = """() => { const m = window.gcs.map; const out = {z: m.map.getZoom(), c: m.map.getCenter()};
+  for (const k of ['routeLines', 'coverageLayer', 'pipeline', 'alertLayer']) { out[k] = [];
+    m[k].eachLayer((l) => out[k].push(l.getBounds ? l.getBounds().toBBoxString() : l.getLatLng().toString())); }
+  out.track = m.trackLine.getLatLngs().length ? m.trackLine.getBounds().toBBoxString() : null;
+  out.uav = m.uav && m.uav.latlng.toString(); out.home = m.home; return JSON.stringify(out).slice(0, 3000); }"""
 SHOTS = Path(__file__).resolve().parents[2] / "var" / "shots"
 
 
@@ -34,7 +40,8 @@ SHOTS = Path(__file__).resolve().parents[2] / "var" / "shots"
 def station(tmp_path_factory: pytest.TempPathFactory):
     tmp = tmp_path_factory.mktemp("gcs-map")
     archive = make_mbtiles(tmp / "basemap.mbtiles", HOME["lon"], HOME["lat"], zooms=range(13, 18), radius=3)
-    st = start_station(tmp, env={"GCS_MAP__MBTILES": str(archive)})
+    # no 3D view: its software-WebGL canvas would compete with the map for the CPU
+    st = start_station(tmp, env={"GCS_MAP__MBTILES": str(archive), "GCS_VIZ3D": "off"})
     yield st
     st.group.stop()
 
@@ -48,7 +55,7 @@ def map_shot(page, name: str) -> None:
     SCREENSHOTS.mkdir(parents=True, exist_ok=True)
     box = page.locator("#map-panel").bounding_box()
     for d in (SHOTS, SCREENSHOTS):
-        page.screenshot(path=str(d / name), clip=box, animations="disabled")
+        page.screenshot(path=str(d / name), clip=box, animations="disabled", timeout=90_000)
 
 
 def test_1_map_loads_with_a_scale_bar_and_nothing_from_outside(page_and_log, station: Station) -> None:
@@ -138,8 +145,8 @@ def test_3_aircraft_moves_on_offline_tiles(page_and_log, station: Station) -> No
     try:
         page.wait_for_function("() => document.getElementById('map-view').dataset.mode === 'geo'", timeout=30_000)
         page.click("#map-follow")
-        page.wait_for_function("() => document.querySelectorAll('#map-view img.leaflet-tile-loaded').length >= 4",
-                               timeout=20_000)
+        wait_until(lambda: page.evaluate(TILES_LOADED) >= 4, 20, what="offline tiles on the map "
+                   + page.evaluate(DIAG))
         first = wait_until(lambda: map_state(page).get("uav"), 10, what="the aircraft on the map")
         wait_until(lambda: (u := map_state(page).get("uav")) and u != first, 10, what="the aircraft to move")
         time.sleep(3.0)

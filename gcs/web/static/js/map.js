@@ -60,6 +60,7 @@ export class CourseMap {
   build(mode) {
     const prev = this.map && this.mode === 'geo' ? [this.map.getCenter(), this.map.getZoom()] : null;
     if (this.map) this.map.remove();
+    if (mode !== this.mode) this.uav = null;  // a position in the other frame means nothing here
     this.mode = mode;
     const local = mode === 'local';
     this.map = L.map(this.el, {
