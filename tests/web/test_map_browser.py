@@ -11,7 +11,6 @@ went to the ground station itself.
 from __future__ import annotations
 
 import json
-import math
 import subprocess
 import threading
 import time
@@ -21,12 +20,22 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from maphelpers import (
+    HOME,
+    LOAD_LARGE_PICTURE,
+    PAN_ZOOM_FRAME_TIMES,
+    GeoSender,
+    frame_stats,
+    long_route_geojson,
+    marker_lag_ms,
+    post_route,
+    route_files,
+)
 from mbtiles import make_mbtiles
 from webharness import SCREENSHOTS, Station, replay_argv, start_station, stop_process, wait_until
 
 pytestmark = pytest.mark.slow
 
-HOME = {"lat": 53.5503, "lon": 9.9930, "alt": 10.0}
 TILES_LOADED = "() => document.querySelectorAll('#map-view img.leaflet-tile-loaded').length"
 DIAG = """() => { const m = window.gcs.map; const out = {z: m.map.getZoom(), c: m.map.getCenter()};
   for (const k of ['routeLines', 'coverageLayer', 'pipeline', 'alertLayer']) { out[k] = [];
@@ -102,41 +111,6 @@ def test_2_rig_flight_on_the_local_grid_and_alert_snapshot(page_and_log, station
     assert log.errors() == []
 
 
-class GeoSender:
-    """An aircraft with a home position flying east at ~10 m/s (metadata only, 5 Hz), over the link."""
-
-    def __init__(self, station: Station) -> None:
-        from onboard.link import LinkConfig, LinkSender, StreamSettings
-        from onboard.link.auth import load_key_file
-
-        key = load_key_file(station.key_file)
-        host, port = station.udp.rsplit(":", 1)
-        self.link = LinkSender(LinkConfig(gcs=(host, int(port)), settings=StreamSettings(rgb=False, depth=False)),
-                               key=key).start()
-        self.sent: list[tuple[float, float, float]] = []  # (wall time, lat, lon)
-        self.stop = threading.Event()
-
-    def run(self, seconds: float) -> None:
-        from onboard.sources.base import Frame
-
-        t0 = time.time()
-        i = 0
-        while not self.stop.is_set() and time.time() - t0 < seconds:
-            east = 10.0 * (time.time() - t0)
-            lat = HOME["lat"]
-            lon = HOME["lon"] + east / (111_320.0 * math.cos(math.radians(lat)))
-            tel = {"mode": "AUTO", "armed": True, "lat": round(lat, 7), "lon": round(lon, 7), "heading_deg": 90.0,
-                   "local_ned": [0.0, round(east, 3), -30.0], "altitude_m": 30.0, "home": HOME}
-            frame = Frame(i, time.time(), np.zeros((2, 2), np.uint16), None, None)
-            self.sent.append((time.time(), round(lat, 7), round(lon, 7)))
-            self.link.submit(frame, telemetry=tel, t_sensor=time.time())
-            i += 1
-            time.sleep(0.2)
-
-    def close(self) -> None:
-        self.link.close(0.5)
-
-
 def test_3_aircraft_moves_on_offline_tiles(page_and_log, station: Station) -> None:
     page, log = page_and_log
     sender = GeoSender(station)
@@ -164,39 +138,6 @@ def test_3_aircraft_moves_on_offline_tiles(page_and_log, station: Station) -> No
           f"max {max(lag):.0f} ms over {len(lag)} updates (target <= 1000 ms)")
     assert max(lag) < 5000  # it follows at all; the <= 1 s target is reported by bench/bench_map.py
     assert log.errors() == []
-
-
-def marker_lag_ms(sent: list[tuple[float, float, float]], updates: list[dict]) -> list[float]:
-    """Per marker update, browser time minus the time its position left the aircraft, ms."""
-    when = {(lat, lon): t for t, lat, lon in sent}
-    out = []
-    for u in updates:
-        t = when.get((round(u["lat"], 7), round(u["lng"], 7)))
-        if t is not None:
-            out.append(u["t"] - t * 1000.0)
-    return out
-
-
-def post_route(station: Station, body: bytes, filename: str, content_type: str) -> dict:
-    boundary = "----pipewatchmaptest"
-    data = (f"--{boundary}\r\nContent-Disposition: form-data; name=\"file\"; filename=\"{filename}\"\r\n"
-            f"Content-Type: {content_type}\r\n\r\n").encode() + body + f"\r\n--{boundary}--\r\n".encode()
-    req = urllib.request.Request(station.base + "/api/v1/routes", data=data, method="POST",  # noqa: S310
-                                 headers={"Content-Type": f"multipart/form-data; boundary={boundary}"})
-    with urllib.request.urlopen(req, timeout=10) as r:  # noqa: S310 - loopback
-        return json.loads(r.read())
-
-
-def route_files() -> tuple[bytes, bytes]:
-    lat, lon = HOME["lat"], HOME["lon"]
-    line = [[lon + 0.0005 * i, lat + 0.0002 * math.sin(i / 2)] for i in range(12)]
-    geojson = json.dumps({"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {
-        "name": "test line A", "row_width_m": 20}, "geometry": {"type": "LineString", "coordinates": line}}]}).encode()
-    coords = " ".join(f"{x + 0.0003:.7f},{y - 0.001:.7f},0" for x, y in line)
-    kml = (f'<?xml version="1.0" encoding="UTF-8"?><kml xmlns="http://www.opengis.net/kml/2.2"><Document>'
-           f"<Placemark><name>test line B</name><LineString><coordinates>{coords}</coordinates></LineString>"
-           f"</Placemark></Document></kml>").encode()
-    return geojson, kml
 
 
 def test_4_routes_from_geojson_and_kml_appear(page_and_log, station: Station) -> None:
@@ -245,7 +186,26 @@ def test_5_history_view_replays_a_flight(page_and_log, station: Station) -> None
     assert log.errors() == []
 
 
-def test_6_every_request_went_to_the_ground_station(page_and_log, station: Station) -> None:
+def test_6_a_large_picture_stays_interactive(page_and_log, station: Station) -> None:
+    """50 km of route, 10 k track points, 1 k alerts: pan/zoom frame times are printed (the
+    <= 50 ms target is bench/bench_map.py's); here only: every frame within a second."""
+    page, log = page_and_log
+    page.select_option("#map-flight", "")
+    route = long_route_geojson()
+    post_route(station, route, "long.geojson", "application/geo+json")
+    page.evaluate("() => window.gcs.map.loadRoutes()")
+    page.wait_for_function("() => Number(document.getElementById('map-view').dataset.routes || 0) >= 3", timeout=20_000)
+    n_track, n_alerts, _ = page.evaluate(LOAD_LARGE_PICTURE, json.loads(route))
+    assert (n_track, n_alerts) == (10_000, 1000)
+    stats = frame_stats(page.evaluate(PAN_ZOOM_FRAME_TIMES, [30, 16]))
+    print("pan/zoom frame time with 50 km route, 10 k track points, 1 k alerts: "
+          + ", ".join(f"{k} {v:.1f}" for k, v in stats.items()))
+    map_shot(page, "map-large-picture.png")
+    assert stats["max_ms"] < 1000
+    assert log.errors() == []
+
+
+def test_7_every_request_went_to_the_ground_station(page_and_log, station: Station) -> None:
     _, log = page_and_log
     assert log.requests
     foreign = [u for u in log.requests if not u.startswith((station.base + "/", "data:", "blob:"))]
