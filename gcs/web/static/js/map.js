@@ -68,7 +68,7 @@ export class CourseMap {
       minZoom: local ? -12 : 2, maxZoom: local ? 9 : 22, attributionControl: true, worldCopyJump: false,
     });
     this.map.attributionControl.setPrefix('');
-    this.renderer = L.canvas({ padding: 0.5, tolerance: 4 });
+    this.renderer = L.canvas({ padding: 0.1, tolerance: 4 });  // small margin: less to paint per pan
     this.addBasemap(local);
     L.control.scale({ imperial: false, maxWidth: 140, position: 'bottomright' }).addTo(this.map);
     cursorControl(local).addTo(this.map);
