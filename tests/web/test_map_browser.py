@@ -200,6 +200,8 @@ def test_6_a_large_picture_stays_interactive(page_and_log, station: Station) -> 
     stats = frame_stats(page.evaluate(PAN_ZOOM_FRAME_TIMES, [30, 16]))
     print("pan/zoom frame time with 50 km route, 10 k track points, 1 k alerts: "
           + ", ".join(f"{k} {v:.1f}" for k, v in stats.items()))
+    page.evaluate("() => window.gcs.map.fit()")
+    time.sleep(0.5)
     map_shot(page, "map-large-picture.png")
     assert stats["max_ms"] < 1000
     assert log.errors() == []

@@ -11,7 +11,7 @@ import * as L from '../vendor/leaflet/leaflet-src.esm.js';
 import { api } from './api.js';
 import { nedToGeodetic, readHome } from './geo.js';
 import {
-  alertPopup, alertStyle, bandPixels, cursorControl, gridLayer, setUavHeading, toggleControl, uavMarker,
+  alertPopup, alertRadius, alertStyle, bandPixels, cursorControl, gridLayer, setUavHeading, toggleControl, uavMarker,
 } from './maplayers.js';
 import { $, num, pick } from './util.js';
 import { readTelemetry } from './vehicle.js';
@@ -75,7 +75,7 @@ export class CourseMap {
     toggleControl({ id: 'map-follow', text: 'Follow', title: 'Keep the aircraft in view', pressed: this.follow,
       onChange: (on) => { this.follow = on; if (on) this.centreOnUav(); } }).addTo(this.map);
     this.makeLayers();
-    this.map.on('zoomend', () => this.restyleBands());
+    this.map.on('zoomend', () => { this.restyleBands(); this.resizeAlerts(); });
     this.map.on('dragstart', () => { this.userMoved = true; if (this.follow) this.setFollow(false); });
     this.map.setView(...this.initialView(local, prev));
     $('#map-frame').textContent = local ? 'local NED · metres, north up' : this.basemapName();
@@ -391,19 +391,28 @@ export class CourseMap {
       seen.add(id);
       let m = this.markers.get(id);
       if (!m) {
-        m = L.circleMarker(ll, { renderer: this.renderer, ...alertStyle(a) });
+        m = L.circleMarker(ll, { renderer: this.renderer, ...alertStyle(a, this.alertRadius()) });
         m.bindTooltip(`#${id} ${a.class || ''}`, { direction: 'top', offset: [0, -6], className: 'map-tip' });
         m.on('click', () => m.bindPopup(alertPopup(m.alert, this.onAlertClick), { maxWidth: 200 }).openPopup());
         this.alertLayer.addLayer(m);
         this.markers.set(id, m);
       } else {
         m.setLatLng(ll);
-        if (m.alert.status !== a.status) m.setStyle(alertStyle(a));
+        if (m.alert.status !== a.status) m.setStyle(alertStyle(a, m.getRadius()));
       }
       m.alert = a;
     }
     for (const [id, m] of this.markers) if (!seen.has(id)) { this.alertLayer.removeLayer(m); this.markers.delete(id); }
     this.el.dataset.alerts = String(this.markers.size);
+  }
+
+  alertRadius() {
+    return alertRadius(this.map.getZoom(), this.mode === 'local');
+  }
+
+  resizeAlerts() {
+    const r = this.alertRadius();
+    for (const m of this.markers.values()) if (m.getRadius() !== r) m.setStyle(alertStyle(m.alert, r));
   }
 
   /** Open the pop-up of alert ``id`` (tests, the alerts panel). Returns false when not on the map. */

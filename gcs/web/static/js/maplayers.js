@@ -112,8 +112,15 @@ export function setUavHeading(marker, heading) {
 
 export const STATUS_COLOUR = { new: '#f05252', acknowledged: '#f5a524', dismissed: '#64748b', resolved: '#4ade80' };
 
-export function alertStyle(a) {
-  return { radius: 7, color: '#0b0f14', weight: 2, fillOpacity: 0.95, fillColor: STATUS_COLOUR[a.status] || '#f05252' };
+/** Marker radius (px) for a zoom level: full size close up, small dots over a long route, so
+ * that a thousand alerts along 50 km do not merge into one black band. */
+export function alertRadius(zoom, local) {
+  const z = local ? zoom + 16 : zoom;  // local grid: zoom 0 = 1 px/m, about Web Mercator 16-17
+  return z >= 14 ? 7 : z >= 11 ? 5 : 3;
+}
+
+export function alertStyle(a, radius = 7) {
+  return { radius, color: '#0b0f14', weight: radius >= 5 ? 2 : 1, fillOpacity: 0.95, fillColor: STATUS_COLOUR[a.status] || '#f05252' };
 }
 
 /** Pop-up of an alert: thumbnail (snapshot when no thumbnail), class, status, time, "Open". */
