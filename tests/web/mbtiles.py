@@ -32,26 +32,28 @@ def draw_tile(z: int, x: int, y: int) -> bytes:
     return buf.tobytes()
 
 
-def make_mbtiles(path: Path, lon: float, lat: float, zooms: range = range(12, 17), radius: int = 2) -> Path:
-    """Write ``path``: the tiles within ``radius`` tiles of ``(lon, lat)`` at each zoom (TMS rows,
-    as MBTiles stores them). Returns ``path``."""
+def make_mbtiles(path: Path, lon: float, lat: float, zooms: range = range(12, 17), span_deg: float = 0.004) -> Path:
+    """Write ``path``: every tile of each zoom level that touches the box ``span_deg`` either side
+    of ``(lon, lat)`` (TMS rows, as MBTiles stores them); its ``bounds`` metadata is that box, so
+    a map that honours it asks for no tile the archive lacks. Returns ``path``."""
     path.parent.mkdir(parents=True, exist_ok=True)
     path.unlink(missing_ok=True)
     db = sqlite3.connect(path)
     db.executescript("CREATE TABLE metadata (name TEXT, value TEXT);"
                      "CREATE TABLE tiles (zoom_level INTEGER, tile_column INTEGER, tile_row INTEGER, tile_data BLOB);"
                      "CREATE UNIQUE INDEX tile_index ON tiles (zoom_level, tile_column, tile_row);")
+    west, south, east, north = lon - span_deg, lat - span_deg, lon + span_deg, lat + span_deg
     meta = {"name": "test basemap", "format": "png", "type": "baselayer", "version": "1",
             "minzoom": str(zooms.start), "maxzoom": str(zooms.stop - 1), "attribution": "test tiles (OpenCV)",
-            "bounds": f"{lon - 0.05},{lat - 0.05},{lon + 0.05},{lat + 0.05}", "center": f"{lon},{lat},{zooms.start + 2}"}
+            "bounds": f"{west},{south},{east},{north}", "center": f"{lon},{lat},{zooms.start + 2}"}
     db.executemany("INSERT INTO metadata VALUES (?, ?)", meta.items())
     for z in zooms:
-        cx, cy = lonlat_to_tile(lon, lat, z)
+        x0, y0 = lonlat_to_tile(west, north, z)
+        x1, y1 = lonlat_to_tile(east, south, z)
         n = 1 << z
-        for x in range(cx - radius, cx + radius + 1):
-            for y in range(cy - radius, cy + radius + 1):
-                if 0 <= x < n and 0 <= y < n:
-                    db.execute("INSERT INTO tiles VALUES (?, ?, ?, ?)", (z, x, n - 1 - y, draw_tile(z, x, y)))
+        for x in range(x0, x1 + 1):
+            for y in range(y0, y1 + 1):
+                db.execute("INSERT INTO tiles VALUES (?, ?, ?, ?)", (z, x, n - 1 - y, draw_tile(z, x, y)))
     db.commit()
     db.close()
     return path

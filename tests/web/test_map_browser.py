@@ -48,7 +48,7 @@ SHOTS = Path(__file__).resolve().parents[2] / "var" / "shots"
 @pytest.fixture(scope="module")
 def station(tmp_path_factory: pytest.TempPathFactory):
     tmp = tmp_path_factory.mktemp("gcs-map")
-    archive = make_mbtiles(tmp / "basemap.mbtiles", HOME["lon"], HOME["lat"], zooms=range(13, 18), radius=3)
+    archive = make_mbtiles(tmp / "basemap.mbtiles", HOME["lon"], HOME["lat"], zooms=range(13, 18))
     # no 3D view: its software-WebGL canvas would compete with the map for the CPU
     st = start_station(tmp, env={"GCS_MAP__MBTILES": str(archive), "GCS_VIZ3D": "off"})
     yield st
@@ -155,6 +155,7 @@ def test_4_routes_from_geojson_and_kml_appear(page_and_log, station: Station) ->
     page.evaluate("() => window.gcs.map.fit()")
     time.sleep(0.5)
     map_shot(page, "map-routes.png")
+    page.screenshot(path=str(SHOTS / "dashboard-with-map.png"), animations="disabled", timeout=90_000)
     assert log.errors() == []
 
 

@@ -33,7 +33,7 @@ def make_app(tmp_path: Path, **map_kw) -> FastAPI:
 
 @pytest.fixture
 def archive(tmp_path: Path) -> Path:
-    return make_mbtiles(tmp_path / "base.mbtiles", LON, LAT, zooms=range(12, 14), radius=1)
+    return make_mbtiles(tmp_path / "base.mbtiles", LON, LAT, zooms=range(12, 14), span_deg=0.05)
 
 
 def test_tiles_served_with_xyz_addressing_and_cache_headers(tmp_path: Path, archive: Path) -> None:

@@ -102,7 +102,7 @@ export class CourseMap {
     if (offline) {
       layers[`Offline: ${offline.name}`] = L.tileLayer(offline.url, {
         // below the archive's levels the grid shows (scaling z=min tiles down would ask for millions)
-        minZoom: offline.min_zoom, maxNativeZoom: offline.max_zoom, maxZoom: 22,
+        minZoom: offline.min_zoom, maxNativeZoom: offline.max_zoom, maxZoom: 22, bounds: boundsOf(offline.bounds),
         attribution: offline.attribution, className: 'map-tiles-offline', crossOrigin: false,
       });
     }
@@ -437,6 +437,11 @@ export class CourseMap {
     this.map.fitBounds(b.pad(0.08), { animate: false, maxZoom: this.mode === 'local' ? 9 : 18 });
     if (reset) this.userMoved = false;
   }
+}
+
+/** MBTiles bounds [west, south, east, north] -> LatLngBounds (no tile is asked for outside). */
+function boundsOf(b) {
+  return Array.isArray(b) && b.length === 4 ? L.latLngBounds([b[1], b[0]], [b[3], b[2]]) : undefined;
 }
 
 function lineParts(g) {

@@ -120,7 +120,7 @@ export function alertRadius(zoom, local) {
 }
 
 export function alertStyle(a, radius = 7) {
-  return { radius, color: '#0b0f14', weight: radius >= 5 ? 2 : 1, fillOpacity: 0.95, fillColor: STATUS_COLOUR[a.status] || '#f05252' };
+  return { radius, color: '#0b0f14', weight: radius >= 5 ? 2 : 0, stroke: radius >= 5, fillOpacity: 0.95, fillColor: STATUS_COLOUR[a.status] || '#f05252' };
 }
 
 /** Pop-up of an alert: thumbnail (snapshot when no thumbnail), class, status, time, "Open". */
