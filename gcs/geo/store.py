@@ -3,6 +3,8 @@
 Lengths are metres along the route, measured in a local ENU tangent plane at the route's first
 vertex (pymap3d ``geodetic2enu`` on the WGS84 ellipsoid): for a 50 km route the flattening
 error is below 1e-4 relative (``(L / 2R)^2``), far under the vertex spacing of any GIS file.
+Lengths are taken on the ellipsoid surface (GIS lines carry no height): 1.6e-5 shorter per 100 m
+of terrain height, 8 cm over 5 km at 1000 m.
 """
 
 from __future__ import annotations
@@ -19,7 +21,7 @@ from sqlalchemy.orm import Session
 from gcs.db.geo import Route
 from gcs.geo.formats import RouteLines
 
-__all__ = ["RouteParams", "enu_lines", "line_lengths", "list_routes", "mission_defaults", "route_feature",
+__all__ = ["RouteParams", "enu_lines", "line_geometry", "line_lengths", "list_routes", "mission_defaults", "route_feature",
            "route_lines", "save_route"]
 
 
@@ -66,8 +68,9 @@ def line_lengths(lines: list[np.ndarray]) -> list[float]:
     return [float(np.sum(np.hypot(*np.diff(a, axis=0).T))) for a in metric]
 
 
-def _geometry(lines: list[np.ndarray]) -> dict[str, Any]:
-    coords = [np.round(a, 8).tolist() for a in lines]
+def line_geometry(lines: list[np.ndarray]) -> dict[str, Any]:
+    """GeoJSON LineString (one line) or MultiLineString of lon/lat lines."""
+    coords = [np.round(a, 9).tolist() for a in lines]  # 0.1 mm: a 1:50 rig route keeps its shape
     if len(coords) == 1:
         return {"type": "LineString", "coordinates": coords[0]}
     return {"type": "MultiLineString", "coordinates": coords}
@@ -93,7 +96,7 @@ def save_route(s: Session, parsed: RouteLines, params: RouteParams, source_file:
             d[k] = float(v)
     allpts = np.concatenate(parsed.lines)
     name = params.name or parsed.name or (source_file or "route")
-    row = Route(name=str(name)[:200], geometry=_geometry(parsed.lines), length_m=float(sum(line_lengths(parsed.lines))),
+    row = Route(name=str(name)[:200], geometry=line_geometry(parsed.lines), length_m=float(sum(line_lengths(parsed.lines))),
                 vertices=int(len(allpts)), min_lon=float(allpts[:, 0].min()), min_lat=float(allpts[:, 1].min()),
                 max_lon=float(allpts[:, 0].max()), max_lat=float(allpts[:, 1].max()),
                 source_file=(source_file or None) and str(source_file)[:255], source_format=parsed.format,
