@@ -23,6 +23,7 @@ export function alertNed(a) {
 
 const POLL_MS = 2000;
 const ROUTES_MS = 30000;
+const COVERAGE_MS = 10000;
 
 export class CourseMap {
   constructor({ onAlertClick, onRoute } = {}) {
@@ -266,7 +267,7 @@ export class CourseMap {
     this.ensureMode();
     this.drawLive();
     this.drawAlerts();
-    if (this.flightId != null) this.loadCoverage(this.flightId);
+    if (this.flightId != null) this.maybeLoadCoverage(this.flightId);
     if (!this.userMoved && !this.follow) this.fit(false);
   }
 
@@ -278,6 +279,15 @@ export class CourseMap {
     } catch (err) {
       if (err.status !== 404) console.warn('flight load failed', err);
     }
+  }
+
+  /** Coverage is computed by the server against the stored routes: none without routes, and at
+   * most every COVERAGE_MS (it changes as fast as the aircraft flies a footprint, not faster). */
+  maybeLoadCoverage(fid) {
+    const now = Date.now();
+    if (!(this.routes.features || []).length || now - (this.coverageAt || 0) < COVERAGE_MS) return;
+    this.coverageAt = now;
+    this.loadCoverage(fid);
   }
 
   async loadCoverage(fid) {
