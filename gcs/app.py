@@ -113,6 +113,9 @@ def create_app(settings: GCSSettings | None = None, *, receiver_factory: Receive
     from gcs.api.geo import router as geo_router  # routes, patrol record, reports (issue #16)
 
     app.include_router(geo_router)
+    from gcs.api.tiles import router as tiles_router  # offline basemap tiles (issue #16)
+
+    app.include_router(tiles_router)
     _add_station_steps(app, settings, receiver_factory)
     if settings.dashboard if dashboard is None else dashboard:
         _mount_dashboard(app, settings)
