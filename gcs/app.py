@@ -718,6 +718,7 @@ def create_app(settings: GCSSettings | None = None, *, receiver_factory: Receive
     app.state.station = station
     app.state.stopping = threading.Event()
     from gcs.auth import install_auth, install_retention, live_keyring, safe_viz3d_address
+    from gcs.publish import install_publish
 
     keyring = live_keyring(settings)
     station.keyring = keyring  # type: ignore[attr-defined] - the receiver's (default_receiver)
@@ -742,6 +743,7 @@ def create_app(settings: GCSSettings | None = None, *, receiver_factory: Receive
             except RuntimeError as exc:
                 log.error("dashboard not served: %s", exc)
     install_retention(app, settings, keyring)
+    install_publish(app, settings)
     _install_http_guards(app, settings)
     return app
 

@@ -27,7 +27,9 @@ __all__ = [
     "DetectSettings",
     "EventSettings",
     "GCSSettings",
+    "MQTTSettings",
     "RetentionSettings",
+    "WebhookSettings",
     "load_settings",
     "parse_hostport",
 ]
@@ -108,6 +110,61 @@ class EventSettings(BaseModel):
     subscriber_queue: int = Field(500, ge=10, description="events buffered per subscriber before it is dropped")
 
 
+class MQTTSettings(BaseModel):
+    """Publishing alerts and vehicle state to an MQTT broker (:mod:`gcs.publish.mqtt`); off while
+    ``host`` is empty. Env: ``GCS_MQTT__HOST=broker``, ``GCS_MQTT__PASSWORD_FILE=/run/secrets/mqtt``."""
+
+    host: str = Field("", description="broker host name or address; empty = MQTT off")
+    port: int = Field(1883, ge=1, le=65535, description="broker port (8883 is the usual TLS port)")
+    client_id: str = Field("", description="MQTT client id (default: pipewatch-gcs-<host name>)")
+    topic_prefix: str = Field("pipewatch", min_length=1, max_length=64,
+                              description="first topic level: PREFIX/alerts, PREFIX/<vehicle>/state, PREFIX/availability")
+    qos: int = Field(1, ge=0, le=2, description="QoS of every message (1 = at least once; alerts are never sent "
+                     "at 0 unless asked: 0 loses what is in flight when the connection drops)")
+    keepalive_s: int = Field(30, ge=5, le=3600, description="MQTT keep-alive, s (the broker sends the last will "
+                             "after 1.5 x this without a packet)")
+    username: str | None = Field(None, max_length=256)
+    password: str | None = Field(None, max_length=1024, description="prefer password_file")
+    password_file: Path | None = Field(None, description="file holding the broker password (a Docker secret)")
+    tls: bool = Field(False, description="connect with TLS (implied by ca_file/cert_file)")
+    ca_file: Path | None = Field(None, description="CA bundle that signed the broker's certificate (default: system)")
+    cert_file: Path | None = Field(None, description="client certificate (PEM), for brokers that require one")
+    key_file: Path | None = Field(None, description="client certificate's private key (PEM)")
+    tls_insecure: bool = Field(False, description="do not check the broker's host name against its certificate "
+                               "(lab use only: anyone on the path can read and forge the alerts)")
+    queue_max: int = Field(10000, ge=10, le=1_000_000, description="messages kept while the broker is unreachable; "
+                           "beyond, the oldest is dropped (counted in gcs_mqtt_dropped_total, logged)")
+    state_every_s: float = Field(1.0, ge=0, description="PREFIX/<vehicle>/state at most this often per vehicle, s")
+    reconnect_max_s: float = Field(30.0, ge=0.1, description="longest wait between reconnection attempts, s")
+
+    def read_password(self) -> str | None:
+        """``password``, or the first line of ``password_file``; raises ValueError naming the file."""
+        if self.password_file is None:
+            return self.password
+        try:
+            return Path(self.password_file).read_text().strip()
+        except OSError as exc:
+            raise ValueError(f"{self.password_file}: cannot read the MQTT password ({exc})") from exc
+
+
+class WebhookSettings(BaseModel):
+    """Delivering alerts to HTTP receivers (:mod:`gcs.publish.webhooks`); receivers are stored in the
+    database (``/api/v1/admin/webhooks``), these are the station-wide limits."""
+
+    enabled: bool = Field(True, description="deliver to the stored receivers")
+    max_attempts: int = Field(6, ge=1, le=20, description="attempts per delivery before it is given up")
+    backoff_s: float = Field(2.0, gt=0, description="first retry delay, s; doubled per attempt, with full jitter")
+    backoff_max_s: float = Field(300.0, gt=0, description="longest retry delay, s")
+    timeout_s: float = Field(10.0, gt=0, le=120, description="connect + response timeout of one attempt, s")
+    cooldown_s: float = Field(300.0, ge=0, description="per receiver and alert: after a delivery, further events "
+                              "of the same alert within this time are not sent (a flickering alert pages once)")
+    workers: int = Field(2, ge=1, le=16, description="delivery threads")
+    queue_max: int = Field(10000, ge=10, description="deliveries waiting at most; beyond, new ones fail (logged)")
+    allow_private_targets: bool = Field(False, description="allow receivers on loopback, private, link-local or "
+                                        "reserved addresses (off: the station cannot be used to reach its own "
+                                        "network, e.g. a cloud metadata service; on for a receiver on the LAN)")
+
+
 class GCSSettings(BaseSettings):
     """Everything the ground station needs to run."""
 
@@ -148,6 +205,8 @@ class GCSSettings(BaseSettings):
     events: EventSettings = Field(default_factory=EventSettings)
     auth: AuthSettings = Field(default_factory=AuthSettings)
     retention: RetentionSettings = Field(default_factory=RetentionSettings)
+    mqtt: MQTTSettings = Field(default_factory=MQTTSettings)
+    webhooks: WebhookSettings = Field(default_factory=WebhookSettings)
 
     @field_validator("http", "udp")
     @classmethod
