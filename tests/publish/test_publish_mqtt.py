@@ -141,8 +141,8 @@ def test_vehicle_state_is_retained_and_coalesces_while_down(broker: Broker, tmp_
         bus.publish("vehicle.online", {"vehicle_id": "uav/1", "flight_id": 3})
         for i in range(50):
             bus.publish("telemetry", {"vehicle_id": "uav/1", "telemetry": {"i": i}, "navigator": None})
-        # the head is being sent (kept: it is the broker's next); the 50 telemetry states behind it became one
-        wait_for(lambda: len(pub.outbox) == 2 and b'"i":49' in pub.outbox._items[-1].payload, 10,
+        # 51 states became one (two if the sender held the first as the broker's next when the rest came)
+        wait_for(lambda: len(pub.outbox) in (1, 2) and b'"i":49' in pub.outbox._items[-1].payload, 10,
                  "the states coalesced into one")
         broker.start()
         wait_for(lambda: len(pub.outbox) == 0, 20, "the state to be sent")
