@@ -27,11 +27,13 @@ $(MAVPROXY):
 	$(MAVPROXY_VENV)/bin/pip install -q pymavlink pyserial pynmeagps defusedxml numpy
 
 # System packages the tests use: Chromium for the dashboard's browser tests, docker-compose to
-# validate docker-compose.yml (no daemon needed), Caddy for the TLS reverse-proxy test. PostgreSQL comes from scripts/postgres.sh.
+# validate docker-compose.yml (no daemon needed), Caddy for the TLS reverse-proxy test, Mosquitto
+# for the MQTT tests (tests/publish starts its own broker on a free port; the package's service is not used). PostgreSQL comes from scripts/postgres.sh.
 system-deps: open3d-deps
 	@scripts/apt-install.sh /usr/bin/chromium chromium
 	@scripts/apt-install.sh /usr/bin/docker-compose docker-compose
 	@scripts/apt-install.sh /usr/bin/caddy caddy
+	@scripts/apt-install.sh /usr/sbin/mosquitto mosquitto
 
 # Open3D (tests/render2's ray caster, the benchmark's plane peer) links libusb-1.0, which a fresh
 # Debian does not have: without it `import open3d` fails ("libusb-1.0.so.0: cannot open shared object").

@@ -729,6 +729,9 @@ def create_app(settings: GCSSettings | None = None, *, receiver_factory: Receive
     install_problem_handlers(app)
     install_auth(app, settings, keyring)
     app.include_router(build_router())
+    from gcs.api.webhooks import router as webhooks_router
+
+    app.include_router(webhooks_router)
     app.add_api_route("/healthz", healthz, methods=["GET"], include_in_schema=False)
     app.add_api_route("/metrics", metrics, methods=["GET"], include_in_schema=False)
     if settings.dashboard if dashboard is None else dashboard:

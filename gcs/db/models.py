@@ -312,3 +312,51 @@ class VehicleKey(Base):
     retired_at: Mapped[float | None] = mapped_column(Double)
     retired_by: Mapped[str | None] = mapped_column(String(128))
     note: Mapped[str | None] = mapped_column(Text)
+
+
+# ================================================================ webhooks (gcs.publish.webhooks)
+# The receiver's secret is stored in clear: the station needs it to sign each body (HMAC). The
+# API never returns it after creation; database backups must be protected like the key files.
+
+
+class WebhookReceiver(Base):
+    """An HTTP endpoint that gets alert messages matching its filters (docs/integrations.md)."""
+
+    __tablename__ = "webhook_receivers"
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True, autoincrement=True)
+    name: Mapped[str] = mapped_column(String(128))
+    url: Mapped[str] = mapped_column(String(2048))
+    secret: Mapped[str] = mapped_column(String(256))
+    events: Mapped[list[Any]] = mapped_column(JSON, doc="new | update | end | status")
+    classes: Mapped[list[Any] | None] = mapped_column(JSON, doc="alert classes; null = all")
+    min_score: Mapped[float | None] = mapped_column(Double)
+    vehicle_id: Mapped[str | None] = mapped_column(String(64))
+    route: Mapped[str | None] = mapped_column(String(128))
+    statuses: Mapped[list[Any] | None] = mapped_column(JSON, doc="alert statuses; null = all but permitted")
+    enabled: Mapped[bool] = mapped_column(Boolean, default=True)
+    created_at: Mapped[float] = mapped_column(Double)
+    created_by: Mapped[str | None] = mapped_column(String(128))
+
+
+class WebhookDelivery(Base):
+    """One message to one receiver: its attempts and outcome (the delivery log)."""
+
+    __tablename__ = "webhook_deliveries"
+    __table_args__ = (Index("ix_webhook_deliveries_receiver_created", "receiver_id", "created_at"),)
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True, autoincrement=True)
+    delivery_id: Mapped[str] = mapped_column(String(36), unique=True)
+    receiver_id: Mapped[int] = mapped_column(ForeignKey("webhook_receivers.id", ondelete="CASCADE"))
+    alert_id: Mapped[int | None] = mapped_column(Integer, doc="no foreign key: the log outlives purged alerts")
+    event: Mapped[str] = mapped_column(String(16))
+    status: Mapped[str] = mapped_column(String(16), index=True, doc="pending | delivered | failed")
+    attempts: Mapped[int] = mapped_column(Integer, default=0)
+    http_status: Mapped[int | None] = mapped_column(Integer)
+    error: Mapped[str | None] = mapped_column(Text)
+    latency_ms: Mapped[float | None] = mapped_column(Double, doc="of the last attempt")
+    created_at: Mapped[float] = mapped_column(Double)
+    updated_at: Mapped[float] = mapped_column(Double)
+    delivered_at: Mapped[float | None] = mapped_column(Double)
+    next_attempt_at: Mapped[float | None] = mapped_column(Double)
+    payload: Mapped[dict[str, Any]] = mapped_column(JSON, doc="the body, kept to retry after a restart")

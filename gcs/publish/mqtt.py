@@ -23,6 +23,7 @@ DUP flag) before the sender moves on, so a consumer may see it twice (QoS 1 is a
 
 from __future__ import annotations
 
+import contextlib
 import json
 import logging
 import re
@@ -161,10 +162,8 @@ class MQTTPublisher:
         if self.connected.is_set():
             info = self.client.publish(self.topic("availability"), b"offline", qos=max(self.settings.qos, 1),
                                        retain=True)
-            try:
+            with contextlib.suppress(RuntimeError, ValueError):
                 info.wait_for_publish(max(0.1, deadline - time.monotonic()))
-            except (RuntimeError, ValueError):
-                pass
         self.client.disconnect()
         self.client.loop_stop()
 

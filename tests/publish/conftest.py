@@ -59,9 +59,9 @@ class Broker:
             try:
                 socket.create_connection(("127.0.0.1", self.port), timeout=0.2).close()
                 return
-            except OSError:
+            except OSError as exc:
                 if self.proc.poll() is not None or time.monotonic() > deadline:
-                    raise RuntimeError(f"mosquitto did not start: {(self.dir / 'mosquitto.log').read_text()}")
+                    raise RuntimeError(f"mosquitto did not start: {(self.dir / 'mosquitto.log').read_text()}") from exc
                 time.sleep(0.02)
 
     def stop(self) -> None:
@@ -125,6 +125,53 @@ class Recorder:
 @pytest.fixture
 def recorder(broker: Broker) -> Iterator[Recorder]:
     r = Recorder(broker.port, "pipewatch/#")
+    r.start()
+    yield r
+    r.stop()
+
+
+@dataclass
+class Receiver:
+    """An HTTP receiver on 127.0.0.1: answers each POST with the next of ``codes`` (then 200)
+    and keeps (headers, body) of every request."""
+
+    codes: list[int] = field(default_factory=list)
+    requests: list[tuple[dict[str, str], bytes]] = field(default_factory=list)
+    server: Any = None
+
+    @property
+    def url(self) -> str:
+        return f"http://127.0.0.1:{self.server.server_address[1]}/hook"
+
+    def start(self) -> None:
+        from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
+
+        rec = self
+
+        class Handler(BaseHTTPRequestHandler):
+            def do_POST(self) -> None:  # noqa: N802 - http.server's name
+                body = self.rfile.read(int(self.headers.get("Content-Length", "0")))
+                rec.requests.append(({k.lower(): v for k, v in self.headers.items()}, body))
+                code = rec.codes.pop(0) if rec.codes else 200
+                self.send_response(code)
+                self.send_header("Content-Length", "2")
+                self.end_headers()
+                self.wfile.write(b"ok")
+
+            def log_message(self, *a: Any) -> None:
+                pass
+
+        self.server = ThreadingHTTPServer(("127.0.0.1", 0), Handler)
+        threading.Thread(target=self.server.serve_forever, daemon=True).start()
+
+    def stop(self) -> None:
+        self.server.shutdown()
+        self.server.server_close()
+
+
+@pytest.fixture
+def receiver() -> Iterator[Receiver]:
+    r = Receiver()
     r.start()
     yield r
     r.stop()
