@@ -40,6 +40,24 @@ services:
       start_period: 10s
     restart: unless-stopped
 
+  mosquitto:
+    # MQTT broker for alerts (pipewatch/alerts), vehicle state and availability (docs/integrations.md).
+    # Reachable inside the compose network only (anonymous there); to publish 1883/8883 to a control
+    # room, give it TLS and passwords first (docs/integrations.md "Broker") and set GCS_MQTT__USERNAME,
+    # GCS_MQTT__PASSWORD_FILE and GCS_MQTT__TLS on the gcs service.
+    image: eclipse-mosquitto:2
+    command: ["mosquitto", "-c", "/mosquitto-no-auth.conf"]
+    expose:
+      - "1883"
+    networks:
+      - backend
+    healthcheck:
+      test: ["CMD", "mosquitto_sub", "-t", "$$SYS/broker/uptime", "-C", "1", "-W", "3"]
+      interval: 10s
+      timeout: 5s
+      retries: 5
+    restart: unless-stopped
+
   keys:
     # one-shot: the aircraft's link key, made once and kept in the keys volume
     <<: *image
@@ -67,6 +85,9 @@ services:
       # behind the TLS proxy: its X-Forwarded-For/-Proto are believed (and only its), cookies Secure
       GCS_TRUSTED_PROXIES: 172.30.80.10
       GCS_AUTH__COOKIE_SECURE: always
+      # alerts and vehicle state to the broker (the station keeps working, queueing, while it is down)
+      GCS_MQTT__HOST: mosquitto
+      GCS_MQTT__PORT: "1883"
     secrets:
       - postgres_password
     expose:
@@ -83,6 +104,8 @@ services:
         condition: service_healthy
       keys:
         condition: service_completed_successfully
+      mosquitto:
+        condition: service_started
     healthcheck:
       test: ["CMD", "python", "-c", "import sys, urllib.request; sys.exit(0 if urllib.request.urlopen('http://127.0.0.1:8000/healthz', timeout=3).status == 200 else 1)"]
       interval: 10s
