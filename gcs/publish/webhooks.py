@@ -64,6 +64,17 @@ class _Receiver:
     filter: ReceiverFilter
 
 
+@dataclass
+class _Pending:
+    """A delivery not finished, as the workers need it (saves reading its row per attempt)."""
+
+    receiver_id: int
+    delivery_id: str
+    event: str
+    payload: dict[str, Any]
+    attempts: int
+
+
 def body_of(payload: dict[str, Any]) -> bytes:
     """The exact bytes sent (and signed) for a stored payload."""
     return json.dumps(payload, separators=(",", ":"), sort_keys=True, default=_json_default).encode()
@@ -84,6 +95,7 @@ class WebhookDispatcher:
         self._tie = itertools.count()
         self._receivers: list[_Receiver] | None = None
         self._cooldown: dict[tuple[int, int, str], float] = {}
+        self._pending: dict[int, _Pending] = {}  # delivery row id -> what its attempts need
         self._threads: list[threading.Thread] = []
         self._http = httpx.Client(timeout=settings.timeout_s, follow_redirects=False, trust_env=False)
         m = metrics or Registry()
@@ -169,6 +181,7 @@ class WebhookDispatcher:
         payload = {**message, "delivery_id": delivery_id, "timestamp": time.time(), "receiver": receiver_id,
                    "event": event}
         d = self.store.add_delivery(receiver_id, alert_id, event, payload, delivery_id)
+        self._pending[d.id] = _Pending(receiver_id, delivery_id, event, payload, 0)
         if schedule:
             self._schedule(d.id, time.time())
         return d.id
@@ -187,6 +200,7 @@ class WebhookDispatcher:
             if len(self._heap) >= self.settings.queue_max:
                 log.error("webhooks: %d deliveries waiting; delivery %d failed", len(self._heap), row_id)
                 self.store.update_delivery(row_id, status="failed", error="delivery queue full", next_attempt_at=None)
+                self._pending.pop(row_id, None)
                 return
             heapq.heappush(self._heap, (due, next(self._tie), row_id))
             self._cond.notify()
@@ -216,25 +230,43 @@ class WebhookDispatcher:
 
     def attempt(self, row_id: int, retry: bool = True) -> dict[str, Any] | None:
         """One HTTP attempt of delivery ``row_id``; records it; re-queues it when it should be
-        retried (``retry``); returns the row's new values (None if it is gone)."""
-        d = self.store.delivery(row_id)
-        r = self.store.receiver(d.receiver_id) if d is not None else None
-        if d is None or r is None or d.status != "pending":
+        retried (``retry``); returns the row's new values (None if it or its receiver is gone)."""
+        d = self._pending.get(row_id) or self._load(row_id)
+        r = self._receiver(d.receiver_id) if d is not None else None
+        if d is None or r is None:
+            self._pending.pop(row_id, None)
             return None
         body = body_of(d.payload)
-        n = d.attempts + 1
+        d.attempts += 1
         code, error, latency = self._post(r.url, r.secret, body, d.delivery_id, float(d.payload["timestamp"]), d.event)
-        values = self._outcome(n, code, error, latency, retry)
+        values = self._outcome(d.attempts, code, error, latency, retry)
         if values["status"] == "delivered" and d.event != "test" and d.payload.get("time"):
             self.m_latency.observe(max(0.0, time.time() - float(d.payload["time"])))
         self.store.update_delivery(row_id, **values)
         if values["status"] == "pending":
             self._schedule(row_id, values["next_attempt_at"])
-        else:
-            self.m_done.inc(outcome=values["status"])
-            if values["status"] == "failed":
-                log.warning("webhook %d (%s): delivery %s failed: %s", r.id, r.name, d.delivery_id, values["error"])
+            return values
+        self._pending.pop(row_id, None)
+        self.m_done.inc(outcome=values["status"])
+        if values["status"] == "failed":
+            log.warning("webhook %d (%s): delivery %s failed: %s", r.id, r.name, d.delivery_id, values["error"])
         return values
+
+    def _load(self, row_id: int) -> _Pending | None:
+        row = self.store.delivery(row_id)
+        if row is None or row.status != "pending":
+            return None
+        d = _Pending(row.receiver_id, row.delivery_id, row.event, row.payload, row.attempts)
+        self._pending[row_id] = d
+        return d
+
+    def _receiver(self, receiver_id: int) -> _Receiver | None:
+        """From the cache of enabled receivers (a deleted one is not there), else the database."""
+        for r in self.receivers():
+            if r.id == receiver_id:
+                return r
+        row = self.store.receiver(receiver_id)
+        return _Receiver(row.id, row.name, row.url, row.secret, ReceiverFilter.of(row)) if row is not None else None
 
     def _post(self, url: str, secret: str, body: bytes, delivery_id: str, timestamp: float,
               event: str) -> tuple[int | None, str | None, float | None]:
