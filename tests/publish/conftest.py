@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import getpass
 import json
 import socket
 import subprocess
@@ -49,9 +50,12 @@ class Broker:
         if not self.port:
             self.port = free_port()
         conf = self.dir / "mosquitto.conf"
-        conf.write_text(f"listener {self.port} 127.0.0.1\nallow_anonymous true\npersistence true\n"
+        # user: mosquitto started as root drops to user "mosquitto", which cannot write the
+        # persistence file here -- and without it the recorder's session is lost at a restart
+        conf.write_text(f"user {getpass.getuser()}\nlistener {self.port} 127.0.0.1\nallow_anonymous true\n"
+                        f"persistence true\n"
                         f"persistence_location {self.dir}/\nautosave_interval 0\nmax_queued_messages 100000\n"
-                        "log_type error\nlog_type warning\n")
+                        "log_type error\nlog_type warning\nlog_type notice\nlog_type information\nconnection_messages true\nlog_timestamp_format %H:%M:%S\n")
         log = open(self.dir / "mosquitto.log", "ab")  # noqa: SIM115 - owned by the process
         self.proc = subprocess.Popen([str(MOSQUITTO), "-c", str(conf)], stdout=log, stderr=log)
         deadline = time.monotonic() + 10

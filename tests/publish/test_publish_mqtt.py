@@ -101,7 +101,13 @@ def test_broker_outage_mid_flight_loses_nothing_and_keeps_order(tmp_path: Path, 
         queued = len(pub.outbox)
         threading.Event().wait(OUTAGE_S)  # the outage itself (the scenario), not a synchronisation
         broker.start()
-        wait_for(lambda: len(_alert_messages(recorder)) == _published(app), 60, "every alert message after reconnect")
+        try:
+            wait_for(lambda: len(_alert_messages(recorder)) == _published(app), 60, "every alert message after reconnect")
+        except AssertionError as exc:
+            raise AssertionError(f"{exc}: received {len(_alert_messages(recorder))} of {_published(app)} "
+                                 f"({dict(app.state.bus.published)}), outbox {len(pub.outbox)}, "
+                                 f"connected {pub.connected.is_set()}, recorder {recorder.client.is_connected()}, "
+                                 f"{app.state.metrics.render().count('gcs_mqtt_published_total')}") from None
         wait_for(lambda: len(pub.outbox) == 0, 20, "the outbox to drain")
         ended = {m["id"] for m in _alert_messages(recorder) if m["type"] == "end"}
         _check_order(_alert_messages(recorder), ended)
