@@ -163,3 +163,36 @@ def test_vehicle_state_is_retained_and_coalesces_while_down(broker: Broker, tmp_
         assert late.json_on(topic)[-1]["telemetry"] == {"i": 49}
     finally:
         late.stop()
+
+
+WILL_SCRIPT = """
+import sys, threading
+from gcs.config import MQTTSettings
+from gcs.events import EventBus
+from gcs.publish.mqtt import MQTTPublisher
+pub = MQTTPublisher(MQTTSettings(host="127.0.0.1", port=int(sys.argv[1]), keepalive_s=5), EventBus())
+pub.start()
+pub.connected.wait(20)
+print("connected", flush=True)
+threading.Event().wait()
+"""
+
+
+def test_last_will_says_offline_when_the_station_dies(broker: Broker) -> None:
+    import signal
+    import subprocess
+    import sys
+
+    rec = Recorder(broker.port, "pipewatch/availability")
+    rec.start()
+    proc = subprocess.Popen([sys.executable, "-c", WILL_SCRIPT, str(broker.port)], stdout=subprocess.PIPE, text=True)
+    try:
+        assert proc.stdout is not None and proc.stdout.readline().strip() == "connected"
+        wait_for(lambda: (b"online" in [p for _, p, _ in rec.messages]), 10, "availability online")
+        proc.send_signal(signal.SIGKILL)  # no clean stop: only the broker's last will can tell
+        proc.wait(10)
+        wait_for(lambda: rec.messages[-1][1] == b"offline", 20, "the last will")
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        rec.stop()

@@ -160,3 +160,23 @@ def test_private_targets_are_refused_unless_allowed(tmp_path: Path, receiver: Re
         d = admin.post(f"/api/v1/admin/webhooks/{hook['id']}/test").json()
         assert d["status"] == "failed" and "non-public address (127.0.0.1)" in d["error"], d
         assert receiver.requests == []
+
+
+def test_a_pending_delivery_resumes_after_a_restart(tmp_path: Path, receiver: Receiver) -> None:
+    slow = {**FAST, "backoff_s": 3600, "backoff_max_s": 3600, "max_attempts": 5}  # next try: after the restart
+    a = make_app(tmp_path, webhooks=slow)
+    add_people(a)
+    receiver.codes = [500]
+    with TestClient(a):
+        admin = login(a, "ada")
+        hook = _add(admin, receiver.url)
+        _alert(a, "new")
+        wait_for(lambda: _log(admin, hook) and _log(admin, hook)[0]["attempts"] == 1, 20, "the first attempt")
+        assert _log(admin, hook)[0]["status"] == "pending"
+    b = make_app(tmp_path, webhooks=slow)
+    with TestClient(b):
+        admin = login(b, "ada")
+        wait_for(lambda: _log(admin, hook)[0]["status"] == "delivered", 20, "the resumed delivery")
+        d = _log(admin, hook)[0]
+        assert d["attempts"] == 2 and len(receiver.requests) == 2
+        assert receiver.requests[0][1] == receiver.requests[1][1], "the same signed body"
