@@ -69,7 +69,10 @@ def _subscriber(port: int, arrivals: dict[int, float]) -> paho.Client:
     c = paho.Client(paho.CallbackAPIVersion.VERSION2, client_id="bench-sub")
     c.on_connect = lambda cl, *a: cl.subscribe("pipewatch/alerts", qos=1)
     c.on_subscribe = lambda *a: ready.set()
-    c.on_message = lambda _c, _u, m: arrivals.setdefault(json.loads(m.payload)["id"], time.time())
+    def on_message(_c: Any, _u: Any, m: Any) -> None:
+        arrivals.setdefault(json.loads(m.payload)["id"], time.time())
+
+    c.on_message = on_message
     c.connect("127.0.0.1", port)
     c.loop_start()
     ready.wait(10)

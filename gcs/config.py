@@ -135,7 +135,8 @@ class MQTTSettings(BaseModel):
     queue_max: int = Field(10000, ge=10, le=1_000_000, description="messages kept while the broker is unreachable; "
                            "beyond, the oldest is dropped (counted in gcs_mqtt_dropped_total, logged)")
     state_every_s: float = Field(1.0, ge=0, description="PREFIX/<vehicle>/state at most this often per vehicle, s")
-    reconnect_max_s: float = Field(30.0, ge=0.1, description="longest wait between reconnection attempts, s")
+    reconnect_max_s: float = Field(30.0, ge=1, description="longest wait between reconnection attempts, s "
+                                   "(paho doubles the wait from 1 s up to this)")
 
     def read_password(self) -> str | None:
         """``password``, or the first line of ``password_file``; raises ValueError naming the file."""

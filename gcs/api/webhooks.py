@@ -31,6 +31,10 @@ Event = Literal["new", "update", "end", "status"]
 ClassName = Literal["excavator", "truck", "car", "person", "unknown"]
 
 
+def _new_only() -> list[Event]:
+    return ["new"]
+
+
 class WebhookBody(BaseModel):
     """A new receiver. Filters left out (null) do not filter (see gcs.publish.filters)."""
 
@@ -39,7 +43,7 @@ class WebhookBody(BaseModel):
     name: str = Field(min_length=1, max_length=128)
     url: str = Field(min_length=8, max_length=2048, description="http(s) URL the alerts are POSTed to")
     secret: str | None = Field(None, min_length=16, max_length=256, description="HMAC key; default: generated")
-    events: list[Event] = Field(default_factory=lambda: ["new"], min_length=1, max_length=4)
+    events: list[Event] = Field(default_factory=_new_only, min_length=1, max_length=4)
     classes: list[ClassName] | None = Field(None, max_length=5)
     min_score: float | None = Field(None, ge=0, le=1)
     vehicle_id: str | None = Field(None, min_length=1, max_length=64)

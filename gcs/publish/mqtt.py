@@ -101,7 +101,7 @@ class MQTTPublisher:
             if s.tls_insecure:
                 log.warning("MQTT: tls_insecure -- the broker's certificate host name is not checked (lab use)")
                 c.tls_insecure_set(True)
-        c.reconnect_delay_set(min_delay=min(1, s.reconnect_max_s), max_delay=max(1, int(s.reconnect_max_s)))
+        c.reconnect_delay_set(min_delay=1, max_delay=max(1, round(s.reconnect_max_s)))
         c.max_inflight_messages_set(1)
         c.on_connect = self._on_connect
         c.on_disconnect = self._on_disconnect

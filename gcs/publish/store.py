@@ -54,8 +54,11 @@ class WebhookStore:
 
     def delete_receiver(self, rid: int) -> bool:
         with Session(self.engine) as s, s.begin():
+            if s.get(WebhookReceiver, rid) is None:
+                return False
             s.execute(delete(WebhookDelivery).where(WebhookDelivery.receiver_id == rid))
-            return s.execute(delete(WebhookReceiver).where(WebhookReceiver.id == rid)).rowcount > 0
+            s.execute(delete(WebhookReceiver).where(WebhookReceiver.id == rid))
+            return True
 
     def add_delivery(self, receiver_id: int, alert_id: int | None, event: str, payload: dict[str, Any],
                      delivery_id: str | None = None) -> WebhookDelivery:

@@ -28,7 +28,7 @@ def free_port() -> int:
         return int(s.getsockname()[1])
 
 
-def wait_for(cond: Callable[[], bool], timeout: float, what: str) -> None:
+def wait_for(cond: Callable[[], object], timeout: float, what: str) -> None:
     """Poll ``cond`` until true; fail naming ``what`` after ``timeout`` s (a deadline, not a sleep)."""
     deadline = time.monotonic() + timeout
     while not cond():

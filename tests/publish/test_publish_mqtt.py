@@ -19,7 +19,7 @@ from gcs.metrics import Registry
 from gcs.publish.mqtt import MQTTPublisher
 
 #: Length of the broker outage of the regular test, s. Any outage longer than one reconnect
-#: attempt (reconnect_max_s = 0.5 s here) proves the same thing as the issue's 30 s -- the
+#: attempt (reconnect_max_s = 1 s here) proves the same thing as the issue's 30 s -- the
 #: station queues, reconnects, sends in order -- and CI is 2 busy cores; run with
 #: PIPEWATCH_MQTT_OUTAGE_S=30 for the issue's figure.
 OUTAGE_S = float(os.environ.get("PIPEWATCH_MQTT_OUTAGE_S", "3"))
@@ -27,7 +27,7 @@ ALERT_EVENTS = ("alert.new", "alert.update", "alert.end", "alert.status")
 
 
 def _app(tmp: Path, broker: Broker) -> Any:
-    return make_app(tmp, mqtt={"host": "127.0.0.1", "port": broker.port, "reconnect_max_s": 0.5},
+    return make_app(tmp, mqtt={"host": "127.0.0.1", "port": broker.port, "reconnect_max_s": 1},
                     alerts={"end_after_s": 0.5})
 
 
@@ -123,7 +123,7 @@ def test_outbox_bound_drops_oldest_counts_them_and_sends_the_rest_in_order(broke
                                                                           recorder: Recorder) -> None:
     broker.stop()
     bus, reg = EventBus(), Registry()
-    pub = MQTTPublisher(MQTTSettings(host="127.0.0.1", port=broker.port, queue_max=10, reconnect_max_s=0.5), bus, reg)
+    pub = MQTTPublisher(MQTTSettings(host="127.0.0.1", port=broker.port, queue_max=10, reconnect_max_s=1), bus, reg)
     pub.start()
     try:
         for aid in range(1, 26):
@@ -140,7 +140,7 @@ def test_outbox_bound_drops_oldest_counts_them_and_sends_the_rest_in_order(broke
 
 def test_vehicle_state_is_retained_and_coalesces_while_down(broker: Broker, tmp_path: Path) -> None:
     bus = EventBus()
-    pub = MQTTPublisher(MQTTSettings(host="127.0.0.1", port=broker.port, state_every_s=0, reconnect_max_s=0.5), bus)
+    pub = MQTTPublisher(MQTTSettings(host="127.0.0.1", port=broker.port, state_every_s=0, reconnect_max_s=1), bus)
     broker.stop()
     pub.start()
     try:
