@@ -52,6 +52,8 @@ __all__ = ["WebhookDispatcher", "body_of"]
 log = logging.getLogger(__name__)
 
 RETRY_STATUS = frozenset({408, 425, 429})
+#: Receivers are read from the database again after this long, s.
+RECEIVERS_TTL_S = 30.0
 LATENCY_BUCKETS = (0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 2, 5, 10, 30)
 
 
@@ -94,6 +96,7 @@ class WebhookDispatcher:
         self._heap: list[tuple[float, int, int]] = []  # (due, tie, delivery row id)
         self._tie = itertools.count()
         self._receivers: list[_Receiver] | None = None
+        self._receivers_at = 0.0
         self._cooldown: dict[tuple[int, int, str], float] = {}
         self._pending: dict[int, _Pending] = {}  # delivery row id -> what its attempts need
         self._threads: list[threading.Thread] = []
@@ -131,11 +134,13 @@ class WebhookDispatcher:
         self._receivers = None
 
     def receivers(self) -> list[_Receiver]:
+        """The enabled receivers, cached; read again after :meth:`reload` or after
+        :data:`RECEIVERS_TTL_S` (another station process on the same database may change them)."""
         rs = self._receivers
-        if rs is None:
+        if rs is None or time.monotonic() - self._receivers_at > RECEIVERS_TTL_S:
             rs = [_Receiver(r.id, r.name, r.url, r.secret, ReceiverFilter.of(r))
                   for r in self.store.receivers(enabled_only=True)]
-            self._receivers = rs
+            self._receivers, self._receivers_at = rs, time.monotonic()
         return rs
 
     # ------------------------------------------------------------- intake
