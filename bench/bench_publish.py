@@ -148,7 +148,8 @@ def run(n: int, rate: float, webhooks: bool = True) -> int:
     deadline = time.monotonic() + 30
     while (len(mqtt_in) < n or (webhooks and len(hook_in) < n)) and time.monotonic() < deadline:
         time.sleep(0.05)
-    print(f"publish latency from the alert's commit, {n} alerts at {rate:g}/s (MQTT QoS 1, webhook 1 receiver):")
+    what = "webhook: 1 receiver" if webhooks else "no webhooks"
+    print(f"publish latency from the alert's commit, {n} alerts at {rate:g}/s (MQTT QoS 1, {what}):")
     p95 = _stats("MQTT", commits, mqtt_in)
     if webhooks:
         _stats("webhook", commits, hook_in)
