@@ -74,6 +74,7 @@ class MQTTPublisher:
         # the reader only moves events to the outbox: its bus queue is a burst buffer, the outbox the bound
         self._sub = bus.subscribe(("alert", "vehicle", "telemetry"), maxsize=max(settings.queue_max, 10000))
         self._unreachable_logged = False
+        self.last_error: str | None = None  # why the last connection attempt failed (None: connected)
         m = metrics or Registry()
         self.m_dropped = m.counter("gcs_mqtt_dropped_total", "MQTT messages dropped: outbox full while the "
                                    "broker was unreachable (oldest first)")
@@ -114,6 +115,7 @@ class MQTTPublisher:
 
     def _on_connect(self, client: paho.Client, _userdata: Any, _flags: Any, reason: Any, _props: Any) -> None:
         if getattr(reason, "is_failure", False):
+            self.last_error = f"refused: {reason}"
             log.error("MQTT broker %s:%d refused the connection: %s", self.settings.host, self.settings.port, reason)
             return
         log.info("MQTT connected to %s:%d (%d messages waiting)", self.settings.host, self.settings.port,
@@ -122,10 +124,12 @@ class MQTTPublisher:
         with self._ack_cond:
             self._not_waited.add(info.mid)
         self._unreachable_logged = False
+        self.last_error = None
         self.connected.set()
         self.outbox.wake()
 
     def _on_connect_fail(self, _client: paho.Client, _userdata: Any) -> None:
+        self.last_error = "unreachable (connection or TLS handshake failed)"
         if not self._unreachable_logged:
             self._unreachable_logged = True
             log.warning("MQTT broker %s:%d unreachable; queueing (at most %d messages), retrying",

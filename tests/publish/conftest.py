@@ -45,6 +45,7 @@ class Broker:
     dir: Path
     port: int = 0
     proc: subprocess.Popen | None = None
+    listener_conf: str = "allow_anonymous true\n"  # what follows the listener line (TLS, passwords)
 
     def start(self) -> None:
         if not self.port:
@@ -52,7 +53,7 @@ class Broker:
         conf = self.dir / "mosquitto.conf"
         # user: mosquitto started as root drops to user "mosquitto", which cannot write the
         # persistence file here -- and without it the recorder's session is lost at a restart
-        conf.write_text(f"user {getpass.getuser()}\nlistener {self.port} 127.0.0.1\nallow_anonymous true\n"
+        conf.write_text(f"user {getpass.getuser()}\nlistener {self.port} 127.0.0.1\n{self.listener_conf}"
                         f"persistence true\n"
                         f"persistence_location {self.dir}/\nautosave_interval 0\nmax_queued_messages 100000\n"
                         "log_type error\nlog_type warning\nlog_type notice\nlog_type information\nconnection_messages true\nlog_timestamp_format %H:%M:%S\n")
