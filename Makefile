@@ -49,6 +49,7 @@ demo: setup
 
 bench: setup open3d-deps
 	$(PIP) install -q -c constraints.txt -e ".[bench]"
+	@scripts/apt-install.sh /usr/sbin/mosquitto mosquitto
 	@for b in bench/bench_*.py; do echo "== $$b"; $(PY) $$b || exit 1; done
 
 # Retrain the shipped cascades from seeds (gcs/models/README.md: recipe, numbers, ~20 min of

@@ -47,6 +47,8 @@ def _free_port() -> int:
 
 
 def _broker(tmp: Path) -> tuple[subprocess.Popen, int]:
+    if not Path("/usr/sbin/mosquitto").exists():
+        raise SystemExit("bench_publish: /usr/sbin/mosquitto is missing (make system-deps installs it)")
     port = _free_port()
     conf = tmp / "mosquitto.conf"
     conf.write_text(f"listener {port} 127.0.0.1\nallow_anonymous true\npersistence false\n")
