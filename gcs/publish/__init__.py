@@ -32,7 +32,10 @@ def install_publish(app: FastAPI, settings: Any) -> None:
     if settings.mqtt.host:
         from gcs.publish.mqtt import MQTTPublisher
 
-        mqtt = MQTTPublisher(settings.mqtt, app.state.bus, app.state.metrics)
+        try:
+            mqtt = MQTTPublisher(settings.mqtt, app.state.bus, app.state.metrics)
+        except (ValueError, OSError) as exc:  # unreadable password file, bad CA/cert file ...
+            log.error("MQTT is off: %s", str(exc).splitlines()[0] if str(exc) else type(exc).__name__)
     from gcs.publish.webhooks import WebhookDispatcher
 
     hooks = WebhookDispatcher(app.state.engine, app.state.bus, settings.webhooks, app.state.metrics)

@@ -196,3 +196,11 @@ def test_last_will_says_offline_when_the_station_dies(broker: Broker) -> None:
         if proc.poll() is None:
             proc.kill()
         rec.stop()
+
+
+def test_an_unreadable_password_file_turns_mqtt_off_not_the_station(tmp_path: Path, caplog: Any) -> None:
+    app = make_app(tmp_path, mqtt={"host": "127.0.0.1", "username": "gcs", "password_file": str(tmp_path / "nope")})
+    assert app.state.mqtt is None
+    assert any("MQTT is off" in r.getMessage() and "nope" in r.getMessage() for r in caplog.records)
+    with TestClient(app) as c:
+        assert c.get("/healthz").status_code == 200
