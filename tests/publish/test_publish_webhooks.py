@@ -47,13 +47,15 @@ def test_a_new_alert_is_delivered_signed(app: Any, receiver: Receiver) -> None:
     hook = _add(admin, receiver.url, events=["new", "end"])
     fly(app)
     wait_for(lambda: len(receiver.requests) >= 2, 30, "the new and end deliveries")
-    headers, body = receiver.requests[0]
+    by_type = {json.loads(b)["type"]: (h, b) for h, b in receiver.requests}  # 2 workers: any order
+    assert set(by_type) == {"new", "end"}, list(by_type)
+    headers, body = by_type["new"]
     assert verify(SECRET, body, headers["x-pipewatch-signature-256"])
     assert not verify("another-secret-16chars", body, headers["x-pipewatch-signature-256"])
     msg = json.loads(body)
     assert msg["type"] == "new" and msg["after"]["id"] == msg["id"] and msg["before"] is None
     assert headers["x-pipewatch-delivery"] == msg["delivery_id"] and int(headers["x-pipewatch-timestamp"]) > 0
-    assert json.loads(receiver.requests[1][1])["type"] == "end"
+    assert verify(SECRET, by_type["end"][1], by_type["end"][0]["x-pipewatch-signature-256"])
     wait_for(lambda: all(d["status"] == "delivered" for d in _log(admin, hook)), 10, "the log to say delivered")
     d = _log(admin, hook)[-1]
     assert d["http_status"] == 200 and d["attempts"] == 1 and d["latency_ms"] > 0 and d["alert_id"] == msg["id"]
