@@ -215,8 +215,8 @@ class MQTTPublisher:
     def _send_loop(self) -> None:
         while not self._stop.is_set():
             msg = self.outbox.peek(timeout=0.5)
-            if msg is None or not self.connected.wait(0.5):
-                continue
+            if msg is None or not self.connected.wait(0.5) or not self.outbox.is_head(msg):
+                continue  # (re-peek: the outbox may have dropped it while the broker was away)
             if self._send(msg):
                 self.outbox.pop(msg)
                 kind = "alerts" if msg.topic.endswith("/alerts") else "state"

@@ -84,6 +84,11 @@ class Outbox:
                 self._waiting.pop(msg.topic, None)  # being sent: a newer state queues behind it
             return msg
 
+    def is_head(self, msg: Message) -> bool:
+        """Is ``msg`` still the oldest message (not dropped since it was peeked)?"""
+        with self._cond:
+            return bool(self._items) and self._items[0] is msg
+
     def pop(self, msg: Message) -> None:
         """Remove ``msg`` (sent) if it is still the head (it is not if it was dropped meanwhile)."""
         with self._cond:
