@@ -28,13 +28,16 @@ $(MAVPROXY):
 
 # System packages the tests use: Chromium for the dashboard's browser tests, docker-compose to
 # validate docker-compose.yml (no daemon needed), Caddy for the TLS reverse-proxy test, poppler's
-# pdftoppm to check the patrol report's PDF and Pango for WeasyPrint (gcs.report). PostgreSQL comes from scripts/postgres.sh.
+# pdftoppm to check the patrol report's PDF and Pango for WeasyPrint (gcs.report), Mosquitto for the
+# MQTT tests (tests/publish starts its own broker on a free port; the package's service is not used).
+# PostgreSQL comes from scripts/postgres.sh.
 system-deps: open3d-deps
 	@scripts/apt-install.sh /usr/bin/chromium chromium
 	@scripts/apt-install.sh /usr/bin/docker-compose docker-compose
 	@scripts/apt-install.sh /usr/bin/caddy caddy
 	@scripts/apt-install.sh pdftoppm poppler-utils
 	@ldconfig -p 2>/dev/null | grep -q 'libpango-1.0.so.0 ' || scripts/apt-install.sh libpango-1.0.so.0 libpango-1.0-0 libpangoft2-1.0-0
+	@scripts/apt-install.sh /usr/sbin/mosquitto mosquitto
 
 # Open3D (tests/render2's ray caster, the benchmark's plane peer) links libusb-1.0, which a fresh
 # Debian does not have: without it `import open3d` fails ("libusb-1.0.so.0: cannot open shared object").
@@ -50,6 +53,7 @@ demo: setup
 
 bench: setup open3d-deps
 	$(PIP) install -q -c constraints.txt -e ".[bench]"
+	@scripts/apt-install.sh /usr/sbin/mosquitto mosquitto
 	@for b in bench/bench_*.py; do echo "== $$b"; $(PY) $$b || exit 1; done
 
 # Retrain the shipped cascades from seeds (gcs/models/README.md: recipe, numbers, ~20 min of

@@ -116,6 +116,11 @@ def create_app(settings: GCSSettings | None = None, *, receiver_factory: Receive
     from gcs.api.tiles import router as tiles_router  # offline basemap tiles (issue #16)
 
     app.include_router(tiles_router)
+    from gcs.api.webhooks import router as webhooks_router  # admin webhooks (issue #17)
+    from gcs.publish import install_publish
+
+    app.include_router(webhooks_router)
+    install_publish(app, settings)
     _add_station_steps(app, settings, receiver_factory)
     if settings.dashboard if dashboard is None else dashboard:
         _mount_dashboard(app, settings)
