@@ -314,7 +314,6 @@ class VehicleKey(Base):
     note: Mapped[str | None] = mapped_column(Text)
 
 
-from gcs.db import geo as _geo_tables  # noqa: E402,F401 - registers routes / track_points (issue #16) on Base
 # ================================================================ webhooks (gcs.publish.webhooks)
 # The receiver's secret is stored in clear: the station needs it to sign each body (HMAC). The
 # API never returns it after creation; database backups must be protected like the key files.
@@ -361,3 +360,6 @@ class WebhookDelivery(Base):
     delivered_at: Mapped[float | None] = mapped_column(Double)
     next_attempt_at: Mapped[float | None] = mapped_column(Double)
     payload: Mapped[dict[str, Any]] = mapped_column(JSON, doc="the body, kept to retry after a restart")
+
+
+from gcs.db import geo as _geo_tables  # noqa: E402,F401 - registers routes / track_points (issue #16) on Base
