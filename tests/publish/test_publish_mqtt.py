@@ -9,8 +9,8 @@ from pathlib import Path
 from typing import Any
 
 from appkit import fly, frames, make_app
-from conftest import Broker, Recorder, wait_for
 from fastapi.testclient import TestClient
+from pubkit import Broker, Recorder, wait_for
 
 from gcs.config import MQTTSettings
 from gcs.events import EventBus

@@ -8,7 +8,7 @@ from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import pytest
-from conftest import MOSQUITTO, Broker, wait_for
+from pubkit import MOSQUITTO, Broker, wait_for
 
 from gcs.config import MQTTSettings
 from gcs.events import EventBus

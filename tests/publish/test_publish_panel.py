@@ -9,7 +9,7 @@ import sys
 from collections.abc import Callable
 from pathlib import Path
 
-from conftest import Receiver, wait_for
+from pubkit import Receiver, wait_for
 
 from gcs.demo import ProcessGroup, wait_for_http
 from gcs.publish.signing import verify

@@ -10,8 +10,8 @@ from typing import Any
 
 import pytest
 from appkit import add_people, fly, login, make_app
-from conftest import Receiver, wait_for
 from fastapi.testclient import TestClient
+from pubkit import Receiver, wait_for
 
 from gcs.publish.signing import verify
 
