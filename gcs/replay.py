@@ -213,6 +213,11 @@ def replay_main(argv: list[str]) -> int:
         for s, h in old.items():
             signal.signal(s, h)
     dt = time.monotonic() - t0
+    if stats["frames_sent"] and not stats.get("handshakes"):
+        print(f"gcs replay: the ground station at {gcs[0]}:{gcs[1]} accepted nothing of {stats['frames_sent']} "
+              "frames: it never answered the link handshake (wrong or unknown key, or no station on that port)",
+              file=sys.stderr)
+        return 1
     print(f"replayed {stats['frames_sent']} frames of {args.flight} to {gcs[0]}:{gcs[1]} in {dt:.1f} s "
           f"(flight key {stats['flight_key']}; datagrams {stats.get('datagrams_sent', '?')}, "
           f"images {stats.get('images_sent', '?')})")

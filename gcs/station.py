@@ -265,6 +265,8 @@ class GroundStation:
                 lambda: float(sum(1 for v in list(self.vehicles.values()) if v.online)))
         self.m_link = {k: m.gauge(f"gcs_link_{k}", f"link statistic {k} per vehicle (gcs.ingest)") for k in
                        ("fps", "loss_pct", "latency_ms_p50", "latency_ms_p95", "kbps")}
+        m.gauge("gcs_link_rejected_datagrams", "datagrams refused per source address and reason since the start "
+                "(unknown_key, wrong_key, unauthenticated; gcs/ingest/rejected.py)", self._rejected_samples)
         self._classifier_lock = threading.Lock()
 
     # ------------------------------------------------------------ lifecycle
@@ -743,6 +745,22 @@ class GroundStation:
             if isinstance(v, dict):
                 out[str(k)] = v
         return out
+
+    def rejected_sources(self) -> list[dict[str, Any]]:
+        """The receiver's refused datagrams per source and reason (``[]`` without a receiver)."""
+        rx = self.receiver
+        try:
+            s = rx.stats() if rx is not None and hasattr(rx, "stats") else {}
+        except Exception as exc:  # noqa: BLE001 - a stopped receiver answers nothing
+            log.debug("receiver stats failed: %s", exc)
+            return []
+        rows = s.get("rejected_sources") if isinstance(s, dict) else None
+        return [r for r in rows if isinstance(r, dict)] if isinstance(rows, list) else []
+
+    def _rejected_samples(self) -> dict[tuple[tuple[str, str], ...], float]:
+        """``gcs_link_rejected_datagrams{reason, source}`` at scrape time."""
+        return {(("reason", str(r["reason"])), ("source", str(r["source"]))): float(r["count"])
+                for r in self.rejected_sources()}
 
     # --------------------------------------------------------------- access
     def vehicle(self, vehicle_id: str) -> VehicleState | None:

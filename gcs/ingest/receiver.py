@@ -51,6 +51,7 @@ from typing import Any
 from pydantic import ValidationError
 
 from gcs.ingest.reassembly import FinishedFrame, FrameTracker
+from gcs.ingest.rejected import RejectedSources
 from gcs.ingest.stats import VehicleStats
 from gcs.ingest.types import ReceivedFrame
 from onboard.camera import CalibrationError, CameraModel
@@ -173,6 +174,7 @@ class Receiver:
         self.on_frame = on_frame
         self.config = config or ReceiverConfig()
         self.global_counts: dict[str, int] = dict.fromkeys(GLOBAL_COUNTERS, 0)
+        self.rejected = RejectedSources()  # refused datagrams per source (gcs/ingest/rejected.py)
         self._vehicles: dict[str, _Vehicle] = {}
         self._transport: asyncio.DatagramTransport | None = None
         self._loop: asyncio.AbstractEventLoop | None = None
@@ -263,6 +265,7 @@ class Receiver:
             d["calibrated"] = v.camera is not None
             out["vehicles"][vid] = d
         out["global"]["uptime_s"] = round(now - self._started, 3)
+        out["rejected_sources"] = self.rejected.snapshot()
         return out
 
     def unaccounted(self) -> int:
@@ -306,7 +309,7 @@ class Receiver:
         if h.from_ground or h.type not in AIR_TYPES:
             g["wrong_direction"] += 1
             return
-        v = self._authenticate(data, h)
+        v = self._authenticate(data, h, addr)
         if v is None:
             return
         st = v.stats
@@ -330,19 +333,22 @@ class Receiver:
             st.address = f"{addr[0]}:{addr[1]}"
         st.on_datagram(h.seq, len(data), now)
 
-    def _authenticate(self, data: bytes, h: Any) -> _Vehicle | None:
-        """The vehicle of an authentic datagram (or, insecure, of a well-formed one); counts refusals."""
+    def _authenticate(self, data: bytes, h: Any, addr: Any = None) -> _Vehicle | None:
+        """The vehicle of an authentic datagram (or, insecure, of a well-formed one); counts refusals
+        (also per source address: ``self.rejected``)."""
         g = self.global_counts
         if h.authenticated:
             entry = self.keyring.get(h.key_id)
             if entry is None:
                 g["unknown_key"] += 1
+                self.rejected.note(addr, "unknown_key", h.vehicle_id)
                 return None
             v = self._vehicle(entry.vehicle_id)
             if v is None:
                 return None
             if entry.vehicle_id != h.vehicle_id or not verify(data, h, entry.key):
                 v.stats.c["auth_failures"] += 1
+                self.rejected.note(addr, "wrong_key", h.vehicle_id)
                 return None
             v.key = entry
             return v
@@ -352,6 +358,7 @@ class Receiver:
                 known.stats.c["auth_failures"] += 1
             else:
                 g["unauthenticated"] += 1
+            self.rejected.note(addr, "unauthenticated", h.vehicle_id)
             return None
         return self._vehicle(h.vehicle_id)
 

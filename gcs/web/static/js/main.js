@@ -6,6 +6,7 @@ import { LiveView } from './live.js';
 import { CourseMap } from './map.js';
 import { $, el, setText } from './util.js';
 import { VehiclePanel } from './vehicle.js';
+import { RejectedSources } from './rejected.js';
 
 dropUrlToken();
 
@@ -14,10 +15,11 @@ const vehicle = new VehiclePanel();
 const alerts = new AlertsPanel({ onSelect: () => {} });
 const map = new CourseMap({ onAlertClick: (id) => alerts.openDetail(id), onRoute: (id, data) => vehicle.onTrack(id, data.track) });
 const stream = new EventStream();
+const rejected = new RejectedSources($('#link-rejected'));
 const vehicles = new Map();
 let current = null;
 
-window.gcs = { live, vehicle, alerts, map, stream, vehicles };  // for the console and the tests
+window.gcs = { live, vehicle, alerts, map, stream, vehicles, rejected };  // for the console and the tests
 
 // -------------------------------------------------------------------- auth
 // Not logged in (or the session ended): the server's login form, which comes back here.
@@ -193,6 +195,8 @@ document.addEventListener('keydown', (ev) => {
 setInterval(() => setText('clock', new Date().toISOString().slice(11, 19) + ' UTC'), 1000);
 setText('clock', new Date().toISOString().slice(11, 19) + ' UTC');
 setInterval(loadVehicles, 5000);
+setInterval(() => rejected.refresh(), 5000);
+rejected.refresh();
 
 stream.connect();
 loadVehicles().then(() => { if (!current) alerts.reload(); });
