@@ -12,8 +12,12 @@ Thesis Eq. 5-1 measures the distance of a point to the *line* through the segmen
 When the pipeline is not in view (occluded by the intruder itself, out of the field of view
 at a bend), :class:`RouteMemory` supplies the route seen earlier: every detected segment is
 stored in the world frame while the pose is known and brought back into the current camera
-frame. Without a pose, the last camera-frame segments are held for ``hold_s`` seconds (the
-aircraft moves a small fraction of the right-of-way width in that time at survey speed).
+frame. Without a pose, the last camera-frame segments (those the frame before also saw) are held
+for ``hold_s`` seconds (the aircraft moves a small fraction of the right-of-way width in that time at survey speed).
+
+A stretch becomes route only when a second frame's sighting agrees with it (issue 20: a hose the
+aircraft's detector took for pipe in one frame became remembered route, and objects beside the
+hose were then judged against a pipe that is not there). See :meth:`RouteMemory.add`.
 """
 
 from __future__ import annotations
@@ -25,7 +29,7 @@ import numpy as np
 
 from onboard.geometry import Pose
 
-__all__ = ["RouteMemory", "horizontal_segment_distance", "segment_distances"]
+__all__ = ["RouteMemory", "horizontal_segment_distance", "overlap_stretch", "segment_distances"]
 
 
 def horizontal_segment_distance(points: np.ndarray, segments: np.ndarray, normal: np.ndarray | None) -> np.ndarray:
@@ -65,6 +69,34 @@ def segment_distances(points: np.ndarray, segments: np.ndarray, normal: np.ndarr
 class _Stored:
     endpoints: np.ndarray  # (2, 3) world frame
     t: float
+    frame: int = 0  # the add() call that saw it
+
+
+def overlap_stretch(seg: np.ndarray, earlier: np.ndarray, tol: float) -> tuple[np.ndarray, float]:
+    """The part of ``seg`` ``(2, 3)`` that each of the ``(K, 2, 3)`` ``earlier`` segments confirms.
+
+    For each earlier segment: ``seg`` clipped to the stretch that projects onto it, and the length
+    of that stretch, 0 where it is shorter than ``tol`` or where either end of it lies farther
+    than ``tol`` (metres, 3D) from the earlier segment. Returns ``((K, 2, 3) pieces, (K,) lengths)``.
+    """
+    e = np.asarray(earlier, dtype=np.float64).reshape(-1, 2, 3)
+    a, ab = e[:, 0], e[:, 1] - e[:, 0]  # (K, 3)
+    l2 = np.einsum("ki,ki->k", ab, ab)
+    l2 = np.where(l2 > 0, l2, np.inf)
+    u = np.einsum("kji,ki->kj", seg[None, :, :] - a[:, None, :], ab) / l2[:, None]  # (K, 2) seg ends on earlier
+    du = u[:, 1] - u[:, 0]
+    safe = np.where(np.abs(du) > 1e-12, du, 1e-12)
+    lo = np.clip(np.minimum(u[:, 0], u[:, 1]), 0.0, 1.0)
+    hi = np.clip(np.maximum(u[:, 0], u[:, 1]), 0.0, 1.0)
+    w = np.clip(np.stack([(lo - u[:, 0]) / safe, (hi - u[:, 0]) / safe], axis=1), 0.0, 1.0)  # (K, 2) along seg
+    w = np.where(np.abs(du)[:, None] > 1e-12, np.sort(w, axis=1), np.array([0.0, 1.0]))
+    pieces = seg[0][None, None, :] + w[..., None] * (seg[1] - seg[0])[None, None, :]  # (K, 2, 3)
+    length = np.linalg.norm(pieces[:, 1] - pieces[:, 0], axis=1)
+    # (K, 2): each end of a piece to its own earlier segment
+    t = np.clip(np.einsum("kji,ki->kj", pieces - a[:, None, :], ab) / l2[:, None], 0.0, 1.0)
+    dist = np.linalg.norm(pieces - (a[:, None, :] + t[..., None] * ab[:, None, :]), axis=2)
+    ok = (length >= tol) & (dist.max(axis=1) <= tol)
+    return pieces, np.where(ok, length, 0.0)
 
 
 @dataclass
@@ -73,16 +105,28 @@ class RouteMemory:
 
     ``merge_tol`` (metres): a new segment whose two endpoints are already within this
     distance of the stored route adds nothing and is skipped, so the memory grows with the
-    length of pipeline flown over, not with the number of frames.
+    length of pipeline flown over, not with the number of frames. A new stretch is *pending*
+    until a sighting in a later frame, within ``confirm_s``, agrees with it to ``merge_tol``
+    (:func:`overlap_stretch`); only the stretch both saw becomes route. ``confirm_s`` = 2 s: at
+    survey speed a stretch of pipe stays in view for many seconds (footprint length over ground
+    speed: ~1 m at 0.05-0.1 m/s on the rig, 10-20 s), so a real pipe is seen again one frame
+    period later (>= 1 frame/s even on a capped link), while the station may skip frames when
+    detection falls behind; a hose the aircraft's detector reports in one frame is never confirmed.
     """
 
     merge_tol: float = 0.01
     max_age_s: float = 600.0
     hold_s: float = 1.0
+    confirm_s: float = 2.0
     max_segments: int = 5000
+    max_pending: int = 2000
     _segments: list[_Stored] = field(default_factory=list)
+    _pending: list[_Stored] = field(default_factory=list)
+    _frames: int = 0
     _last_cam: np.ndarray | None = None
     _last_cam_t: float = -np.inf
+    _prev_cam: np.ndarray | None = None
+    _prev_cam_t: float = -np.inf
     _lock: threading.Lock = field(default_factory=threading.Lock)
 
     def add(self, segments: np.ndarray, t: float, pose: Pose | None) -> None:
@@ -91,18 +135,46 @@ class RouteMemory:
         if seg.shape[0] == 0:
             return
         with self._lock:
-            self._last_cam, self._last_cam_t = seg.copy(), t
+            self._hold_camera(seg, t)
             if pose is None:
                 return
             world = pose.apply(seg.reshape(-1, 3)).reshape(-1, 2, 3)
+            self._frames += 1
             stored = self._world_array()
-            for s in world:
-                if stored.shape[0]:
-                    d = horizontal_segment_distance(s, stored, None)
-                    if float(d.max()) <= self.merge_tol:
-                        continue
-                self._segments.append(_Stored(s, t))
+            fresh = [s for s in world
+                     if not stored.shape[0] or float(horizontal_segment_distance(s, stored, None).max()) > self.merge_tol]
+            self._pending = [p for p in self._pending if t - p.t <= self.confirm_s and p.t <= t]
+            for s in fresh:
+                piece = self._confirmed_piece(s)
+                if piece is not None:
+                    self._segments.append(_Stored(piece, t, self._frames))
+            self._pending.extend(_Stored(s, t, self._frames) for s in fresh)
+            del self._pending[:-self.max_pending]
             self._expire(t)
+
+    def _hold_camera(self, seg: np.ndarray, t: float) -> None:
+        """Keep the stretches of this frame's camera-frame ``seg`` that the previous frame (within
+        ``hold_s``) also saw: the pose-less fallback of :meth:`in_camera` (between two frames the
+        camera moves a few mm at survey speed, well inside ``merge_tol``)."""
+        prev, self._prev_cam, prev_t, self._prev_cam_t = self._prev_cam, seg.copy(), self._prev_cam_t, t
+        if prev is None or not 0.0 <= t - prev_t <= self.hold_s:
+            return
+        pieces = []
+        for s in seg:
+            cand, length = overlap_stretch(s, prev, self.merge_tol)
+            if float(length.max()) > 0:
+                pieces.append(cand[int(np.argmax(length))])
+        if pieces:
+            self._last_cam, self._last_cam_t = np.stack(pieces), t
+
+    def _confirmed_piece(self, seg: np.ndarray) -> np.ndarray | None:
+        """The longest stretch of ``seg`` an earlier frame's pending sighting agrees with, or None."""
+        earlier = [p.endpoints for p in self._pending if p.frame < self._frames]
+        if not earlier:
+            return None
+        pieces, length = overlap_stretch(seg, np.stack(earlier), self.merge_tol)
+        best = int(np.argmax(length))
+        return pieces[best] if length[best] > 0 else None
 
     def _world_array(self) -> np.ndarray:
         if not self._segments:
@@ -125,7 +197,7 @@ class RouteMemory:
 
         With a pose: the world route brought into the camera, limited to segments within
         ``radius`` of ``near`` (camera-frame point, e.g. the view's footprint centre). Without:
-        the last frame's segments when they are younger than ``hold_s``.
+        the last frame's segments that the frame before it confirmed, when younger than ``hold_s``.
         """
         with self._lock:
             if pose is not None and self._segments:
@@ -142,5 +214,6 @@ class RouteMemory:
     def clear(self) -> None:
         with self._lock:
             self._segments.clear()
-            self._last_cam = None
-            self._last_cam_t = -np.inf
+            self._pending.clear()
+            self._last_cam = self._prev_cam = None
+            self._last_cam_t = self._prev_cam_t = -np.inf
