@@ -244,9 +244,11 @@ def demo_main(argv: list[str]) -> int:
         flights = 1
         while not stop["now"]:
             if not air_done and air.proc is not None and air.proc.poll() is not None:
-                if math.isfinite(args.end_hold) and flight_completed(data_dir / "flight" / "report.json"):
+                completed = flight_completed(data_dir / "flight" / "report.json")
+                if math.isfinite(args.end_hold) and (completed or air.proc.returncode == 0):
                     flights += 1
-                    print(f"  flight {flights - 1} completed; flying the route again (flight {flights})", flush=True)
+                    how = "completed" if completed else "ended (returned to launch or landed on command)"
+                    print(f"  flight {flights - 1} {how}; flying the route again (flight {flights})", flush=True)
                     air = group.start("aircraft", air_argv, logs)
                     continue
                 air_done = True

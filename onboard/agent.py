@@ -193,7 +193,8 @@ def telemetry_snapshot(tel: Any, offset: np.ndarray | None = None, origin: Local
     return {k: v for k, v in d.items() if v is not None}
 
 
-def navigator_snapshot(nav: Any, cmd: Any | None, override: str | None = None) -> dict[str, Any]:
+def navigator_snapshot(nav: Any, cmd: Any | None, override: str | None = None,
+                       max_offset: float | None = None) -> dict[str, Any]:
     """The ``navigator`` object of the link metadata.
 
     ``nav`` a :class:`~onboard.navigation.navigator.Navigator`, ``cmd`` its last
@@ -201,6 +202,8 @@ def navigator_snapshot(nav: Any, cmd: Any | None, override: str | None = None) -
     navigation frame, m (``frame`` says which: ``world`` = local NED, ``body`` =
     vehicle-centred, north-aligned). While the ground station has the vehicle returning
     (``override="rtl"``) the state is ``rtl``: the navigator is then not in control.
+    ``max_offset``: the largest cross-follow offset ``set_offset`` accepts (m, :func:`max_cross_follow`),
+    sent as ``offset_max_m`` so that the ground station's offset field offers only what is accepted.
     """
     c = nav.config
     d: dict[str, Any] = {
@@ -209,6 +212,8 @@ def navigator_snapshot(nav: Any, cmd: Any | None, override: str | None = None) -
         "offset_m": round(float(c.cross_follow), 4),
         "frame": c.frame,
     }
+    if max_offset is not None and math.isfinite(max_offset):
+        d["offset_max_m"] = round(float(max_offset), 4)
     if override is not None:
         d["navigator_state"] = nav.state.value
     if nav.holds:

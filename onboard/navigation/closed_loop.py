@@ -643,7 +643,7 @@ class ClosedLoop:
             self.origin.from_reference(tel.lat, tel.lon, tel.alt_amsl, tel.position, self.offset, "global_position")
         hb = None if tel.heartbeat_t is None else time.monotonic() - tel.heartbeat_t
         snap = (telemetry_snapshot(tel, self.offset, self.origin, hb),
-                navigator_snapshot(self.navigator, cmd, self.ground.override))
+                navigator_snapshot(self.navigator, cmd, self.ground.override, self.ground.max_offset))
         with self.state_lock:
             self._snapshot = snap
 

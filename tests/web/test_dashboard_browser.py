@@ -8,6 +8,7 @@ depth/stale -> nothing external, no console errors). Screenshots go to artifacts
 from __future__ import annotations
 
 import csv
+import re
 import subprocess
 import time
 import urllib.request
@@ -72,13 +73,10 @@ def test_2_live_frames_update_and_an_alert_appears(page_and_log, station: Statio
     wait_until(lambda: (s := _canvas_state(page))["drawn"] >= first["drawn"] + 2 and s["frame"] != first["frame"],
                30, what="live frames to keep updating")
     assert page.locator("#live-nosignal").is_hidden()
-    # a command goes over the link and its ack comes back to the panel (a replay has no
-    # navigator, so the aircraft side answers "unsupported")
-    page.click("#cmd-loiter")
-    page.wait_for_function(
-        "() => { const li = document.querySelector('#cmd-log li'); return li && !li.classList.contains('ack-wait'); }",
-        timeout=20_000)
-    assert "ack: unsupported" in page.locator("#cmd-log li").first.inner_text()
+    # a replay has no aircraft to command: shown as REPLAY, command buttons off (commands over the
+    # link and their acks: tests/web/test_commands_browser.py)
+    page.wait_for_function("() => document.getElementById('tm-mode').textContent === 'REPLAY'", timeout=20_000)
+    assert page.locator("#cmd-loiter").is_disabled() and page.locator("#cmd-rtl").is_disabled()
     # an alert appears in the list, with the new-alert cue (beep counter, badge)
     page.wait_for_selector("#alert-list .alert-item", timeout=60_000)
     t_alert = time.monotonic() - t0
@@ -180,7 +178,8 @@ def test_6_depth_view_then_stale_badge_when_frames_stop(page_and_log, station: S
     page.click("#view-rgb")
     # the replay ends: the last good frame stays, with a stale badge
     page.wait_for_selector("#live-stale:not([hidden])", timeout=60_000)
-    assert "STALE" in page.locator("#live-stale").inner_text()
+    # STALE while the vehicle is still online, "vehicle offline" from offline_after_s on
+    assert re.search(r"STALE|vehicle offline", page.locator("#live-stale").inner_text())
     assert page.locator("#live-canvas").get_attribute("data-frames-drawn") != "0"
     shot(page, "06-dashboard-stale.png")
 

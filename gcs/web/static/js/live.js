@@ -159,7 +159,15 @@ export class LiveView {
     const stale = hasFrame && (silentMs > STALE_MS || (this.lastMeta && this.lastMeta.stale));
     badge.hidden = !stale;
     this.wrap.classList.toggle('is-stale', Boolean(stale));
-    if (stale) badge.textContent = `STALE · last frame ${Math.round(silentMs / 1000)} s ago`;
+    const age = `last frame ${Math.round(silentMs / 1000)} s ago`;
+    if (stale) badge.textContent = this.online === false ? `vehicle offline · ${age}` : `STALE · ${age}`;
+    badge.classList.toggle('is-offline', this.online === false);
+  }
+
+  /** Online / offline (main.js): an offline vehicle's last image is labelled as such, not STALE. */
+  setOnline(online) {
+    this.online = online;
+    this.tick();
   }
 }
 

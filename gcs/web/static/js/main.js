@@ -4,7 +4,7 @@ import { AlertsPanel } from './alerts.js';
 import { EventStream, api, dropUrlToken, loginUrl, setUnauthorizedHandler } from './api.js';
 import { LiveView } from './live.js';
 import { CourseMap } from './map.js';
-import { $, el, setText } from './util.js';
+import { $, el, setText, timeOfDay } from './util.js';
 import { VehiclePanel } from './vehicle.js';
 import { RejectedSources } from './rejected.js';
 
@@ -65,8 +65,10 @@ function renderOnline() {
   const v = current ? vehicles.get(current) : null;
   const pill = $('#vehicle-online');
   const online = Boolean(v && v.online);
-  pill.textContent = current ? (online ? 'online' : 'offline') : 'no vehicle';
+  pill.textContent = current ? (online ? 'online' : v && v.last_seen ? `offline · last heard ${timeOfDay(v.last_seen)}` : 'offline') : 'no vehicle';
   pill.className = `pill ${online ? 'pill-ok' : 'pill-muted'}`;
+  vehicle.setOnline(online);
+  live.setOnline(online);
   setText('flight-label', v && v.flight_id != null ? `flight ${v.flight_id}` : '');
 }
 
@@ -183,6 +185,7 @@ document.addEventListener('keydown', (ev) => {
   }
   const actions = {
     d: () => live.toggleDepth(),
+    l: () => vehicle.command('loiter'),
     o: () => live.toggleOverlays(),
     f: () => map.fit(),
     m: () => alerts.toggleSound(),

@@ -4,6 +4,18 @@ import { api } from './api.js';
 import { $, el, fmt, num, pick, setText } from './util.js';
 
 const ACK_TIMEOUT_MS = 12000;  // the receiver retries for a few seconds before it reports a timeout
+const RTL_CONFIRM_MS = 5000;  // RTL needs a second press within this time
+
+/** Why an offset field value must not be sent (null: send it). ``max``: the aircraft's limit, m. */
+export function offsetProblem(raw, max) {
+  const text = String(raw ?? '').trim();
+  if (text === '') return 'Enter an offset in metres (nothing was sent).';
+  const metres = Number(text);
+  if (!Number.isFinite(metres)) return `"${text}" is not a number of metres (nothing was sent).`;
+  const range = max ? `0 < offset ≤ ${max.toFixed(3)} m` : 'offset > 0 m';
+  if (metres <= 0 || (max && metres > max)) return `The aircraft accepts ${range}, right of the pipe (nothing was sent).`;
+  return null;
+}
 
 /** Telemetry values under the names the aircraft may use (docs/protocol.md, MAVLink). */
 export function readTelemetry(t) {
@@ -56,6 +68,11 @@ export function readLink(s) {
   };
 }
 
+/** A recording replayed into the station (gcs replay): telemetry source "replay" or mode REPLAY. */
+function isReplay(t, mode) {
+  return Boolean((t && t.source === 'replay') || String(mode ?? '').toUpperCase() === 'REPLAY');
+}
+
 const NAV_PILL = { following: 'pill-ok', turning: 'pill-info', loitering: 'pill-warn', loiter: 'pill-warn', lost: 'pill-danger', searching: 'pill-warn' };
 
 export class VehiclePanel {
@@ -63,20 +80,94 @@ export class VehiclePanel {
     this.vehicle = null;
     this.pendingCommands = new Map();
     this.recentAcks = new Map();
+    this.online = false;
+    this.replay = false;
+    this.offsetMax = null;
+    this.rtlConfirmUntil = 0;
     for (const btn of document.querySelectorAll('.cmd-grid [data-command]')) {
-      btn.addEventListener('click', () => this.send(btn.dataset.command));
+      btn.addEventListener('click', () => this.command(btn.dataset.command));
     }
     $('#offset-form').addEventListener('submit', (ev) => {
       ev.preventDefault();
-      const metres = Number($('#offset-m').value);
-      if (!Number.isFinite(metres)) return;
-      this.send('offset', { metres });
+      this.submitOffset();
     });
+    $('#offset-m').addEventListener('input', () => { this.offsetTouched = true; this.showCommandError(''); });
     this.setEnabled(false);
   }
 
+  /** A command button or shortcut: RTL needs a second press within RTL_CONFIRM_MS. */
+  command(kind) {
+    if (!this.vehicle || this.replay) return;
+    const rtl = $('#cmd-rtl');
+    if (kind === 'rtl' && performance.now() > this.rtlConfirmUntil) {
+      this.rtlConfirmUntil = performance.now() + RTL_CONFIRM_MS;
+      rtl.textContent = 'Confirm RTL';
+      rtl.classList.add('confirming');
+      this.showCommandError(`Return to launch? Press RTL again within ${RTL_CONFIRM_MS / 1000} s to confirm.`, 'confirm');
+      setTimeout(() => this.resetRtl(), RTL_CONFIRM_MS);
+      return;
+    }
+    if (kind === 'rtl') this.resetRtl();
+    this.send(kind);
+  }
+
+  resetRtl() {
+    this.rtlConfirmUntil = 0;
+    const rtl = $('#cmd-rtl');
+    rtl.textContent = 'RTL';
+    rtl.classList.remove('confirming');
+    if ($('#cmd-error').dataset.kind === 'confirm') this.showCommandError('');
+  }
+
+  /** The offset field: only what the aircraft accepts (its offset_max_m), nothing sent when empty. */
+  submitOffset() {
+    const input = $('#offset-m');
+    const problem = offsetProblem(input.value, this.offsetMax);
+    input.setAttribute('aria-invalid', String(Boolean(problem)));
+    if (problem) { this.showCommandError(problem); return; }
+    this.showCommandError('');
+    this.send('offset', { metres: Number(input.value.trim()) });
+  }
+
+  showCommandError(text, kind = 'error') {
+    const node = $('#cmd-error');
+    node.textContent = text;
+    node.dataset.kind = text ? kind : '';
+    node.hidden = !text;
+  }
+
+  setOffsetLimit(max, current) {
+    const input = $('#offset-m');
+    if (max !== null && max > 0 && max !== this.offsetMax) {
+      this.offsetMax = max;
+      input.max = String(max);
+      input.min = '0.001';
+      input.step = '0.001';
+      setText('offset-range', `the aircraft accepts 0 < offset ≤ ${max.toFixed(3)} m (right of the pipe)`);
+      if (current !== null && document.activeElement !== input && !this.offsetTouched) input.value = current.toFixed(3);
+    }
+  }
+
   setEnabled(on) {
-    for (const b of document.querySelectorAll('#vehicle-panel [data-command]')) b.disabled = !on;
+    this.enabled = on;
+    const why = this.replay ? 'a replay: there is no aircraft to command' : !this.online ? 'the vehicle is offline' : '';
+    for (const b of document.querySelectorAll('#vehicle-panel [data-command]')) {
+      b.disabled = !on || Boolean(why);
+      b.dataset.why = why;
+      if (why) b.setAttribute('aria-description', why); else b.removeAttribute('aria-description');
+    }
+    setText('cmd-why', on && why ? `Commands off: ${why}.` : '');
+  }
+
+  /** Online / offline (main.js): an offline vehicle shows no live link figures. */
+  setOnline(online) {
+    if (online === this.online) return;
+    this.online = online;
+    this.setEnabled(Boolean(this.vehicle));
+    if (!online) {
+      for (const id of ['link-fps', 'link-loss', 'link-latency', 'link-kbps']) setText(id, '—');
+      setText('nav-reason', this.lastNav ? `${String(pick(this.lastNav, 'reason') ?? '') || '—'} (last heard)` : '—');
+    }
   }
 
   async setVehicle(id) {
@@ -136,10 +227,14 @@ export class VehiclePanel {
       const node = document.getElementById(id);
       if (node) node.title = own[key] === null && v[key] !== null ? 'from the camera pose (no autopilot telemetry)' : '';
     }
-    setText('tm-mode', v.mode ? String(v.mode).toUpperCase() : '—');
+    const replay = isReplay(t, v.mode);
+    if (replay !== this.replay) { this.replay = replay; this.setEnabled(Boolean(this.vehicle)); }
+    const mode = $('#tm-mode');
+    mode.textContent = v.mode ? String(v.mode).toUpperCase() : '—';
+    mode.classList.toggle('is-replay', replay);
     const armed = $('#tm-armed');
-    armed.textContent = v.armed === null ? '—' : v.armed ? 'ARMED' : 'disarmed';
-    armed.style.color = v.armed ? 'var(--danger)' : '';
+    armed.textContent = replay ? 'n/a (replay)' : v.armed === null ? '—' : v.armed ? 'ARMED' : 'disarmed';
+    armed.style.color = v.armed && !replay ? 'var(--danger)' : '';
     setText('tm-alt', fmt(v.alt, 2, 'm'));
     setText('tm-heading', v.heading === null ? '—' : `${v.heading.toFixed(0).padStart(3, '0')}°`);
     const arrow = $('#tm-heading-arrow');
@@ -157,6 +252,7 @@ export class VehiclePanel {
       setText('nav-reason', String(pick(nav, 'reason', 'why', 'detail') ?? '—'));
       const seen = pick(nav, 'pipeline', 'pipeline_visible', 'pipe_in_view');
       setText('nav-pipeline', seen === undefined ? '—' : seen ? 'in view' : 'not in view');
+      this.setOffsetLimit(num(pick(nav, 'offset_max_m')), num(pick(nav, 'offset_m')));
     }
   }
 
@@ -181,7 +277,7 @@ export class VehiclePanel {
       });
       // docs/api.md: the ack event carries the POST's request_id (older servers: command_id)
       const id = res ? res.request_id ?? res.command_id : undefined;
-      item.lastElementChild.textContent = 'sent, waiting for ack…';
+      item.children[1].textContent = 'sent, waiting for ack…';
       item.dataset.requestId = String(id);
       if (id !== undefined && id !== null) {
         this.pendingCommands.set(String(id), item);
@@ -192,13 +288,13 @@ export class VehiclePanel {
           if (this.pendingCommands.get(String(id)) === item) {
             this.pendingCommands.delete(String(id));
             item.className = 'ack-fail';
-            item.lastElementChild.textContent = 'no ack';
+            item.children[1].textContent = 'no ack';
           }
         }, ACK_TIMEOUT_MS);
       }
     } catch (err) {
       item.className = 'ack-fail';
-      item.lastElementChild.textContent = err.status ? `${err.status}: ${err.message}` : 'failed';
+      item.children[1].textContent = err.status ? `${err.status}: ${err.message}` : 'failed';
     }
   }
 
@@ -213,7 +309,10 @@ export class VehiclePanel {
     const result = String(d.result ?? 'ack');
     const ok = /^(ok|accepted|ack|done|success|applied)/i.test(result);
     item.className = ok ? 'ack-ok' : 'ack-fail';
-    item.lastElementChild.textContent = `ack: ${result}${typeof d.rtt_ms === 'number' ? ` (${Math.round(d.rtt_ms)} ms)` : ''}`;
-    if (d.message) item.title = String(d.message);
+    item.children[1].textContent = `ack: ${result}${typeof d.rtt_ms === 'number' ? ` (${Math.round(d.rtt_ms)} ms)` : ''}`;
+    if (d.message) {
+      item.title = String(d.message);
+      item.append(el('span', { class: 'ack-reason', text: String(d.message) }));  // the reason, shown
+    }
   }
 }
