@@ -823,6 +823,13 @@ def serve_main(argv: list[str] | None = None) -> int:
     except ValueError as exc:
         print(f"gcs serve: {exc}", file=sys.stderr)
         return 2
+    from gcs.ports import ports_problem
+
+    problem = ports_problem("gcs serve", [("HTTP", *settings.http_address, "--http"),
+                                          ("UDP", *settings.udp_address, "--udp")])
+    if problem:
+        print(problem, file=sys.stderr)
+        return 1
     os.umask(0o077)  # every file the server writes (journals, snapshots, keys) is its own only
     try:
         app = create_app(settings)

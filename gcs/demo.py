@@ -169,6 +169,23 @@ def aircraft_argv(py: str, scenario: str, udp: str, key_file: Path, data_dir: Pa
             "--sim-log", str(data_dir / "logs" / "autopilot.log"), *extra]
 
 
+def _alive(child: Child) -> bool:
+    return child.proc is not None and child.proc.poll() is None
+
+
+def _last_error(child: Child) -> str:
+    """The child's last 'gcs serve: ...' line (its one-line error), else its exit status."""
+    try:
+        lines = child.log_path.read_text(errors="replace").splitlines() if child.log_path else []
+    except OSError:
+        lines = []
+    for line in reversed(lines):
+        if line.startswith("gcs serve: "):
+            return line[len("gcs serve: "):]
+    code = child.proc.poll() if child.proc is not None else None
+    return f"exit status {code}" if code is not None else "no answer on /healthz"
+
+
 def flight_completed(report: Path) -> bool:
     """True when the aircraft's report says it flew the route to the end (not RTL, not stopped)."""
     try:
@@ -201,8 +218,26 @@ def _parser() -> argparse.ArgumentParser:
     return p
 
 
+def _ports_problem(args: argparse.Namespace) -> str | None:
+    """One line naming the first of the demo's ports another program holds (gcs/ports.py), or None."""
+    from gcs.config import parse_hostport
+    from gcs.ports import ports_problem
+
+    try:
+        ports = [("HTTP", *parse_hostport(args.http), "--http"), ("UDP", *parse_hostport(args.udp), "--udp")]
+        if args.viz3d != "off":
+            ports.append(("3D view", *parse_hostport(args.viz3d), "--viz3d"))
+    except ValueError as exc:
+        return f"demo: {exc}"
+    return ports_problem("demo", ports)
+
+
 def demo_main(argv: list[str]) -> int:
     args = _parser().parse_args(argv)
+    problem = _ports_problem(args)
+    if problem:
+        print(problem, file=sys.stderr)
+        return 1
     py = sys.executable
     data_dir = args.data_dir or Path(tempfile.mkdtemp(prefix="pipewatch-demo-"))
     data_dir.mkdir(parents=True, exist_ok=True)
@@ -223,8 +258,9 @@ def demo_main(argv: list[str]) -> int:
              "--key-file", str(key)],
             logs, env={"GCS_VIZ3D": args.viz3d},
         )
-        if not wait_for_http(f"http://{args.http}/healthz", 60.0, ok=(200, 503), alive=gcs):
-            print(f"demo: the ground station did not start; see {gcs.log_path}", file=sys.stderr)
+        if not wait_for_http(f"http://{args.http}/healthz", 60.0, ok=(200, 503), alive=gcs) or not _alive(gcs):
+            # (a server that answers while our child has exited is another program's: never report its URLs)
+            print(f"demo: the ground station did not start: {_last_error(gcs)} (log {gcs.log_path})", file=sys.stderr)
             return 1
         t_gcs = time.monotonic() - t0
         air_argv = aircraft_argv(py, args.scenario, args.udp, key, data_dir, args.aircraft_arg, args.end_hold)
