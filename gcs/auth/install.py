@@ -34,7 +34,7 @@ from gcs.auth.backend import AccountAuth, AuditMiddleware, AuthGate, CrossSiteGu
 from gcs.auth.ratelimit import LoginLimiter
 from gcs.auth.routes import build_auth_router
 from gcs.auth.settings import AuthSettings
-from gcs.auth.store import AuthError, AuthStore
+from gcs.auth.store import AuthError, AuthPrincipal, AuthStore
 from gcs.auth.vehicle_keys import LiveKeyring, VehicleKeyStore
 
 __all__ = ["KEY_DIR", "bootstrap_admin", "install_auth", "install_retention", "is_loopback", "live_keyring",
@@ -124,18 +124,40 @@ def _legacy_key_file(settings: Any) -> list[Path]:
 
 def static_tokens(settings: Any) -> dict[str, Any]:
     """Static bearer tokens: ``api_tokens_file`` (``token role [name]`` lines), else
-    ``DATA_DIR/api-token``, created on first start with one admin token (mode 0600, logged) so
-    that scripts have a credential before any account exists."""
+    ``DATA_DIR/api-token``: the admin token alone on one line, so that
+    ``Authorization: Bearer $(cat DATA_DIR/api-token)`` works; created on first start (mode 0600,
+    logged) so that scripts have a credential before any account exists."""
     path = getattr(settings, "api_tokens_file", None)
-    if path is None:
-        path = Path(settings.data_dir) / "api-token"
-        if not path.is_file():
-            path.parent.mkdir(parents=True, exist_ok=True)
-            fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
-            with os.fdopen(fd, "w") as f:
-                f.write(f"{secrets.token_urlsafe(32)} admin admin\n")
-            log.warning("created an admin API token in %s", path)
-    return load_static_tokens(path)
+    if path is not None:
+        return load_static_tokens(path)
+    path = Path(settings.data_dir) / "api-token"
+    if not path.is_file():
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o600)
+        with os.fdopen(fd, "w") as f:
+            f.write(f"{secrets.token_urlsafe(32)}\n")
+        log.warning("created an admin API token in %s", path)
+    return load_admin_token_file(path)
+
+
+def load_admin_token_file(path: Path) -> dict[str, Any]:
+    """``DATA_DIR/api-token``: one admin token. A file of the former ``TOKEN admin admin`` form
+    (which made ``$(cat api-token)`` an invalid bearer token) is rewritten to the token alone."""
+    try:
+        words = path.read_text().split()
+    except OSError as exc:
+        raise ValueError(f"{path}: cannot read the API token ({exc})") from exc
+    if len(words) == 3 and words[1:] == ["admin", "admin"]:
+        tmp = path.with_name(path.name + ".new")
+        fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o600)
+        with os.fdopen(fd, "w") as f:
+            f.write(words[0] + "\n")
+        os.replace(tmp, path)
+        log.info("%s: now holds the token alone (was 'TOKEN admin admin')", path)
+        words = words[:1]
+    if len(words) != 1 or len(words[0]) < 16:
+        raise ValueError(f"{path}: expected one API token (16 characters at least) alone on one line")
+    return {words[0]: AuthPrincipal.of_role("static:admin", "admin", "static")}
 
 
 def install_auth(app: FastAPI, settings: Any, keyring: LiveKeyring | None = None,
