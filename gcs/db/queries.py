@@ -361,11 +361,23 @@ def export_json(alerts: Iterator[Alert]) -> Iterator[str]:
     yield "]"
 
 
+def undo_status(session: Session, a: Alert) -> str | None:
+    """The status an operator's undo returns ``a`` to: the one before its latest status change
+    (issue 20: a mis-clicked Dismiss must be reversible), or None when it never changed. An undo
+    is itself a change, so undoing twice redoes."""
+    last = session.execute(select(AlertStatusChange).where(AlertStatusChange.alert_id == a.id,
+                                                           AlertStatusChange.old_status != AlertStatusChange.new_status)
+                           .order_by(AlertStatusChange.id.desc()).limit(1)).scalar_one_or_none()
+    return last.old_status if last is not None and last.new_status == a.status else None
+
+
 def change_status(session: Session, alert_id: int, status: str | None, note: str | None,
                   operator: str) -> tuple[Alert, AlertStatusChange]:
     """Apply an operator's status change and/or note with its audit row; commits.
 
-    Raises :class:`NotFound` or :class:`Conflict` (forbidden transition, nothing to change).
+    Allowed: :data:`ALLOWED_TRANSITIONS`, and back to the status before the latest change
+    (:func:`undo_status`). Raises :class:`NotFound` or :class:`Conflict` (forbidden transition,
+    nothing to change).
     """
     a = session.get(Alert, alert_id, with_for_update=session.bind.dialect.name == "postgresql")  # type: ignore[union-attr]
     if a is None:
@@ -374,8 +386,9 @@ def change_status(session: Session, alert_id: int, status: str | None, note: str
     new = status or old
     if status is None and note is None:
         raise Conflict("nothing to change: give status and/or note")
-    if new != old and new not in ALLOWED_TRANSITIONS.get(old, ()):
-        allowed = ", ".join(ALLOWED_TRANSITIONS.get(old, ())) or "none"
+    undo = undo_status(session, a)
+    if new != old and new not in ALLOWED_TRANSITIONS.get(old, ()) and new != undo:
+        allowed = ", ".join([*ALLOWED_TRANSITIONS.get(old, ()), *([f"{undo} (undo)"] if undo else [])]) or "none"
         raise Conflict(f"alert {alert_id} is {old!r}: cannot become {new!r} (allowed: {allowed})")
     now = time.time()
     change = AlertStatusChange(alert_id=a.id, at=now, operator=operator, old_status=old, new_status=new, note=note)

@@ -60,7 +60,8 @@ def test_api_end_to_end(db_url: str, tmp_path: Path) -> None:
         # operator status change, audit trail
         r = otto.patch(f"/api/v1/alerts/{aid}", json={"status": "acknowledged", "note": "crew sent"})
         assert r.status_code == 200 and r.json()["status_by"] == "otto"
-        assert otto.patch(f"/api/v1/alerts/{aid}", json={"status": "new"}).status_code == 409
+        assert otto.patch(f"/api/v1/alerts/{aid}", json={"status": "resolved"}).status_code == 200
+        assert otto.patch(f"/api/v1/alerts/{aid}", json={"status": "new"}).status_code == 409  # undo goes to acknowledged
         hist = otto.get(f"/api/v1/alerts/{aid}/history").json()
         assert hist["status_changes"][0]["operator"] == "otto" and len(hist["observations"]) >= 1
         rows = list(csv.reader(io.StringIO(otto.get("/api/v1/alerts/export?format=csv").text)))

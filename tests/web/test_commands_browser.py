@@ -51,6 +51,13 @@ def test_offset_field_takes_the_aircraft_limit_and_sends_nothing_invalid(page, s
     page.wait_for_function("() => document.getElementById('offset-range').textContent.includes('≤')", timeout=20_000)
     assert f"≤ {limit:.3f} m" in page.locator("#offset-range").inner_text()
     assert float(page.locator("#offset-m").get_attribute("max")) == pytest.approx(limit, abs=1e-4)
+    # the live image fills its panel at the screen's pixel density (not a small bitmap stretched by CSS)
+    page.wait_for_function("() => document.getElementById('live-canvas').dataset.image", timeout=20_000)
+    fit = page.evaluate("""() => { const c = document.getElementById('live-canvas'), w = c.parentElement;
+        const r = c.getBoundingClientRect(), b = w.getBoundingClientRect();
+        return {cw: r.width, ch: r.height, bw: b.width, bh: b.height, px: c.width, dpr: devicePixelRatio}; }""")
+    assert min(abs(fit["cw"] - fit["bw"]), abs(fit["ch"] - fit["bh"])) <= 2, fit
+    assert fit["px"] == pytest.approx(fit["cw"] * fit["dpr"], abs=2), fit
     for value, words in (("", "Enter an offset"), (f"{limit + 0.1:.3f}", f"≤ {limit:.3f} m"), ("-0.05", "right of the pipe")):
         page.fill("#offset-m", value)
         page.click("#cmd-offset")

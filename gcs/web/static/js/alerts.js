@@ -2,10 +2,19 @@
 // links, and the new-alert cue (WebAudio beep, flashing badge, screen-reader announcement).
 
 import { API, api } from './api.js';
-import { $, STATUS_PILL, ago, el, fmt, num, parseTime, setText, timeOfDay } from './util.js';
+import { $, STATUS_PILL, ago, el, fmt, localTime, num, parseTime, setText, timeOfDay } from './util.js';
 
 const OPEN = ['new', 'acknowledged'];
 const NEXT = { new: ['acknowledged', 'dismissed', 'resolved'], acknowledged: ['dismissed', 'resolved'] };
+/** False-positive reason codes (keys 1-7 in the reason chooser), written as the note's first words. */
+export const FP_REASONS = ['shadow or terrain', 'pipe or own equipment', 'animal', 'vegetation',
+  'authorised work (permit)', 'duplicate', 'other'];
+
+/** The note of a dismissal: "false positive: REASON" and the operator's words, if any. */
+export function reasonNote(reason, text) {
+  const head = reason ? `false positive: ${reason}` : '';
+  return [head, text].filter(Boolean).join(' — ');
+}
 
 /** Two short tones through WebAudio (no sound files). */
 export class Beeper {
@@ -65,6 +74,8 @@ export class AlertsPanel {
     this.dialog = $('#alert-dialog');
     this.detailId = null;
     this.versions = new Map();  // alert id -> newest updated_at seen (ms): older events are stale
+    this.checked = new Set();   // multi-select (x, or the item's checkbox)
+    this.busy = false;
     this.pendingEvents = null;
     this.bind();
   }
@@ -91,6 +102,13 @@ export class AlertsPanel {
       btn.addEventListener('click', () => this.changeStatus(btn.dataset.status));
     }
     this.dialog.addEventListener('close', () => { this.detailId = null; });
+    $('#ad-save-note').addEventListener('click', () => this.saveDetailNote());
+    $('#ad-undo').addEventListener('click', () => this.undo(this.detailId));
+    $('#bulk-ack').addEventListener('click', () => this.act('acknowledged'));
+    $('#bulk-dismiss').addEventListener('click', () => this.askReason());
+    $('#mark-all').addEventListener('click', () => this.markAllReviewed());
+    $('#bulk-clear').addEventListener('click', () => { this.checked.clear(); this.render(); });
+    this.bindReasonAndNote();
     this.updateExportLinks();
     setInterval(() => this.refreshTimes(), 10000);
   }
@@ -100,7 +118,9 @@ export class AlertsPanel {
     const cls = $('#f-class').value;
     const minScore = Number($('#f-score').value) || 0;
     const active = $('#f-active').checked;
-    return { status, cls, minScore, active };
+    const sinceMin = Number($('#f-since').value) || 0;
+    const flight = Number($('#f-flight').value) || null;
+    return { status, cls, minScore, active, sinceMin, flight };
   }
 
   query({ forExport = false } = {}) {
@@ -111,6 +131,8 @@ export class AlertsPanel {
     if (f.cls) q.append('class', f.cls);
     if (f.minScore > 0) q.set('min_score', String(f.minScore));
     if (f.active) q.set('active', 'true');
+    if (f.sinceMin > 0) q.set('since', String(Math.floor(Date.now() / 1000 - f.sinceMin * 60)));
+    if (f.flight) q.set('flight', String(f.flight));
     if (this.vehicle) q.set('vehicle', this.vehicle);
     if (!forExport) { q.set('sort', '-first_seen'); q.set('limit', '200'); }
     return q;
@@ -123,6 +145,8 @@ export class AlertsPanel {
     if (f.cls && a.class !== f.cls) return false;
     if (f.minScore > 0 && (num(a.score_max) ?? 0) < f.minScore) return false;
     if (f.active && !a.active) return false;
+    if (f.sinceMin > 0 && (parseTime(a.last_seen) ?? 0) < Date.now() - f.sinceMin * 60000) return false;
+    if (f.flight && a.flight_id !== f.flight) return false;
     if (this.vehicle && a.vehicle_id && a.vehicle_id !== this.vehicle) return false;
     return true;
   }
@@ -216,6 +240,21 @@ export class AlertsPanel {
     badge.setAttribute('aria-label', `Open alerts: ${n} new`);
     document.title = `${n ? `(${n}) ` : ''}PipeWatch GCS — pipeline surveillance`;
     if (!this.alerts.has(this.selected)) this.selected = null;
+    for (const id of [...this.checked]) if (!this.alerts.has(id)) this.checked.delete(id);
+    this.renderBulk();
+  }
+
+  renderBulk() {
+    const n = this.checked.size;
+    $('#bulk-bar').dataset.count = String(n);
+    setText('bulk-count', n ? `${n} selected` : 'none selected (x selects)');
+    for (const id of ['bulk-ack', 'bulk-dismiss', 'bulk-clear']) $(`#${id}`).disabled = n === 0;
+    for (const li of this.list.children) {
+      const on = this.checked.has(li.dataset.alertId);
+      li.classList.toggle('is-checked', on);
+      const box = li.querySelector('.alert-check');
+      if (box) box.checked = on;
+    }
   }
 
   item(a, flash) {
@@ -232,11 +271,14 @@ export class AlertsPanel {
         setTimeout(() => { thumb.src = `${a.thumbnail_url}?v=${encodeURIComponent(a.updated_at || '')}&r=${tries}`; }, 800 * tries);
       });
     }
+    const box = el('input', { type: 'checkbox', class: 'alert-check', 'aria-label': `select alert #${id}`,
+      onclick: (ev) => { ev.stopPropagation(); this.toggleChecked(id); } });
     const li = el('li', {
       class: `alert-item st-${a.status}${flash ? ' is-new' : ''}`, role: 'option', tabindex: '-1',
       'aria-selected': String(this.selected === id), dataset: { alertId: id, status: a.status },
       onclick: () => { this.select(id); this.openDetail(id); },
     },
+    box,
     thumb,
     el('div', { class: 'alert-main' },
       el('div', { class: 'alert-top' },
@@ -247,7 +289,7 @@ export class AlertsPanel {
       el('div', { class: 'alert-meta' },
         el('span', {}, 'pipe ', el('b', { text: dist === null ? '—' : `${dist.toFixed(2)} m` })),
         el('span', {}, 'score ', el('b', { text: fmt(a.score_max, 2) })),
-        el('span', {}, el('b', { text: timeOfDay(a.first_seen) })),
+        el('span', { title: `${localTime(a.first_seen)} local` }, el('b', { text: timeOfDay(a.first_seen) })),
         el('span', { class: 'ago', dataset: { t: a.last_seen || '' }, text: ago(a.last_seen) }))));
     return li;
   }
@@ -311,15 +353,15 @@ export class AlertsPanel {
     }
     setText('ad-snap-caption', a.frame != null ? `Best snapshot, frame ${a.frame}` : '');
     const votes = a.class_votes ? Object.entries(a.class_votes).sort((x, y) => y[1] - x[1]).map(([k, v]) => `${k} ${Number(v).toFixed(1)}`).join(', ') : '—';
-    const size = Array.isArray(a.size) ? a.size.map((v) => Number(v).toFixed(2)).join(' × ') + ' m' : '—';
+    const size = Array.isArray(a.size) ? a.size.map((v) => Number(v).toFixed(2)).join(' × ') + ' m' + this.scaleNote(a) : '—';
     kv('#ad-info', [
       ['Class votes', votes],
       ['Score', `${fmt(a.score_max, 2)} max · ${fmt(a.score_mean, 2)} mean`],
       ['Distance to pipe', num(a.distance_to_pipeline) === null ? '—' : `${num(a.distance_to_pipeline).toFixed(3)} m${a.in_row ? ' (in ROW)' : ''}`],
       ['Size', size],
       ['Observations', String(a.observations ?? '—')],
-      ['First seen', `${timeOfDay(a.first_seen)} (${ago(a.first_seen)})`],
-      ['Last seen', `${timeOfDay(a.last_seen)} (${ago(a.last_seen)})${a.active ? ' · in view' : ''}`],
+      ['First seen', `${timeOfDay(a.first_seen)} · ${localTime(a.first_seen)} local (${ago(a.first_seen)})`],
+      ['Last seen', `${timeOfDay(a.last_seen)} · ${localTime(a.last_seen)} local (${ago(a.last_seen)})${a.active ? ' · in view' : ''}`],
       ['Vehicle / flight', `${a.vehicle_id ?? '—'} / ${a.flight_id ?? '—'}`],
       ['Status by', a.status_by ? `${a.status_by} at ${timeOfDay(a.status_at)}` : '—'],
       ['Note', a.status_note || '—'],
@@ -334,6 +376,24 @@ export class AlertsPanel {
     ]);
     const allowed = NEXT[a.status] || [];
     for (const btn of this.dialog.querySelectorAll('[data-status]')) btn.disabled = !allowed.includes(btn.dataset.status);
+    $('#ad-undo').disabled = a.status === 'new' && !a.status_by;
+  }
+
+  /** " (rig scale 1:50: 9.0 × 3.5 × 3.5 m full size)" for a scaled mission; loads the flight once. */
+  scaleNote(a) {
+    this.flightScales = this.flightScales || new Map();
+    const known = this.flightScales.get(a.flight_id);
+    if (known === undefined && a.flight_id != null) {
+      this.flightScales.set(a.flight_id, null);
+      api(`/flights/${encodeURIComponent(a.flight_id)}`).then((f) => {
+        this.flightScales.set(a.flight_id, missionScale(f && f.mission));
+        if (this.detailId === String(a.id)) this.fillDetail(this.alerts.get(String(a.id)) || a);
+      }).catch(() => {});
+      return '';
+    }
+    if (!known || !known.factor || known.factor === 1) return '';
+    const full = a.size.map((v) => (Number(v) / known.factor).toFixed(1)).join(' × ');
+    return ` (${known.label} scale: ${full} m full size)`;
   }
 
   fillHistory(h) {
@@ -359,7 +419,8 @@ export class AlertsPanel {
   async changeStatus(status) {
     const id = this.detailId;
     if (!id) return;
-    const note = $('#ad-note').value.trim();
+    const text = $('#ad-note').value.trim();
+    const note = status === 'dismissed' ? reasonNote($('#ad-reason').value, text) : text;
     const body = { status };
     if (note) body.note = note;
     $('#ad-error').textContent = '';
@@ -377,6 +438,185 @@ export class AlertsPanel {
       if (a) this.fillDetail(a);
     }
   }
+
+  // ------------------------------------------------------------------ triage (keyboard speed)
+  /** Alert ids in list order. */
+  ids() {
+    return [...this.list.children].map((li) => li.dataset.alertId);
+  }
+
+  /** j / k: move the selection (the first j selects the top alert). */
+  move(delta) {
+    const ids = this.ids();
+    if (!ids.length) return;
+    const i = ids.indexOf(this.selected);
+    this.select(ids[i < 0 ? 0 : Math.max(0, Math.min(ids.length - 1, i + delta))]);
+  }
+
+  toggleChecked(id) {
+    if (!id) return;
+    if (this.checked.has(id)) this.checked.delete(id); else this.checked.add(id);
+    this.renderBulk();
+  }
+
+  /** The alerts an action applies to: the multi-selection, else the selected alert. */
+  targets() {
+    if (this.checked.size) return this.ids().filter((id) => this.checked.has(id));
+    return this.selected ? [this.selected] : [];
+  }
+
+  /** The alert after ``ids`` in list order that is not one of them (auto-advance), else the one before. */
+  nextAfter(ids) {
+    const order = this.ids();
+    const last = Math.max(...ids.map((id) => order.indexOf(id)));
+    const after = order.slice(last + 1).find((id) => !ids.includes(id));
+    return after ?? order.slice(0, last).reverse().find((id) => !ids.includes(id)) ?? null;
+  }
+
+  async patch(id, body) {
+    const a = await api(`/alerts/${encodeURIComponent(id)}`, { method: 'PATCH', body });
+    this.onEvent('alert.status', { alert: a });
+    return a;
+  }
+
+  /** Run triage actions one after the other, in the order the keys were pressed (none is lost). */
+  enqueue(fn) {
+    this.queue = (this.queue || Promise.resolve()).then(fn).catch((err) => console.warn('triage action failed', err));
+    return this.queue;
+  }
+
+  /** a / r / d (with a reason): change the targets' status, then move on to the next alert. */
+  act(status, note = null) {
+    return this.enqueue(() => this.runAct(status, note));
+  }
+
+  async runAct(status, note) {
+    const ids = this.targets();
+    if (!ids.length) return;
+    const next = this.nextAfter(ids);
+    const failed = [];
+    for (const id of ids) {
+      const a = this.alerts.get(id);
+      if (a && a.status === status && !note) continue;
+      try { await this.patch(id, note ? { status, note } : { status }); } catch (err) { failed.push(`#${id}: ${err.message}`); }
+    }
+    this.lastActed = ids;
+    this.checked.clear();
+    this.announce(failed.length ? `Not changed: ${failed.join('; ')}` : `${ids.length} alert${ids.length > 1 ? 's' : ''} ${status}.`, failed.length > 0);
+    if (next && this.alerts.has(next)) this.select(next); else if (this.ids().length) this.move(0);
+    this.render();
+  }
+
+  /** u: undo the last action (every alert it changed), else the selected alert's latest change. */
+  undoLast() {
+    return this.enqueue(async () => {
+      const ids = this.lastActed && this.lastActed.length ? this.lastActed : [this.selected].filter(Boolean);
+      this.lastActed = null;
+      for (const id of ids) await this.runUndo(id);
+    });
+  }
+
+  undo(id = this.selected) {
+    return this.enqueue(() => this.runUndo(id));
+  }
+
+  /** Back to the status before the alert's latest change (the server's undo, in its history). */
+  async runUndo(id) {
+    if (!id) return;
+    try {
+      const h = await api(`/alerts/${encodeURIComponent(id)}/history`);
+      const last = ((h && h.status_changes) || []).filter((c) => (c.from ?? c.old_status) !== (c.to ?? c.new_status)).at(-1);
+      if (!last) { this.announce(`Alert #${id} has no change to undo.`, true); return; }
+      const a = await this.patch(id, { status: last.from ?? last.old_status });
+      this.select(String(a.id));
+      this.announce(`Alert #${id} back to ${a.status}.`);
+      if (this.detailId === String(id)) { this.fillDetail(a); this.openDetail(id); }
+    } catch (err) {
+      this.announce(`Undo of #${id} failed: ${err.message}`, true);
+    }
+  }
+
+  /** Mark every shown new alert reviewed (acknowledged). */
+  async markAllReviewed() {
+    const ids = this.ids().filter((id) => (this.alerts.get(id) || {}).status === 'new');
+    if (!ids.length) return;
+    this.checked = new Set(ids);
+    await this.act('acknowledged');
+  }
+
+  announce(text, error = false) {
+    const node = $('#triage-status');
+    node.textContent = text;
+    node.classList.toggle('error', error);
+  }
+
+  bindReasonAndNote() {
+    const reasons = $('#reason-list');
+    reasons.replaceChildren(...FP_REASONS.map((r, i) => el('li', {},
+      el('button', { type: 'button', class: 'btn', dataset: { reason: r }, onclick: () => this.chooseReason(r) },
+        el('kbd', { text: String(i + 1) }), ` ${r}`))));
+    $('#reason-dialog').addEventListener('keydown', (ev) => {
+      const k = Number(ev.key);
+      if (k >= 1 && k <= FP_REASONS.length) { ev.preventDefault(); this.chooseReason(FP_REASONS[k - 1]); }
+    });
+    $('#note-form').addEventListener('submit', (ev) => { ev.preventDefault(); this.saveNote(); });
+    $('#note-text').addEventListener('keydown', (ev) => {
+      if (ev.key === 'Enter' && !ev.shiftKey) { ev.preventDefault(); this.saveNote(); }
+    });
+  }
+
+  /** d: ask why it is a false positive (1-7), then dismiss the targets with that reason. */
+  askReason() {
+    if (!this.targets().length) return;
+    $('#reason-dialog').showModal();
+    $('#reason-list button').focus();
+  }
+
+  chooseReason(reason) {
+    $('#reason-dialog').close();
+    this.act('dismissed', reasonNote(reason, ''));
+  }
+
+  /** n: a note on its own (no status change) for the selected alert. */
+  askNote() {
+    if (!this.selected) return;
+    setText('note-title', `Note on alert #${this.selected}`);
+    $('#note-text').value = (this.alerts.get(this.selected) || {}).status_note || '';
+    $('#note-dialog').showModal();
+    $('#note-text').focus();
+  }
+
+  async saveNote() {
+    const id = this.selected;
+    const text = $('#note-text').value.trim();
+    $('#note-dialog').close();
+    if (!id || !text) return;
+    try { await this.patch(id, { note: text }); this.announce(`Note saved on #${id}.`); } catch (err) { this.announce(`Note on #${id} failed: ${err.message}`, true); }
+  }
+
+  async saveDetailNote() {
+    const id = this.detailId;
+    const text = $('#ad-note').value.trim();
+    if (!id || !text) { $('#ad-error').textContent = 'Write a note first.'; return; }
+    try {
+      const a = await this.patch(id, { note: text });
+      this.fillDetail(a);
+      $('#ad-note').value = '';
+      const hist = await api(`/alerts/${encodeURIComponent(id)}/history`).catch(() => null);
+      if (hist) this.fillHistory(hist);
+    } catch (err) {
+      $('#ad-error').textContent = `${err.status || ''} ${err.message}`.trim();
+    }
+  }
+}
+
+/** Model-to-full-size ratio of a mission (as gcs.detect.ground.mission_scale): scale_factor, else "1:50" in scale. */
+export function missionScale(mission) {
+  if (!mission) return null;
+  if (typeof mission.scale_factor === 'number' && mission.scale_factor > 0) return { factor: mission.scale_factor, label: `1:${(1 / mission.scale_factor).toFixed(0)}` };
+  const m = /(\d+(?:\.\d+)?)\s*:\s*(\d+(?:\.\d+)?)/.exec(String(mission.scale || ''));
+  if (!m || Number(m[2]) <= 0) return null;
+  return { factor: Number(m[1]) / Number(m[2]), label: `${String(mission.scale).replace(m[0], '').trim() || 'model'} ${m[0]}`.trim() };
 }
 
 function kv(sel, rows) {

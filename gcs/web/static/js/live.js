@@ -28,6 +28,7 @@ export class LiveView {
     this.framesDrawn = 0;
     this.firstFrameAt = null;
     this.bindControls();
+    new ResizeObserver(() => this.redraw()).observe(this.wrap);
     setInterval(() => this.tick(), 500);
   }
 
@@ -134,18 +135,31 @@ export class LiveView {
     this.tick();
   }
 
+  /** The canvas fills the panel (aspect kept) at the screen's own pixel density: the image is
+   * scaled once, smoothly, and the overlays are drawn at that resolution (crisp lines and labels),
+   * instead of a 320x240 bitmap stretched by CSS. */
   redraw() {
     const bmp = this.lastBitmap;
     if (!bmp) return;
-    if (this.canvas.width !== bmp.width || this.canvas.height !== bmp.height) {
-      this.canvas.width = bmp.width;
-      this.canvas.height = bmp.height;
+    const box = this.wrap.getBoundingClientRect();
+    const fit = box.width > 0 && box.height > 0 ? Math.min(box.width / bmp.width, box.height / bmp.height) : 1;
+    const dpr = window.devicePixelRatio || 1;
+    const w = Math.max(1, Math.round(bmp.width * fit * dpr));
+    const h = Math.max(1, Math.round(bmp.height * fit * dpr));
+    if (this.canvas.width !== w || this.canvas.height !== h) {
+      this.canvas.width = w;
+      this.canvas.height = h;
+      this.canvas.style.width = `${w / dpr}px`;
+      this.canvas.style.height = `${h / dpr}px`;
     }
+    this.canvas.dataset.image = `${bmp.width}x${bmp.height}`;
     const ctx = this.ctx;
-    ctx.drawImage(bmp, 0, 0);
+    ctx.imageSmoothingEnabled = true;
+    ctx.imageSmoothingQuality = 'high';
+    ctx.drawImage(bmp, 0, 0, w, h);
     // Overlays are in RGB pixels: on the depth image (another camera) they would sit off by the
     // depth-RGB baseline and focal length, so the depth view shows the image alone.
-    if (this.overlays && this.lastMeta && this.mode === 'rgb') drawOverlays(ctx, this.lastMeta, bmp.width, bmp.height);
+    if (this.overlays && this.lastMeta && this.mode === 'rgb') drawOverlays(ctx, this.lastMeta, w, h);
   }
 
   tick() {

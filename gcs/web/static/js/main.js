@@ -4,7 +4,7 @@ import { AlertsPanel } from './alerts.js';
 import { EventStream, api, dropUrlToken, loginUrl, setUnauthorizedHandler } from './api.js';
 import { LiveView } from './live.js';
 import { CourseMap } from './map.js';
-import { $, el, setText, timeOfDay } from './util.js';
+import { $, el, localTime, setText, timeOfDay } from './util.js';
 import { VehiclePanel } from './vehicle.js';
 import { RejectedSources } from './rejected.js';
 
@@ -173,30 +173,50 @@ async function setup3d() {
 }
 
 // ---------------------------------------------------------------- keyboard
+// Triage at keyboard speed (the `?` overlay lists every key). Keys typed into a field are the field's.
+const TRIAGE_KEYS = {
+  j: () => alerts.move(1),
+  k: () => alerts.move(-1),
+  ArrowDown: () => alerts.move(1),
+  ArrowUp: () => alerts.move(-1),
+  a: () => alerts.act('acknowledged'),
+  A: () => alerts.markAllReviewed(),
+  r: () => alerts.act('resolved'),
+  d: () => alerts.askReason(),
+  u: () => alerts.undoLast(),
+  n: () => alerts.askNote(),
+  x: () => alerts.toggleChecked(alerts.selected),
+  Enter: () => alerts.selected && alerts.openDetail(alerts.selected),
+  '?': () => $('#help-dialog').showModal(),
+  v: () => live.toggleDepth(),
+  o: () => live.toggleOverlays(),
+  f: () => map.fit(),
+  m: () => alerts.toggleSound(),
+  l: () => vehicle.command('loiter'),
+  '/': () => $('#alert-list').focus(),
+};
+const DETAIL_KEYS = { a: '#ad-ack', r: '#ad-resolve', d: '#ad-dismiss', u: '#ad-undo' };
+
 document.addEventListener('keydown', (ev) => {
-  if (ev.ctrlKey || ev.metaKey || ev.altKey) return;
+  if (ev.ctrlKey || ev.metaKey || ev.altKey || ev.defaultPrevented) return;
   const tag = (ev.target && ev.target.tagName) || '';
   if (['INPUT', 'TEXTAREA', 'SELECT'].includes(tag)) return;
+  if (document.querySelector('#reason-dialog[open], #note-dialog[open], #help-dialog[open]')) return;
   const dlg = $('#alert-dialog');
   if (dlg.open) {
-    const btn = { a: '#ad-ack', r: '#ad-resolve' }[ev.key];
+    const btn = DETAIL_KEYS[ev.key];
     if (btn && !$(btn).disabled) { $(btn).click(); ev.preventDefault(); }
     return;
   }
-  const actions = {
-    d: () => live.toggleDepth(),
-    l: () => vehicle.command('loiter'),
-    o: () => live.toggleOverlays(),
-    f: () => map.fit(),
-    m: () => alerts.toggleSound(),
-    '/': () => $('#alert-list').focus(),
-  };
-  if (actions[ev.key]) { actions[ev.key](); ev.preventDefault(); }
+  const action = TRIAGE_KEYS[ev.key];
+  if (action) { action(); ev.preventDefault(); }
 });
+$('#help-open').addEventListener('click', () => $('#help-dialog').showModal());
 
 // -------------------------------------------------------------------- clock
-setInterval(() => setText('clock', new Date().toISOString().slice(11, 19) + ' UTC'), 1000);
-setText('clock', new Date().toISOString().slice(11, 19) + ' UTC');
+const clockText = () => `${new Date().toISOString().slice(11, 19)} UTC · ${localTime(Date.now())} local`;
+setInterval(() => setText('clock', clockText()), 1000);
+setText('clock', clockText());
 setInterval(loadVehicles, 5000);
 setInterval(() => rejected.refresh(), 5000);
 rejected.refresh();

@@ -77,3 +77,10 @@ export function debounce(fn, ms) {
 export const STATUS_PILL = {
   new: 'pill-danger', acknowledged: 'pill-warn', dismissed: 'pill-muted', resolved: 'pill-ok',
 };
+
+/** Local wall-clock time of day (the operator's time zone), beside the UTC of timeOfDay. */
+export function localTime(v) {
+  const t = parseTime(v);
+  if (t === null) return '—';
+  return new Date(t).toLocaleTimeString([], { hour: '2-digit', minute: '2-digit', second: '2-digit', hour12: false });
+}
