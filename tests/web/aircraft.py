@@ -16,6 +16,7 @@ from onboard.agent import GroundControl, max_cross_follow, navigator_snapshot
 from onboard.link.messages import Command, CommandResult
 
 ALTITUDE_M = 1.0
+ROLL_RAD, PITCH_RAD = 0.2, -0.05  # the attitude the aircraft reports (radians, as the agent's telemetry)
 
 
 @dataclass
@@ -86,7 +87,8 @@ class Aircraft:
             while not self._stop.is_set():
                 frame = reader.read_frame(i % len(reader))
                 det = detector.detect(frame)
-                tel = {"mode": self.mode, "armed": True, "altitude_m": ALTITUDE_M, "battery_pct": 80}
+                tel = {"mode": self.mode, "armed": True, "altitude_m": ALTITUDE_M, "battery_pct": 80,
+                       "roll": ROLL_RAD, "pitch": PITCH_RAD, "yaw": 0.0}
                 link.submit(frame, detection=det, telemetry=tel, t_sensor=time.time(),
                             navigator={**navigator_snapshot(nav, None, self.ground.override, self.ground.max_offset),
                                        "pipeline": bool(det.pipeline)}, extra={"flight": "commandable"})

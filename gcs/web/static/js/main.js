@@ -7,6 +7,7 @@ import { CourseMap } from './map.js';
 import { $, el, localTime, setText, timeOfDay } from './util.js';
 import { VehiclePanel } from './vehicle.js';
 import { RejectedSources } from './rejected.js';
+import { FlightPanel } from './flightpanel.js';
 
 dropUrlToken();
 
@@ -16,10 +17,11 @@ const alerts = new AlertsPanel({ onSelect: () => {} });
 const map = new CourseMap({ onAlertClick: (id) => alerts.openDetail(id), onRoute: (id, data) => vehicle.onTrack(id, data.track) });
 const stream = new EventStream();
 const rejected = new RejectedSources($('#link-rejected'));
+const flight = new FlightPanel({ onSelect: (id) => selectVehicle(id) });
 const vehicles = new Map();
 let current = null;
 
-window.gcs = { live, vehicle, alerts, map, stream, vehicles, rejected };  // for the console and the tests
+window.gcs = { live, vehicle, alerts, map, stream, vehicles, rejected, flight };  // for the console and the tests
 
 // -------------------------------------------------------------------- auth
 // Not logged in (or the session ended): the server's login form, which comes back here.
@@ -69,6 +71,8 @@ function renderOnline() {
   pill.className = `pill ${online ? 'pill-ok' : 'pill-muted'}`;
   vehicle.setOnline(online);
   live.setOnline(online);
+  flight.setVehicle(current, v ? v.flight_id : null, online);
+  flight.renderFleet(vehicles, current);
   setText('flight-label', v && v.flight_id != null ? `flight ${v.flight_id}` : '');
 }
 
@@ -84,6 +88,7 @@ function upsertVehicle(id, patch = {}) {
   }
   if (!current) selectVehicle(id);
   else if (id === current) renderOnline();
+  else flight.renderFleet(vehicles, current);
 }
 
 async function loadVehicles() {
@@ -127,8 +132,8 @@ stream
     if (v && (!v.online || v.flight_id !== d.flight_id)) upsertVehicle(d.vehicle_id, { online: true, flight_id: d.flight_id });
     live.onFrame(d);
   })
-  .on('telemetry', (d) => { vehicle.onTelemetry(d); map.onTelemetry(d); })
-  .on('link', (d) => vehicle.onLink(d))
+  .on('telemetry', (d) => { vehicle.onTelemetry(d); map.onTelemetry(d); flight.onTelemetry(d); })
+  .on('link', (d) => { vehicle.onLink(d); flight.onLink(d); })
   .on('command.ack', (d) => { vehicle.onAck(d); activity(`${d.vehicle_id}: ${d.command} ${d.result}`, /accepted|ok/i.test(String(d.result)) ? 'ok' : 'warn'); })
   .on('vehicle.online', (d) => { upsertVehicle(d.vehicle_id, { online: true }); activity(`${d.vehicle_id} online`, 'ok'); })
   .on('vehicle.offline', (d) => { upsertVehicle(d.vehicle_id, { online: false }); activity(`${d.vehicle_id} offline`, 'warn'); });
