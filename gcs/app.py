@@ -120,6 +120,9 @@ def create_app(settings: GCSSettings | None = None, *, receiver_factory: Receive
     from gcs.publish import install_publish
 
     app.include_router(webhooks_router)
+    from gcs.api.link_rejects import router as link_rejects_router  # refused datagrams per source (issue #20)
+
+    app.include_router(link_rejects_router)
     install_publish(app, settings)
     _add_station_steps(app, settings, receiver_factory)
     if settings.dashboard if dashboard is None else dashboard:

@@ -211,7 +211,8 @@ def telemetry_model(tel: Any, offset: np.ndarray | None = None, origin: LocalOri
     return _built(Telemetry, fields)
 
 
-def navigator_snapshot(nav: Any, cmd: Any | None, override: str | None = None) -> dict[str, Any]:
+def navigator_snapshot(nav: Any, cmd: Any | None, override: str | None = None,
+                       max_offset: float | None = None) -> dict[str, Any]:
     """The ``navigator`` object of the link metadata.
 
     ``nav`` a :class:`~onboard.navigation.navigator.Navigator`, ``cmd`` its last
@@ -219,11 +220,14 @@ def navigator_snapshot(nav: Any, cmd: Any | None, override: str | None = None) -
     navigation frame, m (``frame`` says which: ``world`` = local NED, ``body`` =
     vehicle-centred, north-aligned). While the ground station has the vehicle returning
     (``override="rtl"``) the state is ``rtl``: the navigator is then not in control.
+    ``max_offset``: the largest cross-follow offset ``set_offset`` accepts (m, :func:`max_cross_follow`),
+    sent as ``offset_max_m`` so that the ground station's offset field offers only what is accepted.
     """
-    return navigator_model(nav, cmd, override).wire()
+    return navigator_model(nav, cmd, override, max_offset).wire()
 
 
-def navigator_model(nav: Any, cmd: Any | None, override: str | None = None) -> NavigatorState:
+def navigator_model(nav: Any, cmd: Any | None, override: str | None = None,
+                    max_offset: float | None = None) -> NavigatorState:
     """:class:`onboard.contract.NavigatorState` of the navigator (see :func:`navigator_snapshot`)."""
     c = nav.config
     fields: dict[str, Any] = {
@@ -234,6 +238,8 @@ def navigator_model(nav: Any, cmd: Any | None, override: str | None = None) -> N
         "holds": sorted(nav.holds) if nav.holds else None,
         "agl_m": round(float(nav.agl), 3) if nav.agl is not None and math.isfinite(nav.agl) else None,
     }
+    if max_offset is not None and math.isfinite(max_offset):
+        fields["offset_max_m"] = round(float(max_offset), 4)
     if cmd is not None:
         for key, attr in (("current", "wp_c"), ("target", "wp_t"), ("future", "wp_f")):
             fields[key] = _vec(getattr(cmd, attr), 4)

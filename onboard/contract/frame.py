@@ -61,6 +61,7 @@ class NavigatorState(WireModel):
     state: str | None = Field(None, max_length=32, description="following, searching, lost, loiter, rtl, ...")
     reason: str | None = Field(None, max_length=500)
     offset_m: float | None = Field(None, description="cross-follow distance R, m, + = right of the pipe")
+    offset_max_m: float | None = Field(None, description="largest offset set_offset accepts, m (max_cross_follow)")
     frame: str | None = Field(None, max_length=16, description="waypoint frame: world (local NED) or body")
     navigator_state: str | None = Field(None, max_length=32, description="the navigator's own state while overridden")
     holds: list[str] | None = None

@@ -5,8 +5,10 @@ import { EventStream, api, dropUrlToken, loginUrl, setUnauthorizedHandler } from
 import { FlightHistory } from './history.js';
 import { LiveView } from './live.js';
 import { CourseMap } from './map.js';
-import { $, el, setText } from './util.js';
+import { $, el, localTime, setText, timeOfDay } from './util.js';
 import { VehiclePanel } from './vehicle.js';
+import { RejectedSources } from './rejected.js';
+import { FlightPanel } from './flightpanel.js';
 
 dropUrlToken();
 
@@ -16,10 +18,12 @@ const alerts = new AlertsPanel({ onSelect: () => {} });
 const map = new CourseMap({ onAlertClick: (id) => alerts.openDetail(id), onRoute: (id, data) => vehicle.onTrack(id, data.track) });
 const flightHistory = new FlightHistory(map);
 const stream = new EventStream();
+const rejected = new RejectedSources($('#link-rejected'));
+const flight = new FlightPanel({ onSelect: (id) => selectVehicle(id) });
 const vehicles = new Map();
 let current = null;
 
-window.gcs = { live, vehicle, alerts, map, flightHistory, stream, vehicles };  // for the console and the tests
+window.gcs = { live, vehicle, alerts, map, flightHistory, stream, vehicles, rejected, flight };  // for the console and the tests
 
 // -------------------------------------------------------------------- auth
 // Not logged in (or the session ended): the server's login form, which comes back here.
@@ -65,8 +69,12 @@ function renderOnline() {
   const v = current ? vehicles.get(current) : null;
   const pill = $('#vehicle-online');
   const online = Boolean(v && v.online);
-  pill.textContent = current ? (online ? 'online' : 'offline') : 'no vehicle';
+  pill.textContent = current ? (online ? 'online' : v && v.last_seen ? `offline · last heard ${timeOfDay(v.last_seen)}` : 'offline') : 'no vehicle';
   pill.className = `pill ${online ? 'pill-ok' : 'pill-muted'}`;
+  vehicle.setOnline(online);
+  live.setOnline(online);
+  flight.setVehicle(current, v ? v.flight_id : null, online);
+  flight.renderFleet(vehicles, current);
   setText('flight-label', v && v.flight_id != null ? `flight ${v.flight_id}` : '');
 }
 
@@ -82,6 +90,7 @@ function upsertVehicle(id, patch = {}) {
   }
   if (!current) selectVehicle(id);
   else if (id === current) renderOnline();
+  else flight.renderFleet(vehicles, current);
 }
 
 async function loadVehicles() {
@@ -125,8 +134,8 @@ stream
     if (v && (!v.online || v.flight_id !== d.flight_id)) upsertVehicle(d.vehicle_id, { online: true, flight_id: d.flight_id });
     live.onFrame(d);
   })
-  .on('telemetry', (d) => { vehicle.onTelemetry(d); map.onTelemetry(d); })
-  .on('link', (d) => vehicle.onLink(d))
+  .on('telemetry', (d) => { vehicle.onTelemetry(d); map.onTelemetry(d); flight.onTelemetry(d); })
+  .on('link', (d) => { vehicle.onLink(d); flight.onLink(d); })
   .on('command.ack', (d) => { vehicle.onAck(d); activity(`${d.vehicle_id}: ${d.command} ${d.result}`, /accepted|ok/i.test(String(d.result)) ? 'ok' : 'warn'); })
   .on('vehicle.online', (d) => { upsertVehicle(d.vehicle_id, { online: true }); activity(`${d.vehicle_id} online`, 'ok'); })
   .on('vehicle.offline', (d) => { upsertVehicle(d.vehicle_id, { online: false }); activity(`${d.vehicle_id} offline`, 'warn'); });
@@ -171,30 +180,53 @@ async function setup3d() {
 }
 
 // ---------------------------------------------------------------- keyboard
+// Triage at keyboard speed (the `?` overlay lists every key). Keys typed into a field are the field's.
+const TRIAGE_KEYS = {
+  j: () => alerts.move(1),
+  k: () => alerts.move(-1),
+  ArrowDown: () => alerts.move(1),
+  ArrowUp: () => alerts.move(-1),
+  a: () => alerts.act('acknowledged'),
+  A: () => alerts.markAllReviewed(),
+  r: () => alerts.act('resolved'),
+  d: () => alerts.askReason(),
+  u: () => alerts.undoLast(),
+  n: () => alerts.askNote(),
+  x: () => alerts.toggleChecked(alerts.selected),
+  Enter: () => alerts.selected && alerts.openDetail(alerts.selected),
+  '?': () => $('#help-dialog').showModal(),
+  v: () => live.toggleDepth(),
+  o: () => live.toggleOverlays(),
+  f: () => map.fit(),
+  m: () => alerts.toggleSound(),
+  l: () => vehicle.command('loiter'),
+  '/': () => $('#alert-list').focus(),
+};
+const DETAIL_KEYS = { a: '#ad-ack', r: '#ad-resolve', d: '#ad-dismiss', u: '#ad-undo' };
+
 document.addEventListener('keydown', (ev) => {
-  if (ev.ctrlKey || ev.metaKey || ev.altKey) return;
+  if (ev.ctrlKey || ev.metaKey || ev.altKey || ev.defaultPrevented) return;
   const tag = (ev.target && ev.target.tagName) || '';
   if (['INPUT', 'TEXTAREA', 'SELECT'].includes(tag)) return;
+  if (document.querySelector('#reason-dialog[open], #note-dialog[open], #help-dialog[open]')) return;
   const dlg = $('#alert-dialog');
   if (dlg.open) {
-    const btn = { a: '#ad-ack', r: '#ad-resolve' }[ev.key];
+    const btn = DETAIL_KEYS[ev.key];
     if (btn && !$(btn).disabled) { $(btn).click(); ev.preventDefault(); }
     return;
   }
-  const actions = {
-    d: () => live.toggleDepth(),
-    o: () => live.toggleOverlays(),
-    f: () => map.fit(),
-    m: () => alerts.toggleSound(),
-    '/': () => $('#alert-list').focus(),
-  };
-  if (actions[ev.key]) { actions[ev.key](); ev.preventDefault(); }
+  const action = TRIAGE_KEYS[ev.key];
+  if (action) { action(); ev.preventDefault(); }
 });
+$('#help-open').addEventListener('click', () => $('#help-dialog').showModal());
 
 // -------------------------------------------------------------------- clock
-setInterval(() => setText('clock', new Date().toISOString().slice(11, 19) + ' UTC'), 1000);
-setText('clock', new Date().toISOString().slice(11, 19) + ' UTC');
+const clockText = () => `${new Date().toISOString().slice(11, 19)} UTC · ${localTime(Date.now())} local`;
+setInterval(() => setText('clock', clockText()), 1000);
+setText('clock', clockText());
 setInterval(loadVehicles, 5000);
+setInterval(() => rejected.refresh(), 5000);
+rejected.refresh();
 
 stream.connect();
 loadVehicles().then(() => { if (!current) alerts.reload(); });
