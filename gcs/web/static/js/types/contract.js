@@ -277,6 +277,7 @@
  * @property {(string | null)} [state] following, searching, lost, loiter, rtl, ...
  * @property {(string | null)} [reason]
  * @property {(number | null)} [offset_m] cross-follow distance R, m, + = right of the pipe
+ * @property {(number | null)} [offset_max_m] largest offset set_offset accepts, m (max_cross_follow)
  * @property {(string | null)} [frame] waypoint frame: world (local NED) or body
  * @property {(string | null)} [navigator_state] the navigator's own state while overridden
  * @property {(Array<string> | null)} [holds]
