@@ -340,7 +340,6 @@ class InterferenceDetector:
         raw = depth[::s, ::s] if s > 1 else depth
         # cam.depth_to_metres by look-up for the usual raw uint16 (any other type the general way)
         z = np.take(self._metres, raw) if raw.dtype == np.uint16 else cam.depth_to_metres(raw)
-        h_img, w_img = z.shape
         valid = z > 0
         plane = self._plane(detection, z, valid, t)
         stages["cloud"] = (time.perf_counter() - t0) * 1e3
@@ -349,6 +348,27 @@ class InterferenceDetector:
             out.ms = (time.perf_counter() - t0) * 1e3
             return out
         out.plane = plane
+        height, gain, gsd, fg = self._foreground(z, valid, plane)
+        t1 = time.perf_counter()
+        stages["foreground"] = (t1 - t0) * 1e3 - stages["cloud"]
+        row_segments, out.row_source, pipe_heights = self._row_segments(detection, plane, t, pose)
+        m_pipe = self._remove_pipe(fg, z, height, plane, row_segments, pipe_heights)
+        t2 = time.perf_counter()
+        stages["pipe"] = (t2 - t1) * 1e3
+        objects = self._objects(fg, height, gain, z, plane, rgb, row_segments, gsd, self.mission.pipe_radius + m_pipe)
+        t3 = time.perf_counter()
+        stages["objects"] = (t3 - t2) * 1e3
+        self._sort_objects(out, objects, pose)
+        out.ms = (time.perf_counter() - t0) * 1e3
+        stages["localise"] = out.ms - (t3 - t0) * 1e3
+        return out
+
+    def _foreground(self, z: np.ndarray, valid: np.ndarray, plane: np.ndarray
+                    ) -> tuple[np.ndarray, np.ndarray, float, np.ndarray]:
+        """Height above the local ground (metres, processed image), the height per unit depth of
+        every pixel's ray, the ground sampling distance (metres per processed pixel) and the
+        foreground: pixels above the noise margin (``noise_sigmas`` times the model's or this
+        frame's measured noise, whichever is larger, at their range; at least the ground roughness)."""
         nx, ny, nz = (np.float32(v) for v in plane[:3])
         # height above the plane: n . (z * ray) + D, with ray = (xr[u], yr[v], 1)
         gain = (nx * self._xr)[None, :] + (ny * self._yr)[:, None] + nz
@@ -357,7 +377,7 @@ class InterferenceDetector:
         zs = z[::8, ::8]
         zs = zs[zs > 0]
         zmed = float(np.median(zs)) if zs.size else 1.0
-        gsd = zmed / self.camera.depth.fx * s  # metres per processed pixel on the ground
+        gsd = zmed / self.camera.depth.fx * self._step  # metres per processed pixel on the ground
         ground = local_ground(height, valid, self.ground_window / gsd)
         height -= ground
         # the noise model's k, or this frame's measured one when the sensor is noisier than the model
@@ -365,58 +385,65 @@ class InterferenceDetector:
         margin = z * z
         margin *= np.float32(self.settings.noise_sigmas * k)
         np.maximum(margin, np.float32(self._margin_floor), out=margin)
-        fg = valid & (height > margin)
-        t1 = time.perf_counter()
-        stages["foreground"] = (t1 - t0) * 1e3 - stages["cloud"]
+        return height, gain, gsd, valid & (height > margin)
 
-        # ---- segments: current, else the remembered route
-        # the aircraft's segments, minus physically impossible ones (centre line higher than the
-        # mission's highest pipe allows, or below the pipe's own radius)
+    def _row_segments(self, detection: PipelineDetection | None, plane: np.ndarray, t: float, pose: Pose | None
+                      ) -> tuple[np.ndarray, str, np.ndarray]:
+        """The pipeline segments that draw the right-of-way ``(M, 2, 3)`` (camera frame, metres):
+        the aircraft's (minus physically impossible ones: centre line higher than the mission's
+        highest pipe allows, or below the pipe's own radius), plus the remembered route when they
+        are shorter than ``min_visible_length``; where they came from; each one's centre-line
+        height above the ground (the route's: the median of the current ones, else the mission's
+        highest)."""
+        mission = self.mission
         segs = [sg for sg in (detection.segments if detection is not None else [])
-                if self.mission.pipe_radius * 0.5 <= sg.height <= self.mission.pipe_max_height - 0.5 * self.mission.pipe_radius]
+                if mission.pipe_radius * 0.5 <= sg.height <= mission.pipe_max_height - 0.5 * mission.pipe_radius]
         current = np.stack([sg.endpoints for sg in segs]).astype(np.float64) if segs else np.zeros((0, 2, 3))
         seg_heights = np.array([sg.height for sg in segs], dtype=np.float64) if segs else np.zeros(0)
         if current.shape[0] and detection is not None and detection.pipeline:
             self.route.add(current, t, pose)
         visible_len = float(np.linalg.norm(current[:, 1] - current[:, 0], axis=1).sum()) if current.shape[0] else 0.0
         row_segments, row_source = current, "segments" if current.shape[0] else "none"
-        if visible_len < self.mission.min_visible_length:
+        if visible_len < mission.min_visible_length:
             centre = self._footprint_centre(plane)
             remembered = self.route.in_camera(t, pose, near=centre, radius=self._view_radius(plane))
             if remembered.shape[0]:
                 row_segments = np.concatenate([current, remembered]) if current.shape[0] else remembered
                 row_source = "route" if not current.shape[0] else "segments+route"
-        out.row_source = row_source
-        default_h = float(np.median(seg_heights)) if seg_heights.size else (
-            self.mission.pipe_max_height - self.mission.pipe_radius)
+        default_h = float(np.median(seg_heights)) if seg_heights.size else (mission.pipe_max_height - mission.pipe_radius)
         pipe_heights = np.concatenate([seg_heights, np.full(row_segments.shape[0] - seg_heights.shape[0], default_h)])
+        return row_segments, row_source, pipe_heights
 
-        # ---- pipe removal: foreground pixels in an image band around the (extended) centre lines
+    def _remove_pipe(self, fg: np.ndarray, z: np.ndarray, height: np.ndarray, plane: np.ndarray,
+                     row_segments: np.ndarray, pipe_heights: np.ndarray) -> float:
+        """Clear, in ``fg``, the foreground pixels of the pipe: in an image band around the
+        (extended) centre lines, within the pipe's radius plus a margin of them horizontally and
+        no higher than its top plus the margin. Returns the margin (metres; 0 without segments):
+        ``pipe_margin_m`` or ``noise_sigmas`` of the noise at the pipe's range, at least half a
+        diameter."""
         r = self.mission.pipe_radius
-        m_pipe = 0.0
-        if row_segments.shape[0]:
-            zc = float(np.median(row_segments[..., 2]))
-            m_pipe = self.settings.pipe_margin_m or max(
-                float(self.settings.noise_sigmas * self.noise.sigma(zc)), 0.5 * self.mission.pipe_diameter)
-            ext = self._extend(row_segments, PIPE_EXTENSION_D * self.mission.pipe_diameter)
-            band = self._band(ext, r + m_pipe)
-            cand = np.flatnonzero(fg & band) if band is not None else np.flatnonzero(fg)
-            if cand.size:
-                fpts = self._points(z, cand)
-                fh = height.reshape(-1)[cand]
-                d = segment_distances(fpts, ext, plane[:3])  # (N, M) horizontal
-                top = np.maximum(pipe_heights + r, self.mission.pipe_max_height)[None, :]
-                is_pipe = ((d <= r + m_pipe) & (fh[:, None] <= top + m_pipe)).any(axis=1)
-                fg.reshape(-1)[cand[is_pipe]] = False
-        t2 = time.perf_counter()
-        stages["pipe"] = (t2 - t1) * 1e3
+        if not row_segments.shape[0]:
+            return 0.0
+        zc = float(np.median(row_segments[..., 2]))
+        m_pipe = self.settings.pipe_margin_m or max(
+            float(self.settings.noise_sigmas * self.noise.sigma(zc)), 0.5 * self.mission.pipe_diameter)
+        ext = self._extend(row_segments, PIPE_EXTENSION_D * self.mission.pipe_diameter)
+        band = self._band(ext, r + m_pipe)
+        cand = np.flatnonzero(fg & band) if band is not None else np.flatnonzero(fg)
+        if cand.size:
+            fpts = self._points(z, cand)
+            fh = height.reshape(-1)[cand]
+            d = segment_distances(fpts, ext, plane[:3])  # (N, M) horizontal
+            top = np.maximum(pipe_heights + r, self.mission.pipe_max_height)[None, :]
+            is_pipe = ((d <= r + m_pipe) & (fh[:, None] <= top + m_pipe)).any(axis=1)
+            fg.reshape(-1)[cand[is_pipe]] = False
+        return m_pipe
 
-        # ---- objects
-        objects = self._objects(fg, height, gain, z, plane, rgb, row_segments, gsd, r + m_pipe)
-        t3 = time.perf_counter()
-        stages["objects"] = (t3 - t2) * 1e3
+    def _sort_objects(self, out: FrameInterference, objects: list[Intruder], pose: Pose | None) -> None:
+        """Localise the objects in the world (with ``pose``) and file them into ``out``: clutter,
+        intruders in the right-of-way, objects outside it, undecided (no right-of-way known)."""
         for obj in objects:
-            obj.row_source = row_source
+            obj.row_source = out.row_source
             if pose is not None and obj.ground_position is not None:
                 obj.world_position = pose.apply(obj.ground_position)[0]
                 obj.local_ned = self._local_ned(obj.world_position)
@@ -432,9 +459,6 @@ class InterferenceDetector:
                 out.intruders.append(obj)
             else:
                 out.undecided.append(obj)
-        out.ms = (time.perf_counter() - t0) * 1e3
-        stages["localise"] = out.ms - (t3 - t0) * 1e3
-        return out
 
     # -------------------------------------------------------------- geometry
     def _footprint_centre(self, plane: np.ndarray) -> np.ndarray:

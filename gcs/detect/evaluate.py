@@ -216,6 +216,72 @@ def depth_visible(obj: dict[str, Any], camera: CameraModel) -> float:
     return float(min(1.0, bd[2] * bd[3] / max(full_rgb * k, 1.0)))
 
 
+def _read_detection_lines(detections: str | Path) -> dict[int, dict[str, Any]]:
+    """``gcs detect`` output lines by frame; ValueError on an invalid line."""
+    try:
+        lines = [json.loads(x) for x in Path(detections).read_text().splitlines() if x.strip()]
+    except json.JSONDecodeError as exc:
+        raise ValueError(f"{detections}: invalid JSON line ({exc.msg})") from exc
+    return {int(d["frame"]): d for d in lines}
+
+
+def _score_classes(ev: Evaluation, dets: list[dict[str, Any]], objs: list[dict[str, Any]],
+                   match: list[int | None]) -> None:
+    """Class accuracy and confusion over the detections matched to third-party objects."""
+    for d, j in zip(dets, match, strict=True):
+        if j is None:
+            continue
+        t = objs[j]
+        if t.get("third_party", True):
+            ev.class_total += 1
+            ev.class_correct += int(d["class"] == t["class"])
+            ev.confusion[(t["class"], d["class"])] += 1
+
+
+@dataclass
+class _AlertReplay:
+    """The frames' detections replayed through the alert tracker: the phase of the frame that
+    confirmed each alert (by track key) and, per track, the labelled object ids it was matched to
+    (None: no object) frame by frame."""
+
+    tracker: AlertTracker
+    confirmed: dict[str, str] = field(default_factory=dict)
+    track_truth: dict[str, collections.Counter] = field(
+        default_factory=lambda: collections.defaultdict(collections.Counter))
+
+    def update(self, dets: list[dict[str, Any]], objs: list[dict[str, Any]], match: list[int | None], t_frame: float,
+               f: int, phase: str) -> None:
+        intr = [_intruder_from_json(d) for d in dets]
+        for tev in self.tracker.update(intr, t_frame, t_frame, f):
+            if tev.kind == "new":
+                self.confirmed[tev.track.key] = phase
+        for obj, j in zip(intr, match, strict=True):
+            for tr in self.tracker.tracks:
+                if tr.last_intruder is obj:
+                    self.track_truth[tr.key][None if j is None else int(objs[j]["id"])] += 1
+
+    def score(self, ev: Evaluation, in_row_ids: set[int]) -> None:
+        """Alerts, false alerts (clutter, an out-of-ROW object or nothing at all: by the track's
+        majority of matched ids) and, per in-ROW intruder, exactly one / missed / duplicated."""
+        alerts_per_id: collections.Counter = collections.Counter()
+        for k, phase in self.confirmed.items():
+            votes = self.track_truth.get(k)
+            truth_id = votes.most_common(1)[0][0] if votes else None
+            ev.phase(phase).alerts += 1
+            if truth_id is None or truth_id not in in_row_ids:
+                ev.false_alerts += 1
+                ev.phase(phase).false_alerts += 1
+                continue
+            alerts_per_id[truth_id] += 1
+        ev.alerts = len(self.confirmed)
+        ev.intruders = len(in_row_ids)
+        for i in in_row_ids:
+            n = alerts_per_id.get(i, 0)
+            ev.exactly_one += int(n == 1)
+            ev.missed += int(n == 0)
+            ev.duplicated += int(n > 1)
+
+
 def evaluate_flight(flight: str | Path, detections: str | Path, min_visible: float = 0.0, min_pixels: int = 0,
                     min_depth_visible: float = 0.25, alert_settings: AlertSettings | None = None) -> Evaluation:
     """Score one flight's detection lines against its labels.
@@ -230,18 +296,12 @@ def evaluate_flight(flight: str | Path, detections: str | Path, min_visible: flo
     labels = read_labels(flight)
     if not labels:
         raise ValueError(f"{flight}: no labels.jsonl (a simulator recording is needed)")
-    try:
-        lines = [json.loads(x) for x in Path(detections).read_text().splitlines() if x.strip()]
-    except json.JSONDecodeError as exc:
-        raise ValueError(f"{detections}: invalid JSON line ({exc.msg})") from exc
-    by_frame = {int(d["frame"]): d for d in lines}
+    by_frame = _read_detection_lines(detections)
     stamps = [t for t, _ in read_list(flight / "depth.txt")]
     mission = mission_for_flight(flight)
-    tracker = AlertTracker(alert_settings or AlertSettings(), scale=mission_scale(mission),
-                           row_distance=mission.row_distance)
+    replay = _AlertReplay(AlertTracker(alert_settings or AlertSettings(), scale=mission_scale(mission),
+                                       row_distance=mission.row_distance))
     ev = Evaluation(flight.name)
-    track_truth: dict[str, collections.Counter] = collections.defaultdict(collections.Counter)
-    confirmed: dict[str, str] = {}  # alert (track key) -> phase of the frame that confirmed it
     in_row_ids: set[int] = set()
     for lab in labels:
         f = int(lab["frame"])
@@ -253,48 +313,16 @@ def evaluate_flight(flight: str | Path, detections: str | Path, min_visible: flo
         present_any = [o for o in objs if o.get("third_party", True) and o.get("in_row")]
         present = [o for o in present_any if o.get("visible", 1.0) >= min_visible and o.get("pixels", 1e9) >= min_pixels
                    and depth_visible(o, camera) >= min_depth_visible]
-        for o in present:
-            in_row_ids.add(int(o["id"]))
+        in_row_ids.update(int(o["id"]) for o in present)
         detected = bool(det.get("intruders"))
         for e in (ev, ev.phase(phase)):
             e.count_frame(bool(present), bool(present_any), detected, f, float(det.get("ms", 0.0)))
         dets = det.get("intruders", [])
         match = match_objects(dets, objs)
-        for d, j in zip(dets, match, strict=True):
-            if j is None:
-                continue
-            t = objs[j]
-            if t.get("third_party", True):
-                ev.class_total += 1
-                ev.class_correct += int(d["class"] == t["class"])
-                ev.confusion[(t["class"], d["class"])] += 1
-        # alerts: replay through the tracker
-        intr = [_intruder_from_json(d) for d in dets]
+        _score_classes(ev, dets, objs, match)
         t_frame = stamps[f] if f < len(stamps) else float(lab.get("t", f / 15.0))
-        for tev in tracker.update(intr, t_frame, t_frame, f):
-            if tev.kind == "new":
-                confirmed[tev.track.key] = phase
-        for obj, j in zip(intr, match, strict=True):
-            for tr in tracker.tracks:
-                if tr.last_intruder is obj:
-                    track_truth[tr.key][None if j is None else int(objs[j]["id"])] += 1
-    alerts_per_id: collections.Counter = collections.Counter()
-    for k, phase in confirmed.items():
-        votes = track_truth.get(k)
-        truth_id = votes.most_common(1)[0][0] if votes else None
-        ev.phase(phase).alerts += 1
-        if truth_id is None or truth_id not in in_row_ids:
-            ev.false_alerts += 1  # clutter, an out-of-ROW object or nothing at all
-            ev.phase(phase).false_alerts += 1
-            continue
-        alerts_per_id[truth_id] += 1
-    ev.alerts = len(confirmed)
-    ev.intruders = len(in_row_ids)
-    for i in in_row_ids:
-        n = alerts_per_id.get(i, 0)
-        ev.exactly_one += int(n == 1)
-        ev.missed += int(n == 0)
-        ev.duplicated += int(n > 1)
+        replay.update(dets, objs, match, t_frame, f, phase)
+    replay.score(ev, in_row_ids)
     return ev
 
 

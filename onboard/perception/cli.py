@@ -77,7 +77,7 @@ def run_detection(source: Any, detector: Any, out: TextIO, with_reason: bool = F
     return n
 
 
-def detect_main(argv: list[str]) -> int:
+def _detect_args(argv: list[str]) -> argparse.Namespace:
     ap = argparse.ArgumentParser(prog="python -m onboard detect", description="Pipeline endpoint detection over a flight.")
     ap.add_argument("flight", help="recorded flight directory (or a frame source: dataset:DIR, sim:SCENARIO)")
     ap.add_argument("--out", required=True, help="output .jsonl ('-' for stdout)")
@@ -88,39 +88,28 @@ def detect_main(argv: list[str]) -> int:
     ap.add_argument("--limit", type=int, help="stop after N frames")
     ap.add_argument("--with-reason", action="store_true", help="add each negative frame's 'reason' to its line")
     ap.add_argument("-q", "--quiet", action="store_true", help="no progress output")
-    args = ap.parse_args(argv)
+    return ap.parse_args(argv)
 
-    from onboard.sources import SourceError, open_source
 
-    flight_dir = Path(args.flight) if Path(args.flight).is_dir() else None
-    try:
-        mission = mission_for_flight(flight_dir, args.mission)
-        source = open_source(args.flight if flight_dir is None else f"dataset:{args.flight}")
-    except (MissionError, SourceError) as exc:
-        print(f"detect: {exc}", file=sys.stderr)
-        return 2
-    if flight_dir is None and args.mission is None and getattr(source, "mission", None) is not None:
-        mission = source.mission  # a live source (sim:SCENARIO) knows its own mission
-    if args.method == "rgb" and flight_dir is not None and not getattr(source, "groundtruth", None):
-        print(f"detect: {flight_dir / 'groundtruth.txt'}: missing -- the rgb method geo-references through "
-              "the camera pose of every frame", file=sys.stderr)
-        source.close()
-        return 2
-    try:
-        params = _parse_params(args.param)
-        if args.method == "depth":
-            from onboard.perception.detector import PipelineDetector
+def _make_detector(args: argparse.Namespace, source: Any, mission: Any) -> Any:
+    """The ``--method`` detector for ``source``'s camera; raises ValueError / TypeError on bad
+    ``--param`` or ``--route``."""
+    params = _parse_params(args.param)
+    if args.method == "depth":
+        from onboard.perception.detector import PipelineDetector
 
-            detector: Any = PipelineDetector(source.camera, mission, **params)
-        else:
-            from onboard.perception.rgb_method import RgbPipelineDetector, load_route
+        return PipelineDetector(source.camera, mission, **params)
+    from onboard.perception.rgb_method import RgbPipelineDetector, load_route
 
-            route = load_route(args.route, mission)
-            detector = RgbPipelineDetector(source.camera, mission, route=route, **params)
-    except (ValueError, TypeError) as exc:
-        print(f"detect: {exc}", file=sys.stderr)
-        source.close()
-        return 2
+    route = load_route(args.route, mission)
+    return RgbPipelineDetector(source.camera, mission, route=route, **params)
+
+
+def _write_detections(args: argparse.Namespace, source: Any, detector: Any) -> int:
+    """Run the detector into ``--out``; exit status (2 with a one-line error on a source or
+    output failure); the source is closed."""
+    from onboard.sources import SourceError
+
     try:
         ctx = nullcontext(sys.stdout) if args.out == "-" else open(args.out, "w")  # noqa: SIM115
         with ctx as out:
@@ -139,6 +128,34 @@ def detect_main(argv: list[str]) -> int:
     if args.out != "-":
         log.info("wrote %d detections to %s", n, args.out)
     return 0
+
+
+def detect_main(argv: list[str]) -> int:
+    """``python -m onboard detect``: one spec line per depth frame of FLIGHT into ``--out``."""
+    args = _detect_args(argv)
+    from onboard.sources import SourceError, open_source
+
+    flight_dir = Path(args.flight) if Path(args.flight).is_dir() else None
+    try:
+        mission = mission_for_flight(flight_dir, args.mission)
+        source = open_source(args.flight if flight_dir is None else f"dataset:{args.flight}")
+    except (MissionError, SourceError) as exc:
+        print(f"detect: {exc}", file=sys.stderr)
+        return 2
+    if flight_dir is None and args.mission is None and getattr(source, "mission", None) is not None:
+        mission = source.mission  # a live source (sim:SCENARIO) knows its own mission
+    if args.method == "rgb" and flight_dir is not None and not getattr(source, "groundtruth", None):
+        print(f"detect: {flight_dir / 'groundtruth.txt'}: missing -- the rgb method geo-references through "
+              "the camera pose of every frame", file=sys.stderr)
+        source.close()
+        return 2
+    try:
+        detector = _make_detector(args, source, mission)
+    except (ValueError, TypeError) as exc:
+        print(f"detect: {exc}", file=sys.stderr)
+        source.close()
+        return 2
+    return _write_detections(args, source, detector)
 
 
 def evaluate_main(argv: list[str]) -> int:

@@ -129,6 +129,27 @@ def depth_step(z: np.ndarray, z_ref: float, quantum: float) -> float:
     return max(quantum, _median(np.diff(levels)))
 
 
+@dataclass
+class _GroundFit:
+    """One frame's ground (step b): the RANSAC ``fit``, the refitted ``plane`` (camera frame,
+    ``[A, B, C, D]``), the measured noise ``sigma`` (metres, floored at the quantum / sqrt(12)) and
+    ``sigma_raw`` (unfloored), the measured depth step ``step_z`` and median range ``z_med``
+    (metres), one full-resolution pixel's ``footprint`` at that range (metres), the pipe's image
+    width ``width_px`` there, the local ground ``ground_cells`` (metres above the plane, None
+    without a local ground) and their size ``cell`` in grid samples."""
+
+    fit: PlaneFit
+    plane: np.ndarray
+    sigma: float
+    sigma_raw: float
+    step_z: float
+    z_med: float
+    footprint: float
+    width_px: float
+    ground_cells: np.ndarray | None
+    cell: int
+
+
 class PipelineDetector:
     """Per-frame pipeline detector with temporal state (the previous ground plane and noise).
 
@@ -224,10 +245,7 @@ class PipelineDetector:
         return res
 
     def _detect(self, depth: Any, index: int, stages: dict[str, float]) -> PipelineDetection:
-        p = self.params
-        m = self.mission
-        r = m.pipe_diameter / 2.0
-        cam = self.camera
+        """Steps a-g of thesis 4.3.2 on one depth image; ``stages`` collects each step's time (ms)."""
         tic = time.perf_counter()
 
         def lap(name: str) -> None:
@@ -239,7 +257,40 @@ class PipelineDetector:
         z, err = self._metres(depth)
         if z is None:
             return PipelineDetection(index, False, reason=err)
-        # ---- a) subsampled cloud, b) ground plane
+        gf = self._fit_ground(z, lap)
+        if isinstance(gf, str):
+            return PipelineDetection(index, False, reason=gf)
+        tol, stride = self._first_pass_tolerances(gf)
+        h, valid8, ground = self._height_above_ground(z, gf, stride)
+        lap("height")
+        # ---- c) + d) edges on the metric height map, boundary height filtration
+        r = self.mission.pipe_diameter / 2.0
+        step_hi = max(self.params.edge_sigmas * gf.sigma, r)
+        lo, top = tol.band
+        em = height_edges(h, valid8, tol.band, 0.5 * step_hi, step_hi, (-top, top + lo), scratch=self._scratch)
+        lap("edges")
+        # ---- e) straight lines, f) verification, g) endpoints: the first pass with the rules of
+        # issue #3; when it finds no pipe, the second pass with the measured edge model
+        fp_s = gf.footprint * stride
+        min_len_px = 0.5 * tol.min_length / fp_s
+        gap_px = max(3.0, gf.width_px / stride)
+        debug = self.debug
+        if debug is not None:
+            debug.clear()
+            debug.update(plane=gf.plane, sigma=gf.sigma, stride=stride, fit=gf.fit, cands=[])
+        run = self._find(em.edges, em.height8, tol, False, z, gf.plane, ground, stride, min_len_px, gap_px, lap)
+        if not run[0]:
+            tol2 = self._measured_tolerances(tol, gf.sigma_raw, gf.step_z, gf.plane, gf.footprint)
+            run2 = self._find(em.steps, em.height8, tol2, True, z, gf.plane, ground, stride, min_len_px, gap_px, lap)
+            if run2[0] or run2[1] or run2[2] or not run[2]:
+                run = run2  # its verdict is the more informative one
+        return self._detection(index, gf.plane, run)
+
+    def _grid_cloud(self, z: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray, np.ndarray] | str:
+        """a) The regular subsample grid (every ``self._step`` pixels) of ``z`` (metres): its depth
+        image, the valid samples' grid rows / columns, their depths (float32, metres) and 3-D points
+        ``(N, 3)`` (camera frame, metres); or the reason the frame has too little depth (the plane
+        is then forgotten)."""
         st = self._step
         zs = z[::st, ::st]
         ok = zs > 0
@@ -247,63 +298,85 @@ class PipelineDetector:
         frac = n_valid / zs.size
         if n_valid == 0:
             self.reset_plane()
-            return PipelineDetection(index, False, reason="no valid depth")
-        if frac < p.min_valid_fraction:
+            return "no valid depth"
+        if frac < self.params.min_valid_fraction:
             self.reset_plane()
-            return PipelineDetection(index, False, reason=f"too little valid depth ({100 * frac:.1f} % of the image)")
+            return f"too little valid depth ({100 * frac:.1f} % of the image)"
         xr, yr = self._sub_rays
         vv, uu = np.nonzero(ok)
         zz = zs[vv, uu]
-        grid_pts = np.stack([xr[uu] * zz, yr[vv] * zz, zz], axis=1)
+        return zs, vv, uu, zz, np.stack([xr[uu] * zz, yr[vv] * zz, zz], axis=1)
+
+    def _fit_ground(self, z: np.ndarray, lap: Any) -> _GroundFit | str:
+        """b) The ground plane: RANSAC on ``ransac_points`` of the grid (seeded by the previous
+        frame's plane, inlier threshold from last frame's measured noise), then the least-squares
+        refit on the grid points of the local ground; the frame's noise measured on them. Returns
+        the fit or the reason there is none (the plane is then forgotten)."""
+        p = self.params
+        r = self.mission.pipe_diameter / 2.0
+        cloud = self._grid_cloud(z)
+        if isinstance(cloud, str):
+            return cloud
+        zs, vv, uu, zz, grid_pts = cloud
         pick = self._rng.choice(zz.size, p.ransac_points, replace=False) if zz.size > p.ransac_points else slice(None)
-        pts = grid_pts[pick]
         z_med = _median(zz)
-        quantum = 1.0 / cam.depth.depth_scale
+        quantum = 1.0 / self.camera.depth.depth_scale
         # noise: last frame's measurement; the structured-light model only seeds the first frame,
         # capped at a third of the pipe radius (another sensor may be far less noisy)
         sig0 = self._prev_sigma if self._prev_sigma is not None else min(self._model_sigma(z_med), r / 3.0)
         thr = min(max(p.ransac_sigmas * sig0, 2.0 * quantum), r)
         lap("depth")
         fit: PlaneFit | None = ransac_plane(
-            pts, thr, alpha=p.ransac_alpha, prior=self._prev_plane, expected_normal=self._down,
+            grid_pts[pick], thr, alpha=p.ransac_alpha, prior=self._prev_plane, expected_normal=self._down,
             max_tilt=math.radians(p.max_ground_tilt_deg), rng=self._rng, refits=0 if p.local_ground else 2)
         if fit is None or fit.inlier_ratio < 0.2:
             self.reset_plane()
             lap("plane")
-            return PipelineDetection(index, False, reason="no ground plane")
-        plane = fit.plane
-        fp = max(z_med, 1e-3) / cam.depth.fx  # one full-resolution pixel, metres
-        width_px = m.pipe_diameter / fp
-        # local ground on the subsample grid, then the plane refit on every ground point of it
-        # (inliers of the local ground, not of the plane: the labels' plane is the best fit of all
-        # the visible ground, bumps included)
-        cell_g = max(2, int(round(p.local_ground_cell_diameters * width_px / st)))
-        limit = 0.5 * m.pipe_max_height
-        gate = min(max(4.0 * sig0, 2.0 * quantum), r)
-        ground_grid = None
-        sigma = fit.sigma
+            return "no ground plane"
+        fp = max(z_med, 1e-3) / self.camera.depth.fx  # one full-resolution pixel, metres
+        width_px = self.mission.pipe_diameter / fp
+        cell_g = max(2, int(round(p.local_ground_cell_diameters * width_px / self._step)))
+        plane, sigma, cells = fit.plane, fit.sigma, None
         if p.local_ground:
-            hg = height_map(zs, plane, self._sub_rays)
-            cells = ground_cells(hg, cell_g, limit)
-            res = (hg - upsample_cells(cells, cell_g, hg.shape))[vv, uu]
-            gnd = np.abs(res) <= gate
-            if gnd.sum() >= 50:
-                plane = fit_plane_lsq(grid_pts[gnd])
-                # trimmed RMS, not MAD: with coarse disparity quantisation most readings of a flat
-                # patch share one level and the MAD collapses, the RMS keeps the quantisation noise
-                sigma = float(np.sqrt(np.mean(np.square(res[gnd], dtype=np.float64))))
-                hg = height_map(zs, plane, self._sub_rays)
-                cells = ground_cells(hg, cell_g, limit)
-            ground_grid = cells
+            gate = min(max(4.0 * sig0, 2.0 * quantum), r)
+            plane, sigma, cells = self._local_ground(zs, vv, uu, grid_pts, fit.plane, sigma, cell_g, gate)
         step_z = depth_step(zz, z_med, quantum)
         sigma_raw = sigma
         sigma = max(sigma, quantum / math.sqrt(12.0))
         self._prev_plane, self._prev_sigma = plane, sigma
         lap("plane")
+        return _GroundFit(fit, plane, sigma, sigma_raw, step_z, z_med, fp, width_px, cells, cell_g)
 
-        # ---- thresholds from physics
-        rng_z = max(z_med, 1e-3)
-        stride = max(1, int(width_px // p.target_pipe_px))
+    def _local_ground(self, zs: np.ndarray, vv: np.ndarray, uu: np.ndarray, grid_pts: np.ndarray, plane: np.ndarray,
+                      sigma: float, cell_g: int, gate: float) -> tuple[np.ndarray, float, np.ndarray]:
+        """Local ground on the subsample grid (cells of ``cell_g`` grid samples, heights up to half
+        ``pipe_max_height``), then the plane refit on every grid point within ``gate`` metres of it
+        (inliers of the local ground, not of the plane: the labels' plane is the best fit of all the
+        visible ground, bumps included) and the noise as their RMS residual. Returns the plane, the
+        noise (metres) and the local ground cells (heights above that plane)."""
+        limit = 0.5 * self.mission.pipe_max_height
+        hg = height_map(zs, plane, self._sub_rays)
+        cells = ground_cells(hg, cell_g, limit)
+        res = (hg - upsample_cells(cells, cell_g, hg.shape))[vv, uu]
+        gnd = np.abs(res) <= gate
+        if gnd.sum() >= 50:
+            plane = fit_plane_lsq(grid_pts[gnd])
+            # trimmed RMS, not MAD: with coarse disparity quantisation most readings of a flat
+            # patch share one level and the MAD collapses, the RMS keeps the quantisation noise
+            sigma = float(np.sqrt(np.mean(np.square(res[gnd], dtype=np.float64))))
+            hg = height_map(zs, plane, self._sub_rays)
+            cells = ground_cells(hg, cell_g, limit)
+        return plane, sigma, cells
+
+    def _first_pass_tolerances(self, gf: _GroundFit) -> tuple[Tolerances, int]:
+        """The first pass's tolerances (the rules of issue #3) from the mission, the pixel
+        footprint and the measured noise, and the stride of the edge / line stage (the pipe about
+        ``target_pipe_px`` pixels wide there)."""
+        p, m = self.params, self.mission
+        r = m.pipe_diameter / 2.0
+        sigma, fp = gf.sigma, gf.footprint
+        rng_z = max(gf.z_med, 1e-3)
+        stride = max(1, int(gf.width_px // p.target_pipe_px))
         fp_s = fp * stride
         lo = max(p.band_sigmas * sigma, r)
         # pipe_max_height holds at the supports; terrain dips between them raise the pipe (one diameter)
@@ -336,45 +409,34 @@ class PipelineDetector:
             min_crown=p.min_crown,
             crown_test=p.quant_k * rng_z * rng_z < 0.25 * r,
         )
+        return tol, stride
 
-        # ---- height map above the local ground (strided)
+    def _height_above_ground(self, z: np.ndarray, gf: _GroundFit, stride: int
+                             ) -> tuple[np.ndarray, np.ndarray, np.ndarray | None]:
+        """The height map (metres above the local ground, float32) of the stride-``stride`` image,
+        its validity (uint8 255 / 0), and the full-resolution local ground above the plane (None
+        without a local ground grid)."""
         zp = np.ascontiguousarray(z[::stride, ::stride]) if stride > 1 else z
         valid8 = cv2.compare(zp, 0.0, cv2.CMP_GT, dst=self._buf("valid8", zp.shape, np.uint8))
-        h = height_map_masked(zp, plane, self._rays(stride), valid8, out=self._buf("h", zp.shape, np.float32),
+        h = height_map_masked(zp, gf.plane, self._rays(stride), valid8, out=self._buf("h", zp.shape, np.float32),
                               scratch=self._buf("coef", zp.shape, np.float32))
-        ground = None
-        if ground_grid is not None:
-            c = cell_g * st
-            gshape = (ground_grid.shape[0] * c, ground_grid.shape[1] * c)
-            # a view of the padded upsampled grid: cv2 reads it with its row stride, no copy
-            ground = upsample_cells(ground_grid, c, z.shape, out=self._buf("ground", gshape, np.float32))
-            gp = ground[::stride, ::stride] if stride > 1 else ground
-            cv2.subtract(h, np.ascontiguousarray(gp) if stride > 1 else gp, dst=h, mask=valid8)
-        lap("height")
+        if gf.ground_cells is None:
+            return h, valid8, None
+        c = gf.cell * self._step
+        gshape = (gf.ground_cells.shape[0] * c, gf.ground_cells.shape[1] * c)
+        # a view of the padded upsampled grid: cv2 reads it with its row stride, no copy
+        ground = upsample_cells(gf.ground_cells, c, z.shape, out=self._buf("ground", gshape, np.float32))
+        gp = ground[::stride, ::stride] if stride > 1 else ground
+        cv2.subtract(h, np.ascontiguousarray(gp) if stride > 1 else gp, dst=h, mask=valid8)
+        return h, valid8, ground
 
-        # ---- c) + d) edges on the metric height map, boundary height filtration
-        step_hi = max(p.edge_sigmas * sigma, r)
-        em = height_edges(h, valid8, tol.band, 0.5 * step_hi, step_hi, (-top, top + lo), scratch=self._scratch)
-        lap("edges")
-
-        # ---- e) straight lines, f) verification, g) endpoints: the first pass with the rules of
-        # issue #3; when it finds no pipe, the second pass with the measured edge model
-        min_len_px = 0.5 * tol.min_length / fp_s
-        gap_px = max(3.0, width_px / stride)
-        debug = self.debug
-        if debug is not None:
-            debug.clear()
-            debug.update(plane=plane, sigma=sigma, stride=stride, fit=fit, cands=[])
-        run = self._find(em.edges, em.height8, tol, False, z, plane, ground, stride, min_len_px, gap_px, lap)
-        if not run[0]:
-            tol2 = self._measured_tolerances(tol, sigma_raw, step_z, plane, fp)
-            run2 = self._find(em.steps, em.height8, tol2, True, z, plane, ground, stride, min_len_px, gap_px, lap)
-            if run2[0] or run2[1] or run2[2] or not run[2]:
-                run = run2  # its verdict is the more informative one
-        present, axes, rejected, n_cands, n_segs, _ = run
+    def _detection(self, index: int, plane: np.ndarray, run: tuple) -> PipelineDetection:
+        """The frame's :class:`PipelineDetection` from a pass's result (see :meth:`_find`): the
+        accepted axes as segments scored by support and residual, or the reason for no pipe."""
+        m = self.mission
+        present, axes, rejected, n_cands, n_segs, t = run
         segments = []
         if present:
-            t = run[5]
             for a in axes:
                 score = float(np.clip(a.support, 0.0, 1.0) * math.exp(-0.5 * (a.rms / max(t.max_rms, 1e-9)) ** 2))
                 hmid = float(a.height_at(0.5 * (a.s0 + a.s1)))

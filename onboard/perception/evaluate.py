@@ -177,6 +177,107 @@ def _match(det: list[np.ndarray], truth: list[np.ndarray], max_lateral: float, m
     return pairs
 
 
+class _EndpointPools:
+    """Endpoint errors, truths and estimates ``(x, y, h)`` (metres) pooled by kind of end: all,
+    border / interior (on the image border or not), forward / backward (the truth end of smaller
+    or larger image ``y``)."""
+
+    KINDS = ("all", "border", "interior", "forward", "backward")
+
+    def __init__(self) -> None:
+        self.errs: dict[str, list[np.ndarray]] = {k: [] for k in self.KINDS}
+        self.tru: dict[str, list[np.ndarray]] = {k: [] for k in self.KINDS}
+        self.est: dict[str, list[np.ndarray]] = {k: [] for k in self.KINDS}
+
+    def add(self, kinds: list[str], err: np.ndarray, truth: np.ndarray, estimate: np.ndarray) -> None:
+        for k in kinds:
+            self.errs[k].append(err)
+            self.tru[k].append(truth)
+            self.est[k].append(estimate)
+
+    def stats(self, k: str) -> EndpointStats:
+        if not self.errs[k]:
+            return EndpointStats()
+        return EndpointStats.of(np.array(self.errs[k]), np.array(self.tru[k]), np.array(self.est[k]))
+
+
+def _count_presence(ev: Evaluation, truth_present: bool, reported: bool) -> None:
+    """Table 7-2's four counts."""
+    if truth_present and reported:
+        ev.tp += 1
+    elif truth_present:
+        ev.fn += 1
+    elif reported:
+        ev.fp += 1
+    else:
+        ev.tn += 1
+
+
+def _pool_pair(a: np.ndarray, b: np.ndarray, dseg: Any, det: PipelineDetection, lab: dict[str, Any], j: int,
+               tplane: np.ndarray | None, camera: CameraModel | None, pools: _EndpointPools,
+               seg_h: list[float]) -> None:
+    """Errors of one matched pair: detected ends ``a`` and truth ends ``b`` ``(2, 3)`` (camera
+    frame, metres; ``j`` the truth segment's index in ``lab``), heights against each side's own
+    plane; the segment height error against the truth plane."""
+    if np.linalg.norm(a - b).sum() > np.linalg.norm(a[::-1] - b).sum():
+        a = a[::-1]
+    if tplane is not None:
+        seg_h.append(dseg.height - float(tplane[:3] @ b.mean(axis=0) + tplane[3]))
+    fwd = int(np.argmin(b[:, 1]))
+    for k in range(2):
+        hd = float(det.plane[:3] @ a[k] + det.plane[3]) if det.plane is not None else dseg.height
+        ht = float(tplane[:3] @ b[k] + tplane[3]) if tplane is not None else float(lab["segments"][j].get("height", 0))
+        e = np.array([a[k][0] - b[k][0], a[k][1] - b[k][1], hd - ht])
+        tv = np.array([b[k][0], b[k][1], ht])
+        dv = np.array([a[k][0], a[k][1], hd])
+        kinds = ["all", "border" if _on_border(b[k], camera) else "interior", "forward" if k == fwd else "backward"]
+        pools.add(kinds, e, tv, dv)
+
+
+def _score_segments(ev: Evaluation, lab: dict[str, Any], det: PipelineDetection, tplane: np.ndarray | None,
+                    mission: Mission, camera: CameraModel | None, pools: _EndpointPools, seg_h: list[float]) -> None:
+    """Table 7-3 for one frame: match the detected to the truth segments (lateral gate half the
+    right-of-way, 20 degrees) and pool the matched pairs' endpoint errors."""
+    truth_present = bool(lab.get("pipeline", False))
+    tsegs = [np.asarray(s["endpoints"], dtype=np.float64).reshape(2, 3) for s in lab.get("segments", [])]
+    dsegs = [s.endpoints for s in det.segments] if det.pipeline else []
+    if not (tsegs and dsegs):
+        if det.pipeline and truth_present:
+            ev.truth_segments += len(tsegs)
+            ev.missed_segments += len(tsegs)
+            ev.spurious_segments += len(dsegs)
+        return
+    if truth_present:
+        ev.truth_segments += len(tsegs)
+    pairs = _match(dsegs, tsegs, 0.5 * mission.row_distance, math.radians(20.0))
+    ev.matched_segments += len(pairs)
+    if truth_present:
+        ev.missed_segments += len(tsegs) - len(pairs)
+    ev.spurious_segments += len(dsegs) - len(pairs)
+    for i, j in pairs:
+        _pool_pair(dsegs[i], tsegs[j], det.segments[i], det, lab, j, tplane, camera, pools, seg_h)
+
+
+def _summarise(ev: Evaluation, pools: _EndpointPools, seg_h: list[float], angles: list[float],
+               ms: list[float]) -> Evaluation:
+    """The rates of Table 7-2, the endpoint statistics, segment height, plane angle and time figures."""
+    ev.sensitivity = _ratio(ev.tp, ev.tp + ev.fn)
+    ev.specificity = _ratio(ev.tn, ev.tn + ev.fp)
+    ev.false_positive = _ratio(ev.fp, ev.fp + ev.tp)
+    ev.false_negative = _ratio(ev.fn, ev.fn + ev.tn)
+    ev.fpr = _ratio(ev.fp, ev.fp + ev.tn)
+    ev.fnr = _ratio(ev.fn, ev.fn + ev.tp)
+    ev.endpoints, ev.border, ev.interior = pools.stats("all"), pools.stats("border"), pools.stats("interior")
+    ev.forward, ev.backward = pools.stats("forward"), pools.stats("backward")
+    if seg_h:
+        ev.segment_height_error = [float(np.mean(seg_h)), float(np.std(seg_h))]
+    if angles:
+        ev.plane_angle_deg = [float(np.median(angles)), float(np.percentile(angles, 95))]
+    if ms:
+        ev.ms_median, ev.ms_p95, ev.ms_mean = float(np.median(ms)), float(np.percentile(ms, 95)), float(np.mean(ms))
+    return ev
+
+
 def evaluate(
     detections: Iterable[PipelineDetection | dict[str, Any]],
     labels: Sequence[dict[str, Any]],
@@ -195,9 +296,7 @@ def evaluate(
         dd = d if isinstance(d, PipelineDetection) else PipelineDetection.from_json(d)
         dets[dd.frame] = dd
     ev = Evaluation()
-    errs: dict[str, list[np.ndarray]] = {k: [] for k in ("all", "border", "interior", "forward", "backward")}
-    tru: dict[str, list[np.ndarray]] = {k: [] for k in errs}
-    est: dict[str, list[np.ndarray]] = {k: [] for k in errs}
+    pools = _EndpointPools()
     seg_h: list[float] = []
     angles: list[float] = []
     ms: list[float] = []
@@ -210,74 +309,13 @@ def evaluate(
             det = PipelineDetection(fi, False)
         else:
             ms.append(det.ms)
-        truth_present = bool(lab.get("pipeline", False))
-        if truth_present and det.pipeline:
-            ev.tp += 1
-        elif truth_present:
-            ev.fn += 1
-        elif det.pipeline:
-            ev.fp += 1
-        else:
-            ev.tn += 1
+        _count_presence(ev, bool(lab.get("pipeline", False)), det.pipeline)
         tplane = np.asarray(lab["plane"], dtype=np.float64) if lab.get("plane") is not None else None
         if det.plane is not None and tplane is not None:
             c = abs(float(np.asarray(det.plane[:3]) @ tplane[:3]))
             angles.append(math.degrees(math.acos(min(1.0, c))))
-        tsegs = [np.asarray(s["endpoints"], dtype=np.float64).reshape(2, 3) for s in lab.get("segments", [])]
-        dsegs = [s.endpoints for s in det.segments] if det.pipeline else []
-        if not (tsegs and dsegs):
-            if det.pipeline and truth_present:
-                ev.truth_segments += len(tsegs)
-                ev.missed_segments += len(tsegs)
-                ev.spurious_segments += len(dsegs)
-            continue
-        if truth_present:
-            ev.truth_segments += len(tsegs)
-        pairs = _match(dsegs, tsegs, 0.5 * mission.row_distance, math.radians(20.0))
-        ev.matched_segments += len(pairs)
-        if truth_present:
-            ev.missed_segments += len(tsegs) - len(pairs)
-        ev.spurious_segments += len(dsegs) - len(pairs)
-        for i, j in pairs:
-            a, b = dsegs[i], tsegs[j]
-            if np.linalg.norm(a - b).sum() > np.linalg.norm(a[::-1] - b).sum():
-                a = a[::-1]
-            dseg = det.segments[i]
-            if tplane is not None:
-                seg_h.append(dseg.height - float(tplane[:3] @ b.mean(axis=0) + tplane[3]))
-            fwd = int(np.argmin(b[:, 1]))
-            for k in range(2):
-                hd = float(det.plane[:3] @ a[k] + det.plane[3]) if det.plane is not None else dseg.height
-                ht = float(tplane[:3] @ b[k] + tplane[3]) if tplane is not None else float(lab["segments"][j].get("height", 0))
-                e = np.array([a[k][0] - b[k][0], a[k][1] - b[k][1], hd - ht])
-                tv = np.array([b[k][0], b[k][1], ht])
-                dv = np.array([a[k][0], a[k][1], hd])
-                kinds = ["all", "border" if _on_border(b[k], camera) else "interior", "forward" if k == fwd else "backward"]
-                for kk in kinds:
-                    errs[kk].append(e)
-                    tru[kk].append(tv)
-                    est[kk].append(dv)
-    ev.sensitivity = _ratio(ev.tp, ev.tp + ev.fn)
-    ev.specificity = _ratio(ev.tn, ev.tn + ev.fp)
-    ev.false_positive = _ratio(ev.fp, ev.fp + ev.tp)
-    ev.false_negative = _ratio(ev.fn, ev.fn + ev.tn)
-    ev.fpr = _ratio(ev.fp, ev.fp + ev.tn)
-    ev.fnr = _ratio(ev.fn, ev.fn + ev.tp)
-
-    def stats(k: str) -> EndpointStats:
-        if not errs[k]:
-            return EndpointStats()
-        return EndpointStats.of(np.array(errs[k]), np.array(tru[k]), np.array(est[k]))
-
-    ev.endpoints, ev.border, ev.interior = stats("all"), stats("border"), stats("interior")
-    ev.forward, ev.backward = stats("forward"), stats("backward")
-    if seg_h:
-        ev.segment_height_error = [float(np.mean(seg_h)), float(np.std(seg_h))]
-    if angles:
-        ev.plane_angle_deg = [float(np.median(angles)), float(np.percentile(angles, 95))]
-    if ms:
-        ev.ms_median, ev.ms_p95, ev.ms_mean = float(np.median(ms)), float(np.percentile(ms, 95)), float(np.mean(ms))
-    return ev
+        _score_segments(ev, lab, det, tplane, mission, camera, pools, seg_h)
+    return _summarise(ev, pools, seg_h, angles, ms)
 
 
 def _pct(v: float) -> str:

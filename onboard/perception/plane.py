@@ -135,6 +135,74 @@ def _robust_sigma(res: np.ndarray) -> float:
     return float(np.sqrt(np.mean(np.square(res, dtype=np.float64)))) if res.size else 0.0
 
 
+def _score_hypotheses(normals: np.ndarray, offsets: np.ndarray, pts32t: np.ndarray, thr32: np.float32
+                      ) -> tuple[int, float, int]:
+    """Support of each plane hypothesis (unit ``normals`` ``(k, 3)``, ``offsets`` ``(k,)``, metres)
+    on the points ``pts32t`` ``(3, m)`` float32 within ``thr32`` metres; the best one's index,
+    inlier spread (the thesis's tie-break among equal counts) and count. The spread is computed
+    only for the hypotheses that share the batch's largest count, usually one."""
+    dist = normals.astype(np.float32) @ pts32t  # (k, m) float32, a row per hypothesis
+    dist += offsets.astype(np.float32)[:, None]
+    np.abs(dist, out=dist)
+    inl = dist <= thr32
+    cnt = np.count_nonzero(inl, axis=1)
+    top = int(cnt.max())
+    best_j, best_s = -1, math.inf
+    if top == 0:
+        return best_j, best_s, 0
+    for j in np.flatnonzero(cnt == top).tolist():
+        spr = _std(dist[j][inl[j]])
+        if spr < best_s:
+            best_j, best_s = j, spr
+    return best_j, best_s, top
+
+
+def _random_hypotheses(pts: np.ndarray, rng: np.random.Generator, k: int, down: np.ndarray | None,
+                       cos_tilt: float) -> tuple[np.ndarray, np.ndarray]:
+    """``k`` planes through random point triples of ``pts`` ``(m, 3)``: unit normals and offsets,
+    without degenerate triples and (with ``down``) planes tilted beyond ``acos(cos_tilt)``."""
+    m = pts.shape[0]
+    idx = rng.integers(0, m, size=(k, 3))
+    a, b, c = pts[idx[:, 0]], pts[idx[:, 1]], pts[idx[:, 2]]
+    nrm = cross(b - a, c - a)
+    ln = np.linalg.norm(nrm, axis=1)
+    ok = ln > 1e-12
+    nrm = nrm[ok] / ln[ok, None]
+    a = a[ok]
+    if down is not None and nrm.shape[0]:
+        cosang = np.abs(nrm @ down)
+        keep = cosang >= cos_tilt
+        nrm, a = nrm[keep], a[keep]
+    return nrm, -np.einsum("ij,ij->i", nrm, a)
+
+
+def _refined_fit(pts: np.ndarray, plane: np.ndarray, threshold: float, refits: int, down: np.ndarray | None,
+                 cos_tilt: float, iterations: int, from_prior: bool) -> PlaneFit | None:
+    """The RANSAC winner ``plane`` refitted ``refits`` times by least squares on its inliers
+    (within ``threshold`` metres, re-selected with the refined plane), with its noise and spread;
+    None when the result tilts beyond ``acos(cos_tilt)`` from ``down``."""
+    for _ in range(refits):
+        res = pts @ plane[:3] + plane[3]
+        inl = np.abs(res) <= threshold
+        if inl.sum() < 3:
+            break
+        plane = fit_plane_lsq(pts[inl])
+    res = pts @ plane[:3] + plane[3]
+    inl = np.abs(res) <= threshold
+    if down is not None and abs(float(plane[:3] @ down)) < cos_tilt:
+        return None
+    near = np.abs(res) <= 2.0 * threshold
+    return PlaneFit(
+        plane=plane,
+        inliers=int(inl.sum()),
+        n_points=pts.shape[0],
+        sigma=_robust_sigma(res[near]),
+        spread=_std(res[inl]) if inl.any() else math.inf,
+        iterations=iterations,
+        from_prior=from_prior,
+    )
+
+
 def ransac_plane(
     points: np.ndarray,
     threshold: float,
@@ -166,84 +234,29 @@ def ransac_plane(
     rng = rng if rng is not None else np.random.default_rng(0)
     down = None if expected_normal is None else np.asarray(expected_normal, dtype=np.float64) / np.linalg.norm(expected_normal)
     cos_tilt = math.cos(max_tilt)
-
     best_count, best_spread, best_plane, from_prior = 0, math.inf, None, False
     needed = ransac_iterations(alpha, outlier_ratio, 3, max_iterations)
     done = 0
-
     thr32 = np.float32(threshold)
-
-    def score(normals: np.ndarray, offsets: np.ndarray) -> tuple[int, float, int]:
-        """Support of each hypothesis; the best one's index, count and inlier spread (the thesis's
-        tie-break among equal counts). The spread is computed only for the hypotheses that share
-        the batch's largest count, usually one."""
-        dist = normals.astype(np.float32) @ pts32t  # (k, m) float32, a row per hypothesis
-        dist += offsets.astype(np.float32)[:, None]
-        np.abs(dist, out=dist)
-        inl = dist <= thr32
-        cnt = np.count_nonzero(inl, axis=1)
-        top = int(cnt.max())
-        best_j, best_s = -1, math.inf
-        if top == 0:
-            return best_j, best_s, 0
-        for j in np.flatnonzero(cnt == top).tolist():
-            spr = _std(dist[j][inl[j]])
-            if spr < best_s:
-                best_j, best_s = j, spr
-        return best_j, best_s, top
-
     if prior is not None:
         pl = orient_plane(prior)
-        _, spr, cnt = score(pl[None, :3], pl[3:4])
+        _, spr, cnt = _score_hypotheses(pl[None, :3], pl[3:4], pts32t, thr32)
         if cnt >= 3:
             best_count, best_spread, best_plane, from_prior = cnt, spr, pl, True
             needed = ransac_iterations(alpha, 1.0 - best_count / m, 3, max_iterations)
-
     while done < needed:
         k = min(batch, max(needed - done, 1))
-        idx = rng.integers(0, m, size=(k, 3))
-        a, b, c = pts[idx[:, 0]], pts[idx[:, 1]], pts[idx[:, 2]]
-        nrm = cross(b - a, c - a)
-        ln = np.linalg.norm(nrm, axis=1)
-        ok = ln > 1e-12
-        nrm = nrm[ok] / ln[ok, None]
-        a = a[ok]
+        nrm, off = _random_hypotheses(pts, rng, k, down, cos_tilt)
         done += k
-        if down is not None and nrm.shape[0]:
-            cosang = np.abs(nrm @ down)
-            keep = cosang >= cos_tilt
-            nrm, a = nrm[keep], a[keep]
         if nrm.shape[0] == 0:
             continue
-        off = -np.einsum("ij,ij->i", nrm, a)
-        j, spr, cnt = score(nrm, off)
+        j, spr, cnt = _score_hypotheses(nrm, off, pts32t, thr32)
         # thesis tie-break: more support wins, equal support -> smaller spread
         if cnt > best_count or (cnt == best_count and spr < best_spread):
             best_count, best_spread = cnt, spr
             best_plane = orient_plane(np.array([*nrm[j], off[j]]))
             from_prior = False
             needed = ransac_iterations(alpha, 1.0 - best_count / m, 3, max_iterations)
-
     if best_plane is None or best_count < 3:
         return None
-    plane = best_plane
-    for _ in range(refits):  # least-squares refit on the inliers, re-selected with the refined plane
-        res = pts @ plane[:3] + plane[3]
-        inl = np.abs(res) <= threshold
-        if inl.sum() < 3:
-            break
-        plane = fit_plane_lsq(pts[inl])
-    res = pts @ plane[:3] + plane[3]
-    inl = np.abs(res) <= threshold
-    if down is not None and abs(float(plane[:3] @ down)) < cos_tilt:
-        return None
-    near = np.abs(res) <= 2.0 * threshold
-    return PlaneFit(
-        plane=plane,
-        inliers=int(inl.sum()),
-        n_points=m,
-        sigma=_robust_sigma(res[near]),
-        spread=_std(res[inl]) if inl.any() else math.inf,
-        iterations=done,
-        from_prior=from_prior,
-    )
+    return _refined_fit(pts, best_plane, threshold, refits, down, cos_tilt, done, from_prior)

@@ -251,6 +251,8 @@ class RgbPipelineDetector:
         return res
 
     def _detect(self, frame: Any, idx: int) -> PipelineDetection:
+        """4.2.2: the route in view, Hough lines on the value channel, each route segment matched
+        with the geo-referenced lines parallel to it within ``max_offset``."""
         rgb = getattr(frame, "rgb", None)
         pose: Pose | None = getattr(frame, "pose", None)
         if pose is None:
@@ -263,11 +265,34 @@ class RgbPipelineDetector:
             return PipelineDetection(idx, False, reason=f"rgb image is {rgb.shape[1]}x{rgb.shape[0]}, "
                                                         f"camera expects {intr.width}x{intr.height}")
         m = self.mission
-        D = m.pipe_diameter
-        up = self.route.up
         pose_rgb = pose.compose(self._rgb_in_depth)
         inv_depth = pose.inverse()
-        # ---- 4.2.2.6: the route inside the frame (footprint at each segment's height)
+        expected = self._route_in_view(pose_rgb)
+        plane = self._route_plane(expected, inv_depth)
+        if not expected:
+            return PipelineDetection(idx, False, plane=plane, reason="route not in view")
+        seg = self._straight_edges(rgb, pose_rgb, expected)
+        if seg is None:
+            return PipelineDetection(idx, False, plane=plane, reason="no straight edges")
+        out: list[PipeSegment] = []
+        seen = 0.0  # route length covered by matching edges
+        for pa, pb, level, h in expected:
+            match = self._match_route_segment(seg, pa, pb, level, h, pose_rgb, inv_depth)
+            if match is not None:
+                out.append(match[0])
+                seen += match[1]
+        present = seen >= m.min_visible_length
+        if not present:
+            return PipelineDetection(idx, False, plane=plane,
+                                     reason="no edge matches the route" if not out else "matched route shorter than "
+                                     f"{m.min_visible_length} m")
+        return PipelineDetection(idx, True, plane=plane, segments=out)
+
+    def _route_in_view(self, pose_rgb: Pose) -> list[tuple[np.ndarray, np.ndarray, float, float | None]]:
+        """4.2.2.6: the route segments inside the frame (clipped to the RGB footprint at each
+        segment's height): world ends, level ``up . p`` and height above the ground (or None)."""
+        up = self.route.up
+        basis = self._basis
         expected: list[tuple[np.ndarray, np.ndarray, float, float | None]] = []
         for poly, hts in zip(self.route.polylines, self.route.heights, strict=True):
             for k in range(len(poly) - 1):
@@ -276,67 +301,71 @@ class RgbPipelineDetector:
                 fpt = self._footprint(pose_rgb, level)
                 if fpt is None:
                     continue
-                basis = self._basis
                 clip = _clip_convex(a @ basis, b @ basis, fpt @ basis)
                 if clip is None:
                     continue
                 pa, pb = a + clip[0] * (b - a), a + clip[1] * (b - a)
                 h = None if hts is None else float(hts[k] + (hts[k + 1] - hts[k]) * 0.5 * (clip[0] + clip[1]))
                 expected.append((pa, pb, level, h))
-        plane = None
-        if expected and expected[0][3] is not None:
-            pa, _, level, h = expected[0]
-            n_c = inv_depth.R @ up
-            ground_pt = inv_depth.apply((pa - h * up)[None])[0]
-            plane = np.array([*n_c, -float(n_c @ ground_pt)])
-            if plane[3] < 0:
-                plane = -plane
-        if not expected:
-            return PipelineDetection(idx, False, plane=plane, reason="route not in view")
-        # ---- 4.2.2.1-3: HSV value channel, Canny, probabilistic Hough
+        return expected
+
+    def _route_plane(self, expected: list[tuple[np.ndarray, np.ndarray, float, float | None]],
+                     inv_depth: Pose) -> np.ndarray | None:
+        """The ground plane in the depth camera frame under the first route segment in view, when
+        the route gives its height (else None)."""
+        if not (expected and expected[0][3] is not None):
+            return None
+        up = self.route.up
+        pa, _, level, h = expected[0]
+        n_c = inv_depth.R @ up
+        ground_pt = inv_depth.apply((pa - h * up)[None])[0]
+        plane = np.array([*n_c, -float(n_c @ ground_pt)])
+        return -plane if plane[3] < 0 else plane
+
+    def _straight_edges(self, rgb: np.ndarray, pose_rgb: Pose,
+                        expected: list[tuple[np.ndarray, np.ndarray, float, float | None]]) -> np.ndarray | None:
+        """4.2.2.1-3: HSV value channel, Canny at Otsu's level, probabilistic Hough with a minimum
+        length of ``min_length_diameters`` pipe diameters at the route's range: ``(N, 4)`` pixels."""
         v = rgb.max(axis=2)
         v = cv2.GaussianBlur(v, (5, 5), 0)
         otsu, _ = cv2.threshold(v, 0, 255, cv2.THRESH_BINARY + cv2.THRESH_OTSU)
         edges = cv2.Canny(v, 0.5 * otsu, otsu, L2gradient=True)
+        up = self.route.up
+        D = self.mission.pipe_diameter
         rng_z = max(float(np.median([abs(float((pose_rgb.t - e[0]) @ up)) for e in expected])), 1e-3)
-        px_per_m = intr.fx / rng_z
+        px_per_m = self.camera.rgb.fx / rng_z
         min_len = max(self.min_length_diameters * D * px_per_m, 10.0)
         lines = cv2.HoughLinesP(edges, 1.0, math.pi / 180.0, int(max(min_len * 0.5, 8)), minLineLength=min_len,
                                 maxLineGap=max(3.0, D * px_per_m))
-        if lines is None:
-            return PipelineDetection(idx, False, plane=plane, reason="no straight edges")
-        seg = lines.reshape(-1, 4).astype(np.float64)
-        # ---- 4.2.2.5 + 4.2.2.7: geo-reference, compare with the route segment in view
-        out: list[PipeSegment] = []
-        seen = 0.0  # route length covered by matching edges
-        for pa, pb, level, h in expected:
-            basis = self._basis
-            w0 = self._on_plane(seg[:, :2], pose_rgb, level) @ basis
-            w1 = self._on_plane(seg[:, 2:], pose_rgb, level) @ basis
-            a2, b2 = pa @ basis, pb @ basis
-            r1 = perpendicular_offsets(w0, a2, b2)  # Eq. 4-9
-            r2 = perpendicular_offsets(w1, a2, b2)  # Eq. 4-10
-            rho_a = 0.5 * (np.abs(r1) + np.abs(r2))  # Eq. 4-11
-            rho_p = np.abs(r1 - r2)  # Eq. 4-12
-            dvec = (b2 - a2) / max(float(np.linalg.norm(b2 - a2)), 1e-12)
-            t0, t1 = (w0 - a2) @ dvec, (w1 - a2) @ dvec
-            overlap = np.minimum(np.maximum(t0, t1), np.linalg.norm(b2 - a2)) - np.maximum(np.minimum(t0, t1), 0.0)
-            ok = np.isfinite(rho_a) & (rho_a <= self.max_offset) & (rho_p <= self.max_parallel) & (overlap > 0)
-            if not ok.any():
-                continue
-            best = float(rho_a[ok].min())
-            near = ok & (rho_a <= best + D)
-            offset = float(np.mean(0.5 * (r1[near] + r2[near])))
-            nrm2 = np.array([-dvec[1], dvec[0]])
-            shift = (nrm2[0] * basis[:, 0] + nrm2[1] * basis[:, 1]) * offset
-            ends = inv_depth.apply(np.stack([pa + shift, pb + shift]))
-            cover = _union_length(np.minimum(t0, t1)[near], np.maximum(t0, t1)[near], float(np.linalg.norm(b2 - a2)))
-            seen += cover
-            score = float(min(1.0, cover / max(np.linalg.norm(b2 - a2), 1e-9)))
-            out.append(PipeSegment(ends, 0.0 if h is None else h, score))  # 0: the route gives no height
-        present = seen >= m.min_visible_length
-        if not present:
-            return PipelineDetection(idx, False, plane=plane,
-                                     reason="no edge matches the route" if not out else "matched route shorter than "
-                                     f"{m.min_visible_length} m")
-        return PipelineDetection(idx, True, plane=plane, segments=out)
+        return None if lines is None else lines.reshape(-1, 4).astype(np.float64)
+
+    def _match_route_segment(self, seg: np.ndarray, pa: np.ndarray, pb: np.ndarray, level: float, h: float | None,
+                             pose_rgb: Pose, inv_depth: Pose) -> tuple[PipeSegment, float] | None:
+        """4.2.2.5 + 4.2.2.7: the image lines ``seg`` geo-referenced onto the route segment's level,
+        kept when parallel to it (Eqs. 4-9 to 4-12) within ``max_offset`` and overlapping it; the
+        segment shifted by their mean offset (depth camera frame) and the route length they cover
+        (metres), or None."""
+        D = self.mission.pipe_diameter
+        basis = self._basis
+        w0 = self._on_plane(seg[:, :2], pose_rgb, level) @ basis
+        w1 = self._on_plane(seg[:, 2:], pose_rgb, level) @ basis
+        a2, b2 = pa @ basis, pb @ basis
+        r1 = perpendicular_offsets(w0, a2, b2)  # Eq. 4-9
+        r2 = perpendicular_offsets(w1, a2, b2)  # Eq. 4-10
+        rho_a = 0.5 * (np.abs(r1) + np.abs(r2))  # Eq. 4-11
+        rho_p = np.abs(r1 - r2)  # Eq. 4-12
+        dvec = (b2 - a2) / max(float(np.linalg.norm(b2 - a2)), 1e-12)
+        t0, t1 = (w0 - a2) @ dvec, (w1 - a2) @ dvec
+        overlap = np.minimum(np.maximum(t0, t1), np.linalg.norm(b2 - a2)) - np.maximum(np.minimum(t0, t1), 0.0)
+        ok = np.isfinite(rho_a) & (rho_a <= self.max_offset) & (rho_p <= self.max_parallel) & (overlap > 0)
+        if not ok.any():
+            return None
+        best = float(rho_a[ok].min())
+        near = ok & (rho_a <= best + D)
+        offset = float(np.mean(0.5 * (r1[near] + r2[near])))
+        nrm2 = np.array([-dvec[1], dvec[0]])
+        shift = (nrm2[0] * basis[:, 0] + nrm2[1] * basis[:, 1]) * offset
+        ends = inv_depth.apply(np.stack([pa + shift, pb + shift]))
+        cover = _union_length(np.minimum(t0, t1)[near], np.maximum(t0, t1)[near], float(np.linalg.norm(b2 - a2)))
+        score = float(min(1.0, cover / max(np.linalg.norm(b2 - a2), 1e-9)))
+        return PipeSegment(ends, 0.0 if h is None else h, score), cover  # 0: the route gives no height

@@ -376,20 +376,37 @@ def _group_mean(ids: np.ndarray, x: np.ndarray, ok: np.ndarray, m: int) -> np.nd
     return out
 
 
-def _lift(s: np.ndarray, z: np.ndarray, camera: CameraModel, plane: np.ndarray, band: tuple[float, float],
-          ground: np.ndarray | None, min_samples: int, radius: float = 0.0) -> tuple[Lines3D, np.ndarray, np.ndarray]:
-    """:func:`lift_lines` on full-resolution segments; also each line's RMS distance to its fit and
-    the index of the segment it came from.
+@dataclass
+class _Profiles:
+    """Height profiles across image lines: one row per sample of a line (every 2 px along it),
+    ``2 K + 1`` columns across it (:data:`PROFILE_HALF_PX` each side), oriented so that the object
+    side is at the high columns. ``ids`` each row's line, ``ns`` rows per line, ``uc``/``vc`` the
+    row's centre pixel, ``nrm`` each line's unit image normal; per sample: pixel ``uf``/``vf``
+    (sub-pixel positions), depth ``zz`` and height ``hl`` above the local ground (metres), ``ok``
+    valid depth, ``coef`` the height per unit depth of its ray, ``g`` the local ground above the
+    plane there (0 without one); ``flip`` per line whether it was reversed, ``prof`` the mean
+    profile of each line ``(m, 2 K + 1)``."""
 
-    Per line: the mean height profile across it gives the object side, the ground level ``G``
-    (the far ground-side sample) and the step; each sample's edge is the sub-pixel position where
-    its profile first rises through ``G + step / 2``; the rim point is the ray through it cut at
-    the equator height ``h_top - sqrt(r^2 - (r - delta)^2)`` of a cylinder whose silhouette edge
-    lies ``delta`` (metres) before the sample's highest object-side reading ``h_top``.
-    """
-    empty = Lines3D(np.zeros((0, 3)), np.zeros((0, 3)), np.zeros((0, 2)), np.zeros(0), np.zeros(0, int))
-    if s.shape[0] == 0:
-        return empty, np.zeros(0), np.zeros(0, int)
+    ids: np.ndarray
+    ns: np.ndarray
+    uc: np.ndarray
+    vc: np.ndarray
+    nrm: np.ndarray
+    uf: np.ndarray
+    vf: np.ndarray
+    zz: np.ndarray
+    hl: np.ndarray
+    ok: np.ndarray
+    coef: np.ndarray
+    g: np.ndarray | float
+    flip: np.ndarray
+    prof: np.ndarray
+
+
+def _sample_profiles(s: np.ndarray, z: np.ndarray, camera: CameraModel, plane: np.ndarray,
+                     ground: np.ndarray | None) -> _Profiles:
+    """Profiles across the full-resolution segments ``s`` ``(m, 4)`` (pixels), each flipped so that
+    its higher mean side (the object) comes last."""
     dpt = camera.depth
     K = PROFILE_HALF_PX
     m = len(s)
@@ -417,15 +434,24 @@ def _lift(s: np.ndarray, z: np.ndarray, camera: CameraModel, plane: np.ndarray, 
     with warnings.catch_warnings():  # a line whose whole side has no depth is NaN: not a warning
         warnings.simplefilter("ignore", RuntimeWarning)
         flip = np.nanmean(prof[:, :K], axis=1) > np.nanmean(prof[:, K + 1:], axis=1)
-    fl = flip[ids]
-    hl = np.where(fl[:, None], hl[:, ::-1], hl)
-    ok = np.where(fl[:, None], ok[:, ::-1], ok)
-    zz = np.where(fl[:, None], zz[:, ::-1], zz)
-    coef = np.where(fl[:, None], coef[:, ::-1], coef)
-    g = np.where(fl[:, None], g[:, ::-1], g) if ground is not None else g
-    uf = np.where(fl[:, None], uf[:, ::-1], uf)
-    vf = np.where(fl[:, None], vf[:, ::-1], vf)
-    prof = np.where(flip[:, None], prof[:, ::-1], prof)
+    fl = flip[ids][:, None]
+
+    def rev(x: np.ndarray) -> np.ndarray:
+        return np.where(fl, x[:, ::-1], x)
+
+    return _Profiles(ids, ns, uc, vc, nrm, rev(uf), rev(vf), rev(zz), rev(hl), rev(ok), rev(coef),
+                     rev(g) if ground is not None else g, flip, np.where(flip[:, None], prof[:, ::-1], prof))
+
+
+def _rim_samples(pr: _Profiles, camera: CameraModel, plane: np.ndarray, band: tuple[float, float], radius: float
+                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Per profile row: whether it gives a rim point, the rim point (camera frame, metres) on the
+    ray through the sub-pixel half-height crossing at the equator height of a cylinder of
+    ``radius`` (see :func:`_lift`), that height above the local ground, and the count of readings
+    between 20 and 80 % of the step up to the top (the edge's rise, samples)."""
+    dpt = camera.depth
+    K = PROFILE_HALF_PX
+    ids, hl, ok, zz, prof = pr.ids, pr.hl, pr.ok, pr.zz, pr.prof
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)
         g_line = np.nanmin(prof[:, : K + 1], axis=1)  # ground side
@@ -455,29 +481,50 @@ def _lift(s: np.ndarray, z: np.ndarray, camera: CameraModel, plane: np.ndarray, 
     lvl = hs - g_line[ids][:, None]
     rise = np.sum((lvl > 0.2 * stp) & (lvl < 0.8 * stp) & (np.arange(2 * K + 1)[None, :] <= ktop[:, None]), axis=1)
     # the ray through the sub-pixel edge, cut at the rim height above the local ground
-    ue = uc + (xing - K) * nrm[ids, 0] * np.where(fl, -1.0, 1.0)
-    ve = vc + (xing - K) * nrm[ids, 1] * np.where(fl, -1.0, 1.0)
+    sgn = np.where(pr.flip[ids], -1.0, 1.0)
+    ue = pr.uc + (xing - K) * pr.nrm[ids, 0] * sgn
+    ve = pr.vc + (xing - K) * pr.nrm[ids, 1] * sgn
     rx, ry = (ue - dpt.cx) / dpt.fx, (ve - dpt.cy) / dpt.fy
-    gk = g[rows, kc] if ground is not None else 0.0
+    A, B, C, D = (float(c) for c in plane)
+    gk = pr.g[rows, kc] if isinstance(pr.g, np.ndarray) else 0.0
     den = A * rx + B * ry + C
     t = (h_rim + gk - D) / np.where(np.abs(den) > 1e-9, den, 1e-9)
     good &= t > 0
-    pts = np.stack([rx * t, ry * t, t], axis=1)
-    ids, pts, hrim = ids[good], pts[good], h_rim[good]
+    return good, np.stack([rx * t, ry * t, t], axis=1), h_rim, rise
+
+
+def _lift(s: np.ndarray, z: np.ndarray, camera: CameraModel, plane: np.ndarray, band: tuple[float, float],
+          ground: np.ndarray | None, min_samples: int, radius: float = 0.0) -> tuple[Lines3D, np.ndarray, np.ndarray]:
+    """:func:`lift_lines` on full-resolution segments; also each line's RMS distance to its fit and
+    the index of the segment it came from.
+
+    Per line: the mean height profile across it gives the object side, the ground level ``G``
+    (the far ground-side sample) and the step; each sample's edge is the sub-pixel position where
+    its profile first rises through ``G + step / 2``; the rim point is the ray through it cut at
+    the equator height ``h_top - sqrt(r^2 - (r - delta)^2)`` of a cylinder whose silhouette edge
+    lies ``delta`` (metres) before the sample's highest object-side reading ``h_top``.
+    """
+    empty = Lines3D(np.zeros((0, 3)), np.zeros((0, 3)), np.zeros((0, 2)), np.zeros(0), np.zeros(0, int))
+    if s.shape[0] == 0:
+        return empty, np.zeros(0), np.zeros(0, int)
+    m = len(s)
+    pr = _sample_profiles(s, z, camera, plane, ground)
+    good, pts, h_rim, rise = _rim_samples(pr, camera, plane, band, radius)
+    ids, pts, hrim = pr.ids[good], pts[good], h_rim[good]
     n = np.bincount(ids, minlength=m)
-    ok_line = n >= np.maximum(min_samples, 0.4 * ns)
+    ok_line = n >= np.maximum(min_samples, 0.4 * pr.ns)
     if not ok_line.any():
         return empty, np.zeros(0), np.zeros(0, int)
     sel = ok_line[ids]
     ids, pts, hrim = ids[sel], pts[sel], hrim[sel]
     mean, q, cov, keep, d, rms = _grouped_pca(ids, pts, n, ok_line, m)
     # lateral scatter: the spread along the in-plane normal of the line (the rim's localisation)
-    e_lat = cross(d, np.broadcast_to(np.array([A, B, C]), d.shape))
+    e_lat = cross(d, np.broadcast_to(np.array([float(c) for c in plane[:3]]), d.shape))
     e_lat /= np.maximum(np.linalg.norm(e_lat, axis=1, keepdims=True), 1e-12)
     spread = np.sqrt(np.maximum(np.einsum("ij,ijk,ik->i", e_lat, cov[keep], e_lat), 0.0) / n[keep])
     # the edge's rise: per sample, the readings between 20 and 80 % of the step up to its top
     # (a sharp step has none, a Gaussian blur of s px ~1.7 s), averaged over the line, in metres
-    width = (np.bincount(ids, rise[good][sel], m) / np.maximum(n, 1))[keep] * mean[keep, 2] / dpt.fx
+    width = (np.bincount(ids, rise[good][sel], m) / np.maximum(n, 1))[keep] * mean[keep, 2] / camera.depth.fx
     t, hm = _line_extents(ids, q, d, n, keep, hrim, m)
     return Lines3D(mean[keep], d, t, hm, n[keep], spread, width), rms, keep
 
@@ -518,18 +565,15 @@ def _weighted_quantile(x: np.ndarray, w: np.ndarray, q: float) -> float:
     return float(x[o][min(int(np.searchsorted(cw, q * cw[-1])), x.size - 1)])
 
 
-def pair_lines(lines: Lines3D, tol: Tolerances) -> list[PairCandidate]:
-    """All pairs of lifted lines passing Eq. 4-17 (spacing, parallelism), the angle and overlap tests.
-
-    Returns their centre lines (Eq. 4-18) at least ``tol.min_length / 2`` long (Eq. 4-19 is
-    applied to the extended segment later), longest first, with duplicates (same axis) removed.
-    """
-    m = len(lines)
-    if m < 2:
-        return []
+def _pair_measures(lines: Lines3D, tol: Tolerances) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Eq. 4-17 for every ordered pair ``(i, j)`` of lines, ``(m, m)`` each: whether the pair
+    passes the angle, spacing, parallelism and overlap tests judged from line ``i``, the spacing
+    (metres; the mean distance of ``j``'s ends to ``i``), and the overlap ``[lo, hi]`` of ``j``'s
+    projection with ``i``'s extent (metres along ``i`` from its centroid)."""
     a, b = lines.endpoints()
     d = lines.d
     cosang = np.abs(d @ d.T)
+
     # position of both ends of line j along line i and their distance to it (Eq. 4-17's
     # |V_L x V_P| / |V_L| with a unit V_L is sqrt(|V_P|^2 - (V_P . V_L)^2)), (m, m)
     def along_and_dist(p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -548,40 +592,77 @@ def pair_lines(lines: Lines3D, tol: Tolerances) -> list[PairCandidate]:
     # its ends), three of them for the pair
     se2 = 4.0 * lines.spread**2 / np.maximum(lines.n, 1)
     spread = 3.0 * np.sqrt(se2[:, None] + se2[None, :])
-    blur = 0.0
     # overlap of j's projection on i with i's extent
     lo = np.maximum(np.minimum(ta, tb), lines.t[:, :1])
     hi = np.minimum(np.maximum(ta, tb), lines.t[:, 1:])
-    overlap = hi - lo
     ok = (
         (cosang >= math.cos(tol.angle))
-        & (spacing >= tol.spacing[0] - spread - blur)
-        & (spacing <= tol.spacing[1] + spread + blur)
-        & (par <= tol.parallel + spread + blur)
-        & (overlap >= 0.25 * tol.min_length)
+        & (spacing >= tol.spacing[0] - spread)
+        & (spacing <= tol.spacing[1] + spread)
+        & (par <= tol.parallel + spread)
+        & (hi - lo >= 0.25 * tol.min_length)
     )
+    return ok, spacing, lo, hi
+
+
+def _plausible_rims(lines: Lines3D, tol: Tolerances) -> tuple[np.ndarray, float]:
+    """Which lines can be a pipe's rim ``(m,)``, and the frame's edge blur (metres).
+
+    Both rims of a pipe lie near its equator: at least clearance + r above the local ground and
+    its top, one radius above the rims, below the maximum height (a rim at the band's upper limit
+    is where a tall object's face leaves the band, not a pipe). Rims climbing at three times the
+    admissible axis slope (a boom, a ramp, a building's corner) are rejected here, before they
+    cost a strip. The frame's edge blur is the lower quartile of the rise of all its lifted edges,
+    weighted by their samples (a sensor blurs every edge alike; an obliquely seen face, a ramp or a
+    post widens only its own); in the second pass a rim rising more slowly than that by over two
+    pixels at its range is a face's edge, not a pipe's.
+    """
+    m = len(lines)
+    rim_ok = (lines.h >= 0.75 * (tol.clearance + tol.radius)) & (lines.h <= tol.top - tol.radius)
+    vert = np.abs(lines.d @ tol.normal) if tol.normal is not None else np.zeros(m)
+    rim_ok &= vert <= 3.0 * tol.max_slope * np.sqrt(np.maximum(1.0 - vert * vert, 0.0))
+    blur_f = _weighted_quantile(lines.width, lines.n, 0.25)
+    fp_l = np.abs(lines.c[:, 2]) / tol.fx if tol.fx > 0 else np.zeros(m)
+    rim_ok &= lines.width <= max(blur_f, 0.0) + 2.0 * fp_l + (math.inf if not tol.edge_model else 0.0)
+    return rim_ok, blur_f
+
+
+def _distinct_centre_lines(c: np.ndarray, dc: np.ndarray, half: np.ndarray, tol: Tolerances) -> list[int]:
+    """Indices of the centre lines (centres ``c``, unit directions ``dc``, half-lengths ``half``,
+    metres) kept by greedy duplicate removal, longest first: a line lying on a kept one (parallel,
+    within 2 r of its axis, overlapping) goes."""
+    order = np.argsort(-half)
+    diff = c[None, :, :] - c[:, None, :]  # c[k] - c[i]
+    along = np.einsum("ikj,ij->ik", diff, dc)
+    off = np.einsum("ikj,ikj->ik", diff, diff) - along * along
+    np.abs(along, out=along)
+    dup = ((np.abs(dc @ dc.T) >= math.cos(tol.angle)) & (off <= (2 * tol.radius) ** 2)
+           & (along <= half[:, None] + half[None, :]))
+    kept: list[int] = []
+    for k in order.tolist():
+        if not kept or not dup[kept, k].any():
+            kept.append(k)
+    return kept
+
+
+def pair_lines(lines: Lines3D, tol: Tolerances) -> list[PairCandidate]:
+    """All pairs of lifted lines passing Eq. 4-17 (spacing, parallelism), the angle and overlap tests.
+
+    Returns their centre lines (Eq. 4-18) at least ``tol.min_length / 2`` long (Eq. 4-19 is
+    applied to the extended segment later), longest first, with duplicates (same axis) removed.
+    """
+    m = len(lines)
+    if m < 2:
+        return []
+    d = lines.d
+    ok, spacing, lo, hi = _pair_measures(lines, tol)
     # judge each pair from its longer line (the better direction): the short line's ends are
     # measured against it, never the long line's ends against a short fragment's direction
     length = lines.t[:, 1] - lines.t[:, 0]
     ref_i = length[:, None] >= length[None, :]
     ok = np.where(ref_i, ok, ok.T)
     spacing = np.where(ref_i, spacing, spacing.T)
-    # both rims of a pipe lie near its equator: at least clearance + r above the local ground
-    # and its top, one radius above the rims, is below the maximum height (a rim at the band's
-    # upper limit is where a tall object's face leaves the band, not a pipe)
-    rim_ok = (lines.h >= 0.75 * (tol.clearance + tol.radius)) & (lines.h <= tol.top - tol.radius)
-    # rims climbing at three times the admissible axis slope (a boom, a ramp, a building's
-    # corner): extend_axis rejects such a pair's centre line before its fit; judged here on the
-    # lines already, so that they cost no strip
-    vert = np.abs(d @ tol.normal) if tol.normal is not None else np.zeros(m)
-    rim_ok &= vert <= 3.0 * tol.max_slope * np.sqrt(np.maximum(1.0 - vert * vert, 0.0))
-    # the frame's edge blur: the lower quartile of the rise of all its lifted edges, weighted by
-    # their samples (a sensor blurs every edge alike; an obliquely seen face, a ramp or a post
-    # widens only its own). A rim rising more slowly than that by over two pixels at its range is
-    # a face's edge, not a pipe's
-    blur_f = _weighted_quantile(lines.width, lines.n, 0.25)
-    fp_l = np.abs(lines.c[:, 2]) / tol.fx if tol.fx > 0 else np.zeros(m)
-    rim_ok &= lines.width <= max(blur_f, 0.0) + 2.0 * fp_l + (math.inf if not tol.edge_model else 0.0)
+    rim_ok, blur_f = _plausible_rims(lines, tol)
     ok &= rim_ok[:, None] & rim_ok[None, :]
     pi, pj = np.nonzero(np.triu(ok, 1))  # row-major, as triu_indices would order them
     if pi.size == 0:
@@ -596,18 +677,7 @@ def pair_lines(lines: Lines3D, tol: Tolerances) -> list[PairCandidate]:
     c = 0.5 * (lines.c[pi] + lines.c[pj])  # Eq. 4-18 on the common part
     c = c + np.einsum("ij,ij->i", mid_i - c, dc)[:, None] * dc
     half = 0.5 * (hi_p - lo_p)
-    order = np.argsort(-half)
-    # dup[i, k]: centre line k lies on centre line i (parallel, within 2 r of its axis, overlapping)
-    diff = c[None, :, :] - c[:, None, :]  # c[k] - c[i]
-    along = np.einsum("ikj,ij->ik", diff, dc)
-    off = np.einsum("ikj,ikj->ik", diff, diff) - along * along
-    np.abs(along, out=along)
-    dup = ((np.abs(dc @ dc.T) >= math.cos(tol.angle)) & (off <= (2 * tol.radius) ** 2)
-           & (along <= half[:, None] + half[None, :]))
-    kept: list[int] = []
-    for k in order.tolist():  # greedy duplicate removal, longest first
-        if not kept or not dup[kept, k].any():
-            kept.append(k)
+    kept = _distinct_centre_lines(c, dc, half, tol)
     # a sensor's blur widens both rims of a pipe, a wall's face seen obliquely only the far one,
     # and it is the sensor's: no more than the frame's own (the lower quartile over its edges)
     blur_p = (np.minimum(np.minimum(lines.width[pi], lines.width[pj]), blur_f) if tol.edge_model
@@ -691,31 +761,18 @@ class Axis:
         return _hypot(dl, dh), dl, dh
 
 
-def fit_axis(s: np.ndarray, lat: np.ndarray, h: np.ndarray, radius: float, sigma: float, init: np.ndarray,
-             iterations: int = 6, max_points: int = 400, warm: bool = False, _mirror_guard: bool = True
-             ) -> tuple[np.ndarray, float, np.ndarray]:
-    """Known-radius cylinder fit: axis ``l = a0 + a1 s``, ``h = b0 + b1 s`` to points ``(s, l, h)``.
-
-    Robust Gauss-Newton (Cauchy weights, scale from the pipe radius down to ``2 sigma``) on an
-    even subsample of at most ``max_points``. Returns the coefficients, the RMS of the radial residual ``|p - axis| - r``
-    of the points within 3 scales, and that inlier mask (of the subsample). ``warm``: ``init`` is
-    already a fit of most of the points (a refit after the run grew): the scale schedule starts
-    at a quarter of the radius instead of the radius.
-    """
+def _gauss_newton_axis(s: np.ndarray, lat: np.ndarray, h: np.ndarray, radius: float, sigma: float,
+                       init: np.ndarray, iterations: int, warm: bool) -> np.ndarray:
+    """The robust Gauss-Newton iterations of :func:`fit_axis` on float64 points ``(s, l, h)``
+    (metres): graduated Cauchy weights whose scale starts at the pipe radius (a quarter of it when
+    ``warm``) and halves down to ``2 sigma``, so that a poor start (wrong slope) is not frozen by
+    down-weighting the points it misses. Returns the coefficients ``(a0, a1, b0, b1)``."""
     c = max(2.0 * sigma, 1e-6)
-    s = np.asarray(s, dtype=np.float64)
-    if s.size > max_points:  # an even subsample is plenty for 4 parameters
-        k = np.arange(max_points, dtype=np.int64) * (s.size - 1) // (max_points - 1)
-        s, lat, h = s[k], lat[k], h[k]
-    lat = np.asarray(lat, dtype=np.float64)
-    h = np.asarray(h, dtype=np.float64)
     B = np.empty((4, s.size))  # Jacobian rows: d res / d (a0, a1, b0, b1)
     span = max(float(np.abs(s).max()), 1e-9) if s.size else 1.0
     c0, c1, c2, c3 = (float(v) for v in np.asarray(init, dtype=np.float64).ravel())
     k0 = 2 if warm else 0
     for k in range(k0, k0 + iterations):
-        # graduated robustness: the Cauchy scale starts at the pipe radius and halves down to 2 sigma,
-        # so that a poor start (wrong slope) is not frozen by down-weighting the points it misses
         ck = max(c, radius * 0.5**k)
         gate = 3 * ck + 0.5 * radius
         dl = lat - (c0 + c1 * s)
@@ -743,7 +800,28 @@ def fit_axis(s: np.ndarray, lat: np.ndarray, h: np.ndarray, radius: float, sigma
         # rather than 0.05 saved one iteration in three and changed no figure of 17 evaluated flights
         if ck <= c and moved < 0.2 * sigma:
             break
-    coef = np.array([c0, c1, c2, c3])
+    return np.array([c0, c1, c2, c3])
+
+
+def fit_axis(s: np.ndarray, lat: np.ndarray, h: np.ndarray, radius: float, sigma: float, init: np.ndarray,
+             iterations: int = 6, max_points: int = 400, warm: bool = False, _mirror_guard: bool = True
+             ) -> tuple[np.ndarray, float, np.ndarray]:
+    """Known-radius cylinder fit: axis ``l = a0 + a1 s``, ``h = b0 + b1 s`` to points ``(s, l, h)``.
+
+    Robust Gauss-Newton (Cauchy weights, scale from the pipe radius down to ``2 sigma``) on an
+    even subsample of at most ``max_points``. Returns the coefficients, the RMS of the radial residual ``|p - axis| - r``
+    of the points within 3 scales, and that inlier mask (of the subsample). ``warm``: ``init`` is
+    already a fit of most of the points (a refit after the run grew): the scale schedule starts
+    at a quarter of the radius instead of the radius.
+    """
+    c = max(2.0 * sigma, 1e-6)
+    s = np.asarray(s, dtype=np.float64)
+    if s.size > max_points:  # an even subsample is plenty for 4 parameters
+        k = np.arange(max_points, dtype=np.int64) * (s.size - 1) // (max_points - 1)
+        s, lat, h = s[k], lat[k], h[k]
+    lat = np.asarray(lat, dtype=np.float64)
+    h = np.asarray(h, dtype=np.float64)
+    coef = _gauss_newton_axis(s, lat, h, radius, sigma, init, iterations, warm)
     dl = lat - (coef[0] + coef[1] * s)
     dh = h - (coef[2] + coef[3] * s)
     res = _hypot(dl, dh)
@@ -986,13 +1064,409 @@ def _end_inliers(camera: CameraModel, z: np.ndarray, a_px: np.ndarray, b_px: np.
     return s[inl]
 
 
+@dataclass(frozen=True)
+class _StripScale:
+    """Pixel scales of one candidate's strip (full-resolution pixels unless a unit is given),
+    all from the pipe's range, its radius (``mission.json``) and the focal length."""
+
+    fp_pipe: float  # one pixel at the pipe's range, metres
+    width_px: float  # the pipe's image width
+    shift: float  # parallax of the pipe's top against its axis
+    pitch: float  # strip sampling, along and across
+    fp_step: float  # one strip row (or column) at the pipe, metres
+    beside_px: float  # width of the "beside" band each side of the silhouette
+    half: int  # strip samples each side of the centre line
+    reach: int  # strip rows within which an object crossing obliquely meets both sides (~r)
+    gap: int  # absent strip rows that end a run (~3 px)
+
+    @staticmethod
+    def at(range_m: float, radius: float, fx: float, samples_across: float) -> _StripScale:
+        """Scales at ``range_m`` (metres along the optical axis) for a pipe of ``radius`` metres
+        and a focal length ``fx`` pixels; the pipe's width holds ``samples_across`` samples."""
+        zc = max(range_m, 1e-6)
+        fp_pipe = zc / fx
+        width_px = 2 * radius * fx / zc
+        pitch = max(1.0, width_px / samples_across)
+        fp_step = fp_pipe * pitch
+        # a cylinder's silhouette is symmetric about its projected axis: half its width plus the
+        # "beside" band of 2.5 px each side (at least one sample wide)
+        beside_px = max(2.5, 0.5 + 1.25 * pitch)
+        return _StripScale(
+            fp_pipe=fp_pipe, width_px=width_px, shift=fx * 0.6 * radius / zc, pitch=pitch, fp_step=fp_step,
+            beside_px=beside_px, half=int(math.ceil((0.5 * width_px + beside_px) / pitch)),
+            reach=max(1, int(round(radius / fp_step))), gap=max(2, int(math.ceil(3.0 / pitch))))
+
+
+@dataclass
+class _AxisStrip:
+    """A candidate's strip of depth samples, ``(L, K)`` float32 each (:func:`_strip`), in its
+    plane-aligned frame: ``coords`` the ``(3, L, K)`` planes ``(s, l, h)`` (metres, ``h`` above
+    the plane), ``ground`` the local ground above the plane there, ``valid`` where depth exists,
+    ``whole`` the rows wholly inside the image, ``segment`` the image segment (pixels) it follows."""
+
+    valid: np.ndarray
+    rx: np.ndarray
+    ry: np.ndarray
+    coords: np.ndarray
+    ground: np.ndarray
+    whole: np.ndarray
+    segment: tuple[np.ndarray, np.ndarray]
+
+    @property
+    def s(self) -> np.ndarray:
+        return self.coords[0]
+
+    @property
+    def lat(self) -> np.ndarray:
+        return self.coords[1]
+
+    @property
+    def h(self) -> np.ndarray:
+        return self.coords[2]
+
+
+@dataclass
+class _Tube:
+    """The strip against the current axis: lateral and vertical offsets ``dl``/``dh`` and radial
+    distance ``rho`` of every sample (metres), ``inliers`` on the cylinder, ``ray_dist`` each
+    ray's distance to the axis (metres), ``absent`` the rows where the pipe is not seen."""
+
+    dl: np.ndarray
+    dh: np.ndarray
+    rho: np.ndarray
+    inliers: np.ndarray
+    ray_dist: np.ndarray
+    absent: np.ndarray
+
+
+@dataclass(frozen=True)
+class _EdgeReach:
+    """The sensor's measured edge model at the pipe (metres): ``edge`` the reach of fattened or
+    mixed readings about the silhouette, ``blur`` its 20-80 % rise (both 0 when below the pixel
+    footprint), ``fit`` how far from the axis rays may be to feed the cylinder fit."""
+
+    edge: float
+    blur: float
+    fit: float
+
+    @staticmethod
+    def of(cand: PairCandidate, radius: float, fp_pipe: float) -> _EdgeReach:
+        """From the pair's measured edge reach and blur where they exceed the pixel footprint
+        ``fp_pipe`` at the pipe (below it the silhouette is as sharp as the pixel grid can tell)."""
+        edge = cand.edge if cand.edge > fp_pipe else 0.0
+        blur = cand.blur if cand.blur > fp_pipe else 0.0
+        fit = max(radius - edge, 0.5 * radius) if edge > 0 else radius + fp_pipe
+        return _EdgeReach(edge, blur, fit)
+
+
+def _rejected(axis: Axis, reason: str) -> Axis:
+    """A copy of ``axis``'s frame and coefficients carrying the failed test's ``reason``."""
+    return Axis(axis.o, axis.es, axis.el, axis.n, axis.coef, meta={"reason": reason})
+
+
+def _image_span(axis: Axis, camera: CameraModel, far: float
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray] | None:
+    """The axis line within ``far`` metres of its origin clipped to the image: its two 3-D ends
+    (camera frame, metres) and their pixels, or None when it is not in front of the camera."""
+    dpt = camera.depth
+    ends = axis.point(np.array([-far, far]))
+    clip = clip_to_frustum(ends[0], ends[1], camera)
+    if clip is None:
+        return None
+    uv = []
+    for q in clip:  # project both ends (python floats; clip_to_frustum keeps them in front)
+        x, y, zq = q.tolist()
+        if not (zq > 0 and math.isfinite(x) and math.isfinite(y)):
+            return None
+        uv.append(np.array([dpt.fx * x / zq + dpt.cx, dpt.fy * y / zq + dpt.cy]))
+    return clip[0], clip[1], uv[0], uv[1]
+
+
+def _sample_axis_strip(camera: CameraModel, z: np.ndarray, ground: np.ndarray | None, a_px: np.ndarray,
+                       b_px: np.ndarray, axis: Axis, scale: _StripScale) -> _AxisStrip:
+    """The strip along the image segment ``a_px``-``b_px`` at ``scale``'s pitch, in ``axis``'s frame;
+    ``ground``: full-resolution local ground above the plane (None: flat)."""
+    zz, rx, ry, maps, whole = _strip(camera, z, a_px, b_px, scale.half, scale.pitch)
+    coords = _frame_coords(zz, rx, ry, (axis.o, axis.es, axis.el, axis.n))
+    gl = _sample(ground, maps) if ground is not None else np.zeros_like(coords[2])
+    return _AxisStrip(zz > 0, rx, ry, coords, gl, whole, (a_px, b_px))
+
+
+def _seed_axis(cand: PairCandidate, st: _AxisStrip, axis: Axis, tol: Tolerances) -> tuple[int, float] | str:
+    """Initial axis (set in ``axis.coef``) from the in-band points over the pair's extent.
+
+    Returns the strip row to follow from (the seed row nearest the pair's centre: the extent may
+    straddle an occluder) and the fit's radial RMS (metres), or the reason the candidate fails
+    before any follow: too few points, rims too steep, on the ground, too high.
+    """
+    r = tol.radius
+    s, lat, hl = st.s, st.lat, st.h - st.ground  # hl: above the local ground
+    sc0, sc1 = sorted((float((cand.p0 - axis.o) @ axis.es), float((cand.p1 - axis.o) @ axis.es)))
+    in_seed = st.valid & (s >= sc0) & (s <= sc1) & (np.abs(lat) <= r + 2 * tol.footprint) & (hl >= tol.band[0])
+    in_seed &= hl <= tol.band[1]
+    if np.count_nonzero(in_seed) < 8:
+        return "no points around the centre line"
+    # initial axis: the pair's own 3-D direction gives the slope against the plane
+    d = cand.direction
+    slope = float(d @ axis.n) / max(float(d @ axis.es), 1e-9)
+    # an excavator's boom or a ramp: rims climbing at three times the admissible axis slope never
+    # fitted to a pipe in the simulated flights (accepted pipes' pairs: |slope| <= 0.18, their
+    # axes <= 0.03), so they are not worth a cylinder fit and a follow
+    if abs(slope) > 3.0 * tol.max_slope:
+        return f"not along the ground (pair slope {slope:.2f})"
+    hs = st.h[in_seed] - np.float32(slope) * s[in_seed]
+    # the median height of a cylinder's top seen from above is ~0.87 r over the axis: starting one
+    # radius below the median keeps the fit clear of the mirrored solution above the surface
+    axis.coef = np.array([_median(lat[in_seed]), 0.0, _median(hs) - r, slope])
+    # early exits for the commonest bait (a hose on the ground) and tall objects, from the seed's
+    # median height above the local ground (~0.87 r over the axis), with a margin
+    h0 = _median(hl[in_seed]) - 0.87 * r
+    margin = max(3.0 * tol.sigma, 0.5 * r)
+    if h0 - r < tol.clearance - margin:
+        return f"on the ground (axis {h0:.3f} m)"
+    if h0 + r > tol.top + margin:
+        return f"too high (top {h0 + r:.3f} m)"
+    # fit on the seed points first, so that the first follow already tests against the pipe
+    axis.coef, rms, _ = fit_axis(*_even_points(st.coords, in_seed, 0, 300), r, tol.sigma, axis.coef, max_points=300)
+    cnt_seed = _row_sum(in_seed)
+    rows = np.flatnonzero(cnt_seed)
+    row_s = _row_sum(in_seed[rows] * s[rows]) / cnt_seed[rows]
+    return int(rows[np.argmin(np.abs(row_s - 0.5 * (sc0 + sc1)))]), rms
+
+
+def _tube(st: _AxisStrip, axis: Axis, tol: Tolerances, scale: _StripScale, edge: float) -> _Tube:
+    """The strip measured against the current axis, and the rows where the pipe is absent.
+
+    The pipe is not there where a reading lies on a ray that would cross the pipe but is not on
+    its surface: ground behind it (its end) or something in front (an occluder, as the labels
+    define visibility); holes and shadows are unknown and bridged. Judged on the pixels on the
+    centre line's projection (where the labels test visibility), by majority of surface vs.
+    non-surface readings. An object lying across the pipe (a bucket, an arm) shows on both sides
+    of the silhouette reaching at least the pipe's bottom; a post or an object beside the pipe
+    shows on one side only, a wall or hose passing under it stays below its bottom.
+    """
+    r = tol.radius
+    a0, a1, b0, b1 = (float(c) for c in axis.coef)  # python floats keep the arrays float32
+    s = st.s
+    dl = st.lat - (a0 + a1 * s)
+    dh = st.h - (b0 + b1 * s)
+    rho = _hypot(dl, dh)
+    inl = st.valid & (rho <= r + tol.radial)
+    rd = _ray_axis_distance(st.rx, st.ry, axis)
+    ard = np.abs(rd)
+    core = st.valid & (ard <= max(0.25 * r, scale.fp_step))
+    shell = core & (np.abs(rho - r) <= tol.radial)
+    absent = _row_sum(core) > 2.0 * _row_sum(shell)  # off-surface readings outnumber on-surface ones
+    fp = scale.fp_pipe
+    beside = st.valid & (ard > r + 0.5 * fp + edge) & (ard <= r + scale.beside_px * fp + edge)
+    beside &= dh >= -(r + max(3.0 * tol.sigma, 0.25 * r))
+    left = _row_sum(beside & (rd > 0)) > 0
+    if left.any():  # both sides needed: skip the right-hand side and the dilations otherwise
+        right = _row_sum(beside & (rd < 0)) > 0
+        if right.any():
+            absent |= _dilate_rows(left, scale.reach) & _dilate_rows(right, scale.reach)
+    return _Tube(dl, dh, rho, inl, ard, absent)
+
+
+def _follow_axis(st: _AxisStrip, axis: Axis, tol: Tolerances, scale: _StripScale, reach: _EdgeReach,
+                 mid_row: int, rms: float) -> tuple[tuple[int, int], float, _Tube] | str:
+    """Follow the axis from ``mid_row`` to the run's ends, refit it on the run (known-radius
+    cylinder), follow again; at most three rounds, stopping when the run no longer changes or the
+    axis moved by well under the noise. Returns the run's strip rows, the fit's radial RMS
+    (metres) and the tube of the last follow, or the reason it failed."""
+    r = tol.radius
+    i0 = i1 = mid_row
+    run = None
+    tube = None
+    for _ in range(3):
+        tube = _tube(st, axis, tol, scale, reach.edge)
+        new_run = _follow(tube.inliers, tube.absent, i0, i1, scale.gap)
+        if new_run is None:
+            return "no inliers on the axis"
+        if new_run == run:
+            break
+        run = new_run
+        j0, j1 = run
+        fs = st.valid[j0 : j1 + 1] & (tube.rho[j0 : j1 + 1] <= r + 3 * tol.radial)
+        if reach.edge > 0:  # the fit sees the cylinder, not the sensor's edge readings
+            fs &= tube.ray_dist[j0 : j1 + 1] <= reach.fit
+        if np.count_nonzero(fs) < 8:
+            return "too few inliers"
+        old_coef = axis.coef
+        axis.coef, rms, _ = fit_axis(*_even_points(st.coords, fs, j0, 400), r, tol.sigma, axis.coef, warm=True)
+        i0, i1 = j0, j1
+        # an axis that moved by well under the noise over the run cannot change the run: done
+        sr = st.s[j0 : j1 + 1][fs]
+        reach_s = float(max(abs(sr.min()), abs(sr.max())))
+        dc = np.abs(axis.coef - old_coef)
+        if dc[0] + dc[2] + reach_s * (dc[1] + dc[3]) < 0.5 * tol.sigma:
+            break
+    if run is None or tube is None:  # unreachable: the first round sets both or returns
+        return "no inliers on the axis"
+    return run, rms, tube
+
+
+def _refit_straight(st: _AxisStrip, axis: Axis, tol: Tolerances, scale: _StripScale, reach: _EdgeReach,
+                    run: tuple[int, int], tube: _Tube, rms: float) -> tuple[_Tube, float]:
+    """Refit on the straight part of the run when an end drifts off the axis (a bend).
+
+    Past a bend the next arm's points stay inside the inlier tube for ``(r + tol) / sin(angle)``
+    and their lateral centroid drifts off the axis; they pull the fit towards the next arm. The
+    run keeps its ends: moving an end on this evidence alone mistakes sensor holes near the border
+    for bends; a detected next arm is cut at the true vertex by :func:`join_bends`. Returns the
+    tube with the refitted offsets and inliers (its ``absent`` and ``ray_dist`` unchanged) and the RMS.
+    """
+    r = tol.radius
+    j0, j1 = run
+    s, lat, hh = st.s, st.lat, st.h
+    sub = tube.inliers[j0 : j1 + 1]
+    srow = _row_sum(sub * s[j0 : j1 + 1]) / np.maximum(_row_sum(sub), 1)
+    tail_rows = max(3, int(math.ceil(r / scale.fp_step)))  # a bent arm stays in the tube >= r along the axis
+    t0, t1, bs0, bs1 = _trim_drift(sub, tube.dl[j0 : j1 + 1], 0.3 * r, st.whole[j0 : j1 + 1], srow,
+                                   math.sin(tol.min_bend), tail_rows)
+    if bs0 is None and bs1 is None:
+        return tube, rms
+    k0, k1 = j0 + t0, j0 + t1
+    a0, a1, b0, b1 = (float(c) for c in axis.coef)
+    fs = st.valid[k0 : k1 + 1] & (_hypot(lat[k0 : k1 + 1] - (a0 + a1 * s[k0 : k1 + 1]),
+                                         hh[k0 : k1 + 1] - (b0 + b1 * s[k0 : k1 + 1])) <= r + 3 * tol.radial)
+    if reach.edge > 0:
+        fs &= tube.ray_dist[k0 : k1 + 1] <= reach.fit
+    if np.count_nonzero(fs) < 8:
+        return tube, rms
+    axis.coef, rms, _ = fit_axis(*_even_points(st.coords, fs, k0, 400), r, tol.sigma, axis.coef, warm=True)
+    a0, a1, b0, b1 = (float(c) for c in axis.coef)
+    dl = lat - (a0 + a1 * s)
+    dh = hh - (b0 + b1 * s)
+    inl = st.valid & (_hypot(dl, dh) <= r + tol.radial)
+    return _Tube(dl, dh, tube.rho, inl, tube.ray_dist, tube.absent), rms
+
+
+def _visible_extent(camera: CameraModel, z: np.ndarray, st: _AxisStrip, axis: Axis, tol: Tolerances,
+                    scale: _StripScale, run: tuple[int, int], tube: _Tube, far: float) -> np.ndarray | None:
+    """Set ``axis.s0``/``s1`` (metres along the axis) and ``axis.clipped`` from the run; returns
+    the run's inlier mask, or None when under 8 inliers remain.
+
+    On a strip coarser than the pixel grid the true ends lie up to a row beyond the last sampled
+    inliers: they are refined on the full-resolution pixels. An end is clipped by the image when
+    the run reaches the strip's end (within the parallax of the pipe's top, >= 3 px) or only
+    unknown pixels lie beyond it; it is then the axis clipped to the image frustum, how the labels
+    define a visible segment.
+    """
+    j0, j1 = run
+    sel = tube.inliers[j0 : j1 + 1]
+    ss = st.s[j0 : j1 + 1][sel]
+    if ss.size < 8:
+        return None
+    s0, s1 = float(ss.min()), float(ss.max())
+    L = st.valid.shape[0]
+    pitch = scale.pitch
+    if pitch > 1.0:
+        seg_a, seg_b = st.segment
+        a0, a1, b0, b1 = (float(c) for c in axis.coef)
+        frame = (axis.o, axis.es, axis.el, axis.n)
+        for k, j, jn in ((0, j0, j0 - 1), (1, j1, j1 + 1)):
+            if not 0 <= jn < L:
+                continue
+            fine = _end_inliers(camera, z, seg_a, seg_b, j / (L - 1), jn / (L - 1), scale.half * pitch, (a0, a1, b0, b1),
+                                frame, tol.radius + tol.radial)
+            if fine.size:
+                s0, s1 = (min(s0, float(fine.min())), s1) if k == 0 else (s0, max(s1, float(fine.max())))
+    border = max(1, int(math.ceil(max(3.0, math.ceil(scale.shift) + 2.0) / pitch)))  # >= 3 px
+    absent = tube.absent
+    clip0 = j0 <= border or not absent[:j0].any()
+    clip1 = j1 >= L - 1 - border or not absent[j1 + 1 :].any()
+    span = _image_span(axis, camera, far)
+    if span is not None and (clip0 or clip1):
+        sa, sb = sorted((float((span[0] - axis.o) @ axis.es), float((span[1] - axis.o) @ axis.es)))
+        s0, s1 = (sa if clip0 else s0), (sb if clip1 else s1)
+    axis.s0, axis.s1 = s0, s1
+    axis.clipped = (clip0, clip1)
+    return sel
+
+
+def _cross_section(st: _AxisStrip, axis: Axis, tol: Tolerances, reach: _EdgeReach, run: tuple[int, int],
+                   tube: _Tube, sel: np.ndarray) -> float:
+    """The run's cross-section measures, into ``axis.meta``: ``below`` / ``above`` the share of the
+    run's rows with something solid under the axis (a wall's face seen obliquely; a pipe has only
+    its posts) or standing over it (a face rising above it; a pipe has open sky), ``crown`` and
+    ``crown_sd`` the top's curvature (1/r) and its standard error, ``height`` the axis height over
+    the plane and ``local_height`` over the local ground (metres). Returns the crown a cylinder
+    gives with the same lateral sampling (NaN when under 20 top samples)."""
+    r = tol.radius
+    j0, j1 = run
+    rows = slice(j0, j1 + 1)
+    h_c = float(axis.height_at(0.5 * (axis.s0 + axis.s1)))
+    dl_r, dh_r = tube.dl[rows], tube.dh[rows]
+    near = st.valid[rows] & (np.abs(dl_r) <= r + tol.footprint)
+    # mixed readings of a blurred edge lie along the rays through the silhouette, within the
+    # measured edge reach of it: not solid matter under the pipe
+    blur = reach.blur
+    under = near & (np.abs(dl_r) <= (r + tol.footprint if blur <= 0 else max(r - blur, 0.5 * r)))
+    margin = max(3.0 * tol.sigma, 0.25 * r)
+    solid = under & ((st.h[rows] - st.ground[rows]) >= tol.band[0]) & (dh_r < -(r + margin))
+    tall = near & (dh_r > r + max(margin, r))
+    axis.meta["below"] = float(np.count_nonzero(_row_sum(solid))) / solid.shape[0]
+    axis.meta["above"] = float(np.count_nonzero(_row_sum(tall))) / tall.shape[0]
+    # cross-section profile: a round top drops towards its shoulders, a flat (wall) top does not;
+    # curvature of a least-squares parabola over the top, relative to the pipe's (about 0.6 / r)
+    top = near & (np.abs(dl_r) <= min(0.9 * r, reach.fit)) & (dh_r > -0.3 * r) & (dh_r < 1.5 * r)
+    crown, crown_sd, crown_cyl = math.nan, math.inf, math.nan
+    if np.count_nonzero(top) >= 20:
+        xs = dl_r[top].astype(np.float64) / r
+        curv, curv_sd = _parabola(xs, dh_r[top].astype(np.float64) / r)
+        crown, crown_sd = -curv, curv_sd
+        crown_cyl = -_parabola(xs, np.sqrt(np.maximum(1.0 - xs * xs, 0.0)))[0]
+    axis.meta["crown"] = crown
+    axis.meta["crown_sd"] = crown_sd
+    axis.meta["height"] = h_c
+    axis.meta["local_height"] = h_c - _median(st.ground[rows][sel])
+    return crown_cyl
+
+
+def _rejection(axis: Axis, tol: Tolerances, crown_cyl: float) -> str | None:
+    """The acceptance tests on a measured axis (Eq. 4-19 length, clearance, top, slope, support,
+    solid below, taller object above, round top, cylinder residual): the first failed test's
+    reason, or None for a pipe."""
+    r = tol.radius
+    m = axis.meta
+    h_loc, crown, crown_sd = m["local_height"], m["crown"], m["crown_sd"]
+    slope = float(axis.coef[3])
+    if axis.length < tol.min_length:
+        return f"too short ({axis.length:.3f} m)"
+    if h_loc - r < tol.clearance:
+        return f"on the ground (axis {h_loc:.3f} m above the local ground)"
+    if h_loc + r > tol.top:
+        return f"too high (top {h_loc + r:.3f} m)"
+    if abs(slope) > tol.max_slope:
+        return f"not along the ground (slope {slope:.2f})"
+    if axis.support < tol.min_support:
+        return f"weak support ({axis.support:.2f})"
+    if m["below"] > tol.max_below:
+        return f"solid below ({100 * m['below']:.0f} % of the run)"
+    if m["above"] > tol.max_above:
+        return f"under a taller object ({100 * m['above']:.0f} % of the run)"
+    if not tol.edge_model and tol.crown_test and not crown >= max(tol.min_crown, 2.5 * crown_sd):
+        return f"flat top, not round (curvature {crown:.2f} +- {crown_sd:.2f})"
+    if tol.edge_model and (tol.crown_test or tol.crown_dithered) and not crown >= max(tol.min_crown,
+                                                                                       crown_cyl - 2.5 * crown_sd):
+        # flatter than a cylinder by more than 2.5 standard errors of the measured curvature (the
+        # thesis has no such test; before, a top had to prove its roundness, crown >= 2.5 sd,
+        # which a short or noisy run cannot), and never below min_crown
+        return f"flat top, not round (curvature {crown:.2f} +- {crown_sd:.2f}, a cylinder {crown_cyl:.2f})"
+    if axis.rms > tol.max_rms:
+        return f"not a cylinder (rms {axis.rms * 1000:.1f} mm)"
+    return None
+
+
 def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: np.ndarray, tol: Tolerances,
                 ground: np.ndarray | None = None, samples_across: float = 12.0) -> Axis | None:
     """Fit the pipe axis around a pair's centre line and follow it to the visible ends.
 
-    ``ground``: full-resolution local ground above the plane (or None for a flat ground); the
-    band, clearance, "ground seen" and "occluded" tests use heights above it, the axis and the
-    reported heights are above the plane.
+    ``z``: full-resolution depth (metres, 0 = none); ``plane``: the ground plane in the depth
+    camera frame; ``ground``: full-resolution local ground above the plane (or None for a flat
+    ground); the band, clearance, "ground seen" and "occluded" tests use heights above it, the
+    axis and the reported heights are above the plane.
 
     The strip along the axis is sampled so that the pipe's width holds about ``samples_across``
     samples (every pixel for a pipe narrower than that, every ``width / samples_across`` pixels
@@ -1001,6 +1475,10 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     work per candidate no longer grows with the square of the pipe's image width,
     and the row and gap tests keep their metric meaning. The ends found on that grid are refined
     on the full-resolution pixels between the last sampled rows.
+
+    Steps: :func:`_seed_axis` (fit on the pair's extent, early bait exits), :func:`_follow_axis`
+    (follow and refit), :func:`_refit_straight` (bends), :func:`_visible_extent` (ends, clipping),
+    :func:`_cross_section` and :func:`_rejection` (acceptance).
 
     Returns the accepted :class:`Axis` (``meta['reason']`` unset) or, for a rejected candidate,
     an Axis with ``meta['reason']`` saying which test failed, or None when it cannot be
@@ -1012,246 +1490,30 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     far = 2.0 * camera.depth.max_depth if np.isfinite(camera.depth.max_depth) else 100.0
     h_mid = float(n @ mid + plane[3])
     axis = Axis(o, es, el, n, np.array([0.0, 0.0, max(h_mid - 0.3 * r, r), 0.0]))
-
-    dpt = camera.depth
-
-    def image_span(ax: Axis) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray] | None:
-        ends = ax.point(np.array([-far, far]))
-        clip = clip_to_frustum(ends[0], ends[1], camera)
-        if clip is None:
-            return None
-        uv = []
-        for q in clip:  # project both ends (python floats; clip_to_frustum keeps them in front)
-            x, y, zq = q.tolist()
-            if not (zq > 0 and math.isfinite(x) and math.isfinite(y)):
-                return None
-            uv.append(np.array([dpt.fx * x / zq + dpt.cx, dpt.fy * y / zq + dpt.cy]))
-        return clip[0], clip[1], uv[0], uv[1]
-
-    span = image_span(axis)
+    span = _image_span(axis, camera, far)
     if span is None:
         return None
-    zc = max(float(mid[2]), 1e-6)
-    fp_pipe = zc / camera.depth.fx  # one pixel at the pipe, metres
-    width_px = 2 * r * camera.depth.fx / zc
-    shift = camera.depth.fx * 0.6 * r / zc  # parallax of the pipe's top vs its axis, px
-    pitch = max(1.0, width_px / samples_across)  # strip sampling along and across, full-resolution pixels
-    fp_step = fp_pipe * pitch  # one strip row (or column) at the pipe, metres
-    # a cylinder's silhouette is symmetric about its projected axis: half its width plus the
-    # "beside" band of 2.5 px each side (at least one sample wide)
-    beside_px = max(2.5, 0.5 + 1.25 * pitch)
-    half = int(math.ceil((0.5 * width_px + beside_px) / pitch))
-    reach = max(1, int(round(r / fp_step)))  # rows: an object crossing obliquely meets both sides within ~r
-    gap = max(2, int(math.ceil(3.0 / pitch)))  # absent rows that end a run: ~3 px
-    zz, rx, ry, maps, whole = _strip(camera, z, span[2], span[3], half, pitch)
-    ok = zz > 0
-    coords = _frame_coords(zz, rx, ry, (o, es, el, n))
-    s, lat, hh = coords
-    gl = _sample(ground, maps) if ground is not None else np.zeros_like(hh)  # local ground above the plane
-    hl = hh - gl  # above the local ground
-    # seed: the pair's extent; initial axis from the in-band points there
-    sc0, sc1 = sorted((float((cand.p0 - o) @ es), float((cand.p1 - o) @ es)))
-    # rays through the silhouette short of the measured edge reach (mixed or fattened readings)
-    # the sensor's measured edge reach and blur count where they exceed the pixel footprint at the
-    # pipe (below it the silhouette is as sharp as the pixel grid can tell)
-    edge = cand.edge if cand.edge > fp_pipe else 0.0
-    blur = cand.blur if cand.blur > fp_pipe else 0.0
-    fit_reach = max(r - edge, 0.5 * r) if edge > 0 else r + fp_pipe
-    in_seed = ok & (s >= sc0) & (s <= sc1) & (np.abs(lat) <= r + 2 * tol.footprint) & (hl >= tol.band[0])
-    in_seed &= hl <= tol.band[1]
-    if np.count_nonzero(in_seed) < 8:
-        return Axis(o, es, el, n, axis.coef, meta={"reason": "no points around the centre line"})
-    # initial axis: the pair's own 3-D direction gives the slope against the plane
-    d = cand.direction
-    slope = float(d @ n) / max(float(d @ es), 1e-9)
-    # an excavator's boom or a ramp: rims climbing at three times the admissible axis slope never
-    # fitted to a pipe in the simulated flights (accepted pipes' pairs: |slope| <= 0.18, their
-    # axes <= 0.03), so they are not worth a cylinder fit and a follow
-    if abs(slope) > 3.0 * tol.max_slope:
-        return Axis(o, es, el, n, axis.coef, meta={"reason": f"not along the ground (pair slope {slope:.2f})"})
-    hs = hh[in_seed] - np.float32(slope) * s[in_seed]
-    # the median height of a cylinder's top seen from above is ~0.87 r over the axis: starting one
-    # radius below the median keeps the fit clear of the mirrored solution above the surface
-    axis.coef = np.array([_median(lat[in_seed]), 0.0, _median(hs) - r, slope])
-    # early exits for the commonest bait (a hose on the ground) and tall objects, from the seed's
-    # median height above the local ground (~0.87 r over the axis), with a margin
-    h0 = _median(hl[in_seed]) - 0.87 * r
-    margin = max(3.0 * tol.sigma, 0.5 * r)
-    if h0 - r < tol.clearance - margin:
-        return Axis(o, es, el, n, axis.coef, meta={"reason": f"on the ground (axis {h0:.3f} m)"})
-    if h0 + r > tol.top + margin:
-        return Axis(o, es, el, n, axis.coef, meta={"reason": f"too high (top {h0 + r:.3f} m)"})
-    # fit on the seed points first, so that the first follow already tests against the pipe
-    axis.coef, rms, _ = fit_axis(*_even_points(coords, in_seed, 0, 300), r, tol.sigma, axis.coef, max_points=300)
-    # follow from the middle of the seed (the pair's extent may straddle an occluder): the seed row
-    # whose points' along-axis coordinate is nearest the pair's centre
-    cnt_seed = _row_sum(in_seed)
-    rows = np.flatnonzero(cnt_seed)
-    row_s = _row_sum(in_seed[rows] * s[rows]) / cnt_seed[rows]
-    mid_row = int(rows[np.argmin(np.abs(row_s - 0.5 * (sc0 + sc1)))])
-    i0 = i1 = mid_row
-    run = None
-    for _ in range(3):
-        a0, a1, b0, b1 = (float(c) for c in axis.coef)  # python floats keep the arrays float32
-        dl = lat - (a0 + a1 * s)
-        dh = hh - (b0 + b1 * s)
-        rho = _hypot(dl, dh)
-        inl = ok & (rho <= r + tol.radial)
-        # the pipe is not there where a reading lies on a ray that would cross the pipe but is
-        # not on its surface: ground behind it (its end) or something in front (an occluder, as
-        # the labels define visibility); holes and shadows are unknown and bridged
-        # judged on the pixels on the centre line's projection (where the labels test visibility),
-        # by majority of surface vs. non-surface readings
-        rd = _ray_axis_distance(rx, ry, axis)
-        ard = np.abs(rd)
-        core = ok & (ard <= max(0.25 * r, fp_step))
-        shell = core & (np.abs(rho - r) <= tol.radial)
-        absent = _row_sum(core) > 2.0 * _row_sum(shell)  # off-surface readings outnumber on-surface ones
-        # an object lying across the pipe (a bucket, an arm) shows on both sides of the silhouette
-        # reaching at least the pipe's bottom; a post or an object beside the pipe shows on one
-        # side only, a wall or hose passing under it stays below its bottom
-        beside = ok & (ard > r + 0.5 * fp_pipe + edge) & (ard <= r + beside_px * fp_pipe + edge)
-        beside &= dh >= -(r + max(3.0 * tol.sigma, 0.25 * r))
-        left = _row_sum(beside & (rd > 0)) > 0
-        if left.any():  # both sides needed: skip the right-hand side and the dilations otherwise
-            right = _row_sum(beside & (rd < 0)) > 0
-            if right.any():
-                absent |= _dilate_rows(left, reach) & _dilate_rows(right, reach)
-        new_run = _follow(inl, absent, i0, i1, gap)
-        if new_run is None:
-            return Axis(o, es, el, n, axis.coef, meta={"reason": "no inliers on the axis"})
-        if new_run == run:
-            break
-        run = new_run
-        j0, j1 = run
-        # known-radius cylinder fit on the whole run, then follow again from it
-        fs = ok[j0 : j1 + 1] & (rho[j0 : j1 + 1] <= r + 3 * tol.radial)
-        if edge > 0:  # the fit sees the cylinder, not the sensor's edge readings
-            fs &= ard[j0 : j1 + 1] <= fit_reach
-        if np.count_nonzero(fs) < 8:
-            return Axis(o, es, el, n, axis.coef, meta={"reason": "too few inliers"})
-        old_coef = axis.coef
-        axis.coef, rms, _ = fit_axis(*_even_points(coords, fs, j0, 400), r, tol.sigma, axis.coef, warm=True)
-        i0, i1 = j0, j1
-        # an axis that moved by well under the noise over the run cannot change the run: done
-        sr = s[j0 : j1 + 1][fs]
-        reach_s = float(max(abs(sr.min()), abs(sr.max())))
-        dc = np.abs(axis.coef - old_coef)
-        if dc[0] + dc[2] + reach_s * (dc[1] + dc[3]) < 0.5 * tol.sigma:
-            break
-    assert run is not None
-    j0, j1 = run
-    # past a bend the next arm's points stay inside the inlier tube for (r + tol) / sin(angle) and
-    # their lateral centroid drifts off the axis; they pull the fit towards the next arm. Refit on
-    # the straight part when an end drifts. The run keeps its ends: moving an end on this evidence
-    # alone mistakes sensor holes near the border for bends; a detected next arm is cut at the
-    # true vertex by join_bends.
-    sub = inl[j0 : j1 + 1]
-    srow = _row_sum(sub * s[j0 : j1 + 1]) / np.maximum(_row_sum(sub), 1)
-    tail_rows = max(3, int(math.ceil(r / fp_step)))  # a bent arm stays in the tube >= r along the axis
-    t0, t1, bs0, bs1 = _trim_drift(sub, dl[j0 : j1 + 1], 0.3 * r, whole[j0 : j1 + 1], srow, math.sin(tol.min_bend),
-                                   tail_rows)
-    if bs0 is not None or bs1 is not None:
-        k0, k1 = j0 + t0, j0 + t1
-        a0_, a1_, b0_, b1_ = (float(c) for c in axis.coef)
-        fs = ok[k0 : k1 + 1] & (_hypot(lat[k0 : k1 + 1] - (a0_ + a1_ * s[k0 : k1 + 1]),
-                                          hh[k0 : k1 + 1] - (b0_ + b1_ * s[k0 : k1 + 1])) <= r + 3 * tol.radial)
-        if edge > 0:
-            fs &= ard[k0 : k1 + 1] <= fit_reach
-        if np.count_nonzero(fs) >= 8:
-            axis.coef, rms, _ = fit_axis(*_even_points(coords, fs, k0, 400), r, tol.sigma, axis.coef, warm=True)
-            a0_, a1_, b0_, b1_ = (float(c) for c in axis.coef)
-            dl = lat - (a0_ + a1_ * s)
-            dh = hh - (b0_ + b1_ * s)
-            inl = ok & (_hypot(dl, dh) <= r + tol.radial)
-    sel = inl[j0 : j1 + 1]
-    ss = s[j0 : j1 + 1][sel]
-    if ss.size < 8:
-        return Axis(o, es, el, n, axis.coef, meta={"reason": "too few inliers"})
-    s0, s1 = float(ss.min()), float(ss.max())
-    L = ok.shape[0]
-    if pitch > 1.0:  # the true ends lie up to a row beyond the last sampled inliers
-        seg_a, seg_b = span[2], span[3]
-        a0_, a1_, b0_, b1_ = (float(c) for c in axis.coef)
-        for k, j, jn in ((0, j0, j0 - 1), (1, j1, j1 + 1)):
-            if not 0 <= jn < L:
-                continue
-            fine = _end_inliers(camera, z, seg_a, seg_b, j / (L - 1), jn / (L - 1), half * pitch, (a0_, a1_, b0_, b1_),
-                                (o, es, el, n), r + tol.radial)
-            if fine.size:
-                s0, s1 = (min(s0, float(fine.min())), s1) if k == 0 else (s0, max(s1, float(fine.max())))
-    # clipped by the image: the run reaches the strip's end, or only unknown pixels remain
-    border = max(1, int(math.ceil(max(3.0, math.ceil(shift) + 2.0) / pitch)))  # >= 3 px
-    clip0 = j0 <= border or not absent[:j0].any()
-    clip1 = j1 >= L - 1 - border or not absent[j1 + 1 :].any()
-    span = image_span(axis)
-    if span is not None and (clip0 or clip1):
-        sa, sb = sorted((float((span[0] - o) @ es), float((span[1] - o) @ es)))
-        s0, s1 = (sa if clip0 else s0), (sb if clip1 else s1)
-    axis.s0, axis.s1 = s0, s1
-    axis.clipped = (clip0, clip1)
+    scale = _StripScale.at(float(mid[2]), r, camera.depth.fx, samples_across)
+    st = _sample_axis_strip(camera, z, ground, span[2], span[3], axis, scale)
+    reach = _EdgeReach.of(cand, r, scale.fp_pipe)
+    seed = _seed_axis(cand, st, axis, tol)
+    if isinstance(seed, str):
+        return _rejected(axis, seed)
+    followed = _follow_axis(st, axis, tol, scale, reach, *seed)
+    if isinstance(followed, str):
+        return _rejected(axis, followed)
+    run, rms, tube = followed
+    tube, rms = _refit_straight(st, axis, tol, scale, reach, run, tube, rms)
+    sel = _visible_extent(camera, z, st, axis, tol, scale, run, tube, far)
+    if sel is None:
+        return _rejected(axis, "too few inliers")
     # acceptance: Eq. 4-19 length, support ("vicinity" count), bait tests
+    j0, j1 = run
     axis.inliers = int(np.count_nonzero(sel))
-    axis.support = axis.inliers / ((j1 - j0 + 1) * max(0.85 * width_px / pitch, 1.0))
+    axis.support = axis.inliers / ((j1 - j0 + 1) * max(0.85 * scale.width_px / scale.pitch, 1.0))
     axis.rms = rms
-    h_c = float(axis.height_at(0.5 * (s0 + s1)))
-    g_run = _median(gl[j0 : j1 + 1][sel])
-    h_loc = h_c - g_run  # axis above the local ground
-    # something solid under the axis (a wall's face seen obliquely); a pipe has only its posts
-    lo_r = j0, j1 + 1
-    dl_r = dl[lo_r[0] : lo_r[1]]
-    dh_r = dh[lo_r[0] : lo_r[1]]
-    near = ok[lo_r[0] : lo_r[1]] & (np.abs(dl_r) <= r + tol.footprint)
-    # mixed readings of a blurred edge lie along the rays through the silhouette, within the
-    # measured edge reach of it: not solid matter under the pipe
-    under = near & (np.abs(dl_r) <= (r + tol.footprint if blur <= 0 else max(r - blur, 0.5 * r)))
-    margin = max(3.0 * tol.sigma, 0.25 * r)
-    solid = under & (hl[lo_r[0] : lo_r[1]] >= tol.band[0]) & (dh_r < -(r + margin))
-    below = float(np.count_nonzero(_row_sum(solid))) / solid.shape[0]
-    # something standing over the pipe (a face rising above it); a real pipe has open sky
-    tall = near & (dh_r > r + max(margin, r))
-    above = float(np.count_nonzero(_row_sum(tall))) / tall.shape[0]
-    axis.meta["below"] = below
-    axis.meta["above"] = above
-    # cross-section profile: a round top drops towards its shoulders, a flat (wall) top does not;
-    # curvature of a least-squares parabola over the top, relative to the pipe's (about 0.6 / r)
-    top = near & (np.abs(dl_r) <= min(0.9 * r, fit_reach)) & (dh_r > -0.3 * r) & (dh_r < 1.5 * r)
-    crown, crown_sd, crown_cyl = math.nan, math.inf, math.nan
-    if np.count_nonzero(top) >= 20:
-        xs = dl_r[top].astype(np.float64) / r
-        curv, curv_sd = _parabola(xs, dh_r[top].astype(np.float64) / r)
-        crown, crown_sd = -curv, curv_sd
-        # what a cylinder gives with the same lateral sampling
-        crown_cyl = -_parabola(xs, np.sqrt(np.maximum(1.0 - xs * xs, 0.0)))[0]
-    axis.meta["crown"] = crown
-    axis.meta["crown_sd"] = crown_sd
-    axis.meta["height"] = h_c
-    axis.meta["local_height"] = h_loc
-    reason = None
-    if axis.length < tol.min_length:
-        reason = f"too short ({axis.length:.3f} m)"
-    elif h_loc - r < tol.clearance:
-        reason = f"on the ground (axis {h_loc:.3f} m above the local ground)"
-    elif h_loc + r > tol.top:
-        reason = f"too high (top {h_loc + r:.3f} m)"
-    elif abs(float(axis.coef[3])) > tol.max_slope:
-        reason = f"not along the ground (slope {float(axis.coef[3]):.2f})"
-    elif axis.support < tol.min_support:
-        reason = f"weak support ({axis.support:.2f})"
-    elif below > tol.max_below:
-        reason = f"solid below ({100 * below:.0f} % of the run)"
-    elif above > tol.max_above:
-        reason = f"under a taller object ({100 * above:.0f} % of the run)"
-    elif not tol.edge_model and tol.crown_test and not crown >= max(tol.min_crown, 2.5 * crown_sd):
-        reason = f"flat top, not round (curvature {crown:.2f} +- {crown_sd:.2f})"
-    elif tol.edge_model and (tol.crown_test or tol.crown_dithered) and not crown >= max(tol.min_crown,
-                                                                                       crown_cyl - 2.5 * crown_sd):
-        # flatter than a cylinder by more than 2.5 standard errors of the measured curvature (the
-        # thesis has no such test; before, a top had to prove its roundness, crown >= 2.5 sd,
-        # which a short or noisy run cannot), and never below min_crown
-        reason = f"flat top, not round (curvature {crown:.2f} +- {crown_sd:.2f}, a cylinder {crown_cyl:.2f})"
-    elif rms > tol.max_rms:
-        reason = f"not a cylinder (rms {rms * 1000:.1f} mm)"
+    crown_cyl = _cross_section(st, axis, tol, reach, run, tube, sel)
+    reason = _rejection(axis, tol, crown_cyl)
     if reason:
         axis.meta["reason"] = reason
     return axis
