@@ -1385,8 +1385,45 @@ def _visible_extent(camera: CameraModel, z: np.ndarray, st: _AxisStrip, axis: Ax
     return sel
 
 
-def _cross_section(st: _AxisStrip, axis: Axis, tol: Tolerances, reach: _EdgeReach, run: tuple[int, int],
-                   tube: _Tube, sel: np.ndarray) -> float:
+def _surface_noise(tube: _Tube, run: tuple[int, int], radius: float) -> float:
+    """The object's own depth noise (metres) measured on its top: consecutive strip rows at the
+    same lateral offset see the same height of a straight cylinder (or of a wall's top), so half
+    the robust spread (1.4826 MAD) of their height differences, over sqrt(2), is the readings'
+    noise there -- a dark or a corner-lit surface can be far noisier than the ground the frame's
+    noise is measured on (ToF: noise ~ 1 / sqrt(albedo)). Samples within ``0.7 r`` of the axis
+    laterally (clear of mixed rim readings); NaN when under 20 pairs."""
+    j0, j1 = run
+    dl, dh, inl = tube.dl[j0 : j1 + 1], tube.dh[j0 : j1 + 1], tube.inliers[j0 : j1 + 1]
+    top = inl & (np.abs(dl) <= 0.7 * radius)
+    both = top[1:] & top[:-1]
+    if np.count_nonzero(both) < 20:
+        return math.nan
+    d = (dh[1:] - dh[:-1])[both].astype(np.float64)
+    return 1.4826 * float(np.median(np.abs(d - np.median(d)))) / math.sqrt(2.0)
+
+
+def _core_rms(st: _AxisStrip, axis: Axis, tol: Tolerances, scale: _StripScale, reach: _EdgeReach,
+              run: tuple[int, int], tube: _Tube) -> float:
+    """Radial residual RMS (metres) of the final axis over the run's readings on rays clear of the
+    silhouette's mixed pixels: a ray within a pixel of the silhouette (plus half a pixel's
+    footprint and the measured edge reach) may return a depth between the pipe and the ground
+    (ToF flying pixels, blur), which is the sensor's edge, not the shape; at least the inner half
+    of the pipe's width is kept. Within 3 scales (``2 sigma``) of the surface, as
+    :func:`fit_axis` counts; NaN when under 20 readings remain."""
+    r = tol.radius
+    j0, j1 = run
+    rows = slice(j0, j1 + 1)
+    a0, a1, b0, b1 = (float(c) for c in axis.coef)
+    s = st.s[rows]
+    res = _hypot(st.lat[rows] - (a0 + a1 * s), st.h[rows] - (b0 + b1 * s)) - np.float32(r)
+    core = max(r - 1.5 * scale.fp_pipe - reach.edge, 0.5 * r)
+    keep = st.valid[rows] & (tube.ray_dist[rows] <= core) & (np.abs(res) <= 3.0 * max(2.0 * tol.sigma, 1e-6))
+    rk = res[keep].astype(np.float64)
+    return math.sqrt(float(rk @ rk) / rk.size) if rk.size >= 20 else math.nan
+
+
+def _cross_section(st: _AxisStrip, axis: Axis, tol: Tolerances, scale: _StripScale, reach: _EdgeReach,
+                   run: tuple[int, int], tube: _Tube, sel: np.ndarray) -> float:
     """The run's cross-section measures, into ``axis.meta``: ``below`` / ``above`` the share of the
     run's rows with something solid under the axis (a wall's face seen obliquely; a pipe has only
     its posts) or standing over it (a face rising above it; a pipe has open sky), ``crown`` and
@@ -1403,6 +1440,11 @@ def _cross_section(st: _AxisStrip, axis: Axis, tol: Tolerances, reach: _EdgeReac
     # measured edge reach of it: not solid matter under the pipe
     blur = reach.blur
     under = near & (np.abs(dl_r) <= (r + tol.footprint if blur <= 0 else max(r - blur, 0.5 * r)))
+    if tol.edge_model:
+        # matter under the pipe that the camera sees lies on rays passing beside the pipe; mixed
+        # ("flying") readings lie on the rays of the pixels straddling the silhouette, whose
+        # centres are within a pixel of it (plus half a pixel's footprint and the measured reach)
+        under &= tube.ray_dist[rows] > r + 1.5 * scale.fp_pipe + reach.edge
     margin = max(3.0 * tol.sigma, 0.25 * r)
     solid = under & ((st.h[rows] - st.ground[rows]) >= tol.band[0]) & (dh_r < -(r + margin))
     tall = near & (dh_r > r + max(margin, r))
@@ -1410,7 +1452,16 @@ def _cross_section(st: _AxisStrip, axis: Axis, tol: Tolerances, reach: _EdgeReac
     axis.meta["above"] = float(np.count_nonzero(_row_sum(tall))) / tall.shape[0]
     # cross-section profile: a round top drops towards its shoulders, a flat (wall) top does not;
     # curvature of a least-squares parabola over the top, relative to the pipe's (about 0.6 / r)
-    top = near & (np.abs(dl_r) <= min(0.9 * r, reach.fit)) & (dh_r > -0.3 * r) & (dh_r < 1.5 * r)
+    top = near & (np.abs(dl_r) <= min(0.9 * r, reach.fit))
+    if tol.edge_model:
+        # the height window widened by 3 measured sigmas of the top's own readings (a window cut at
+        # -0.3 r drops a noisy shoulder's low readings and flattens the fit: ToF at sigma ~ r / 2),
+        # and the rays through the silhouette's mixed pixels left out (see _core_rms)
+        sig = max(tol.sigma, axis.meta.get("noise", 0.0) if math.isfinite(axis.meta.get("noise", math.nan)) else 0.0)
+        core = max(r - 1.5 * scale.fp_pipe - reach.edge, 0.5 * r)
+        top &= (dh_r > -0.3 * r - 3.0 * sig) & (dh_r < 1.5 * r + 3.0 * sig) & (tube.ray_dist[rows] <= core)
+    else:
+        top &= (dh_r > -0.3 * r) & (dh_r < 1.5 * r)
     crown, crown_sd, crown_cyl = math.nan, math.inf, math.nan
     if np.count_nonzero(top) >= 20:
         xs = dl_r[top].astype(np.float64) / r
@@ -1454,8 +1505,11 @@ def _rejection(axis: Axis, tol: Tolerances, crown_cyl: float) -> str | None:
         # thesis has no such test; before, a top had to prove its roundness, crown >= 2.5 sd,
         # which a short or noisy run cannot), and never below min_crown
         return f"flat top, not round (curvature {crown:.2f} +- {crown_sd:.2f}, a cylinder {crown_cyl:.2f})"
-    if axis.rms > tol.max_rms:
-        return f"not a cylinder (rms {axis.rms * 1000:.1f} mm)"
+    # second pass: the residual of the readings clear of the silhouette's mixed pixels (_core_rms)
+    rms = m.get("core_rms", math.nan) if tol.edge_model else axis.rms
+    rms = axis.rms if not math.isfinite(rms) else rms
+    if rms > tol.max_rms:
+        return f"not a cylinder (rms {rms * 1000:.1f} mm)"
     return None
 
 
@@ -1512,7 +1566,10 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     axis.inliers = int(np.count_nonzero(sel))
     axis.support = axis.inliers / ((j1 - j0 + 1) * max(0.85 * scale.width_px / scale.pitch, 1.0))
     axis.rms = rms
-    crown_cyl = _cross_section(st, axis, tol, reach, run, tube, sel)
+    if tol.edge_model:
+        axis.meta["noise"] = _surface_noise(tube, run, tol.radius)
+        axis.meta["core_rms"] = _core_rms(st, axis, tol, scale, reach, run, tube)
+    crown_cyl = _cross_section(st, axis, tol, scale, reach, run, tube, sel)
     reason = _rejection(axis, tol, crown_cyl)
     if reason:
         axis.meta["reason"] = reason
