@@ -1459,7 +1459,10 @@ def _cross_section(st: _AxisStrip, axis: Axis, tol: Tolerances, scale: _StripSca
         # and the rays through the silhouette's mixed pixels left out (see _core_rms)
         sig = max(tol.sigma, axis.meta.get("noise", 0.0) if math.isfinite(axis.meta.get("noise", math.nan)) else 0.0)
         core = max(r - 1.5 * scale.fp_pipe - reach.edge, 0.5 * r)
-        top &= (dh_r > -0.3 * r - 3.0 * sig) & (dh_r < 1.5 * r + 3.0 * sig) & (tube.ray_dist[rows] <= core)
+        top &= (dh_r > -0.3 * r - 3.0 * sig) & (dh_r < 1.5 * r + 3.0 * sig)
+        clear = top & (tube.ray_dist[rows] <= core)
+        if np.count_nonzero(clear) >= 20:  # else (a narrow, fattened pipe) the lateral window alone
+            top = clear
     else:
         top &= (dh_r > -0.3 * r) & (dh_r < 1.5 * r)
     crown, crown_sd, crown_cyl = math.nan, math.inf, math.nan
