@@ -52,7 +52,6 @@ from onboard.perception.verify import (
     Axis,
     Tolerances,
     _median,
-    collinear_pairs,
     covered,
     dedupe_axes,
     extend_axis,
@@ -523,8 +522,6 @@ class PipelineDetector:
             queue.extendleft(leftovers(c, ax, 0.5 * tol.min_length))  # the far side of an occluder
         axes = dedupe_axes(axes, tol)
         joins = join_bends(axes, tol)
-        if tol.edge_model:  # second pass: pieces of one pipe on one line count together for presence
-            joins += collinear_pairs(axes, tol)
         # connected chains: "pipeline present" when a chain is at least min_visible_length long
         parent = list(range(len(axes)))
 

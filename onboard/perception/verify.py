@@ -65,7 +65,6 @@ __all__ = [
     "dedupe_axes",
     "extend_axis",
     "fit_axis",
-    "collinear_pairs",
     "join_bends",
     "leftovers",
     "lift_lines",
@@ -1570,8 +1569,9 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     axis.inliers = int(np.count_nonzero(sel))
     axis.support = axis.inliers / ((j1 - j0 + 1) * max(0.85 * scale.width_px / scale.pitch, 1.0))
     axis.rms = rms
-    if tol.edge_model:  # the top's own noise and the residual clear of the silhouette's mixed pixels
-        axis.meta.update(noise=_surface_noise(tube, run, r), core_rms=_core_rms(st, axis, tol, scale, reach, run, tube))
+    if tol.edge_model:
+        axis.meta["noise"] = _surface_noise(tube, run, tol.radius)
+        axis.meta["core_rms"] = _core_rms(st, axis, tol, scale, reach, run, tube)
     crown_cyl = _cross_section(st, axis, tol, scale, reach, run, tube, sel)
     reason = _rejection(axis, tol, crown_cyl)
     if reason:
@@ -1647,30 +1647,6 @@ def _closest_points(p: np.ndarray, u: np.ndarray, q: np.ndarray, v: np.ndarray) 
     sc = (b * e - c * d) / den
     tc = (a * e - b * d) / den
     return p + sc * u, q + tc * v
-
-
-def collinear_pairs(axes: list[Axis], tol: Tolerances) -> list[tuple[int, int]]:
-    """Pairs of accepted segments that lie on one line: directions within ``tol.angle`` and both
-    ends of each within ``2 r + 2 footprints`` (the Eq. 4-17 distance :func:`covered` uses) of the
-    other's axis line. They are pieces of one pipe whose run broke in between (an occluder, a run
-    of holes or shadow): for the presence test their visible lengths add up, as the visible length
-    of one pipe seen in two pieces does. The segments themselves are reported unchanged."""
-    cos_t, lim = math.cos(tol.angle), 2 * tol.radius + 2 * tol.footprint
-    out: list[tuple[int, int]] = []
-    ends = [a.endpoints for a in axes]
-    dirs = [a.direction for a in axes]
-    for i in range(len(axes)):
-        for j in range(i + 1, len(axes)):
-            if abs(float(dirs[i] @ dirs[j])) < cos_t:
-                continue
-            ok = True
-            for a, b in ((i, j), (j, i)):
-                w = ends[b] - ends[a][0]
-                t = w @ dirs[a]
-                ok &= bool(np.all(np.einsum("ij,ij->i", w, w) - t * t <= lim * lim))
-            if ok:
-                out.append((i, j))
-    return out
 
 
 def join_bends(axes: list[Axis], tol: Tolerances) -> list[tuple[int, int]]:
