@@ -1234,7 +1234,7 @@ def _seed_axis(cand: PairCandidate, st: _AxisStrip, axis: Axis, tol: Tolerances)
     return int(rows[np.argmin(np.abs(row_s - 0.5 * (sc0 + sc1)))]), rms
 
 
-def _tube(st: _AxisStrip, axis: Axis, tol: Tolerances, scale: _StripScale, edge: float) -> _Tube:
+def _tube(st: _AxisStrip, axis: Axis, tol: Tolerances, scale: _StripScale, reach: _EdgeReach) -> _Tube:
     """The strip measured against the current axis, and the rows where the pipe is absent.
 
     The pipe is not there where a reading lies on a ray that would cross the pipe but is not on
@@ -1257,7 +1257,7 @@ def _tube(st: _AxisStrip, axis: Axis, tol: Tolerances, scale: _StripScale, edge:
     core = st.valid & (ard <= max(0.25 * r, scale.fp_step))
     shell = core & (np.abs(rho - r) <= tol.radial)
     absent = _row_sum(core) > 2.0 * _row_sum(shell)  # off-surface readings outnumber on-surface ones
-    fp = scale.fp_pipe
+    fp, edge = scale.fp_pipe, reach.edge
     beside = st.valid & (ard > r + 0.5 * fp + edge) & (ard <= r + scale.beside_px * fp + edge)
     beside &= dh >= -(r + max(3.0 * tol.sigma, 0.25 * r))
     left = _row_sum(beside & (rd > 0)) > 0
@@ -1279,7 +1279,7 @@ def _follow_axis(st: _AxisStrip, axis: Axis, tol: Tolerances, scale: _StripScale
     run = None
     tube = None
     for _ in range(3):
-        tube = _tube(st, axis, tol, scale, reach.edge)
+        tube = _tube(st, axis, tol, scale, reach)
         new_run = _follow(tube.inliers, tube.absent, i0, i1, scale.gap)
         if new_run is None:
             return "no inliers on the axis"

@@ -268,3 +268,63 @@ def test_depth_step_is_measured_not_assumed() -> None:
     kinect = (1.0 / (np.round(1.0 / (z * delta)) * delta)).astype(np.float32)
     kinect = np.round(kinect * 1000.0).astype(np.float32) / 1000.0
     assert depth_step(kinect, 1.0, 1e-3) == pytest.approx(2.85e-3, abs=1.1e-3)
+
+
+def _tof(raw: np.ndarray, cam: CameraModel, seed: int) -> np.ndarray:
+    """A clean render through the project's time-of-flight model (:mod:`onboard.sim.noise`): range
+    noise 1.5 mm at 1 m growing to the corners, 80 % of the depth-edge pixels flying."""
+    from onboard.sim.noise import flying_pixels, tof_depth
+
+    rng = np.random.default_rng(seed)
+    z = cam.depth_to_metres(raw)
+    z = tof_depth(flying_pixels(z, 0.8, rng), 0.0015, 0.7, rng)
+    return np.where(z > 0, np.round(z * cam.depth.depth_scale), 0).astype(np.uint16)
+
+
+@pytest.mark.parametrize("seed", [3, 4])
+def test_tof_flying_pixels_are_the_sensors_edge_not_solid_matter(seed) -> None:
+    """Time of flight: the mixed readings on the silhouette (flying pixels) lie under the pipe's
+    edges at every height. The issue-#3 rules take them for a wall's face ("solid below") and a
+    poor cylinder; the second pass counts solid matter only on rays beside the silhouette's mixed
+    pixels and measures the residual and the crown clear of them: the pipe is found, every detected
+    end within a centimetre of the true axis, heights to 5 mm. (Known limit: flying pixels on both
+    sides of the silhouette can also read as an object lying across the pipe and split the run in
+    pieces, seed 3; shifting that test past them let a stereo bait through, so it was not shipped.)"""
+    scene = Scene(pipes=[Pipe([(-1.2, 0.02), (1.2, -0.05)], height=0.045)], slope=math.radians(2))
+    r = render(scene, camera_pose((0.0, 0.0, 1.05), yaw=0.3 + seed, roll=math.radians(2)), _CAM5000, noise=False,
+               seed=seed, rgb=False)
+    det = PipelineDetector(_CAM5000, Mission())
+    det.debug = {}
+    res = det.detect(_tof(r.depth, _CAM5000, seed))
+    assert res.pipeline, res.reason
+    assert det.debug["tol"].edge_model  # the first pass missed it
+    ev = evaluate([res], [{"frame": 0, **r.label}], Mission(), _CAM5000)
+    assert ev.matched_segments == 1
+    assert abs(ev.segment_height_error[0]) < 0.005
+    (a, b), = (np.asarray(s["endpoints"], dtype=np.float64) for s in r.label["segments"])
+    u = (b - a) / np.linalg.norm(b - a)
+    for seg in res.segments:
+        off = seg.endpoints - a
+        lateral = np.linalg.norm(off - np.outer(off @ u, u), axis=1)
+        assert lateral.max() < 0.01, lateral
+
+
+@pytest.mark.xfail(reason="issue #14: under ToF flying pixels one bait of this scene passes as a pipe (seeds 5 and 6 "
+                          "with the second pass's mixed-pixel rules, seed 6 before them): known defect, not fixed",
+                   strict=False)
+@pytest.mark.parametrize("seed", [5, 6])
+def test_baits_stay_rejected_under_tof_flying_pixels(seed) -> None:
+    """The bait scene of the stereo test through the time-of-flight model: hoses, coping, walls,
+    a curb of the pipe's width, a building edge should stay rejected."""
+    from synthscene import Box
+
+    scene = Scene(
+        pipes=[Pipe([(-0.6, 0.05), (0.6, -0.02)], diameter=0.012, lying=True),
+               Pipe([(-0.5, -0.2), (0.4, -0.3)], diameter=0.016, lying=True)],
+        boxes=[Box((0.1, 0.25), (0.6, 0.0076, 0.022), 0.05), Box((-0.1, -0.35), (0.5, 0.03, 0.04), 0.3),
+               Box((0.3, 0.1), (0.6, 0.012, 0.03), -0.2), Box((0.45, 0.55), (0.5, 0.5, 0.3), 0.2)],
+        slope=np.radians(4.0))
+    r = render(scene, camera_pose((0.0, 0.0, 1.1), roll=np.radians(3), yaw=seed), _CAM5000, noise=False, seed=seed,
+               rgb=False)
+    res = PipelineDetector(_CAM5000, Mission()).detect(_tof(r.depth, _CAM5000, seed))
+    assert not res.pipeline and res.segments == [], res.segments
