@@ -1528,10 +1528,9 @@ def extend_axis(cand: PairCandidate, z: np.ndarray, camera: CameraModel, plane: 
     The strip along the axis is sampled so that the pipe's width holds about ``samples_across``
     samples (every pixel for a pipe narrower than that, every ``width / samples_across`` pixels
     across a wider one), its rows at the same pitch (a coarser row step on a narrow pipe was
-    tried: it split a run at a post in the rig-3seg flight and saved nothing measurable): the
-    work per candidate no longer grows with the square of the pipe's image width,
-    and the row and gap tests keep their metric meaning. The ends found on that grid are refined
-    on the full-resolution pixels between the last sampled rows.
+    tried: it split a run at a post in the rig-3seg flight and saved nothing measurable): the work
+    per candidate no longer grows with the square of the pipe's image width, and the row and gap
+    tests keep their metric meaning; the ends are refined on the full-resolution pixels.
 
     Steps: :func:`_seed_axis` (fit on the pair's extent, early bait exits), :func:`_follow_axis`
     (follow and refit), :func:`_refit_straight` (bends), :func:`_visible_extent` (ends, clipping),
