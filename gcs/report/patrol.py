@@ -76,7 +76,7 @@ def _telemetry_summary(pts: list[Any]) -> dict[str, Any]:
 def _thumbnail_uri(settings: Any, rel: str | None) -> str | None:
     if not rel:
         return None
-    from gcs.app import snapshot_file
+    from gcs.api.alerts import snapshot_file
 
     path = snapshot_file(settings, rel)
     if path is None or path.stat().st_size > 2 * 1024 * 1024:

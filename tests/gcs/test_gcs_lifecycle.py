@@ -18,7 +18,7 @@ from gcs.config import GCSSettings
 def test_create_app_lists_its_steps_in_order(tmp_path: Path) -> None:
     app = create_app(GCSSettings(data_dir=tmp_path / "var", viz3d="off"), receiver_factory=None)
     names = [s.name for s in app.state.lifecycle.steps]
-    assert names == ["station workers and event bus", "UDP receiver", "ready; streams stop first on shutdown",
+    assert names == ["MQTT and webhook publishers", "station workers and event bus", "UDP receiver", "ready; streams stop first on shutdown",
                      "retention job", "vehicle key directory watch", "key retirement and session purge (hourly)"]
     with TestClient(app):
         assert app.state.retention is not None and not app.state.stopping.is_set()
