@@ -11,7 +11,7 @@ from __future__ import annotations
 import json
 import os
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 from pydantic import BaseModel, Field, field_validator
 from pydantic_settings import BaseSettings, SettingsConfigDict
@@ -23,10 +23,12 @@ from onboard.config import deep_merge
 __all__ = [
     "AlertSettings",
     "AuthSettings",
+    "ClipSettings",
     "DBSettings",
     "DetectSettings",
     "EventSettings",
     "GCSSettings",
+    "LoiterOnThreatSettings",
     "RetentionSettings",
     "load_settings",
     "parse_hostport",
@@ -108,6 +110,35 @@ class EventSettings(BaseModel):
     subscriber_queue: int = Field(500, ge=10, description="events buffered per subscriber before it is dropped")
 
 
+class ClipSettings(BaseModel):
+    """Evidence clips (issue 17 item 3, :mod:`gcs.clips`): per alert a video from ``before_s``
+    before the alert's first observation to ``after_s`` after it (aircraft sensor clock)."""
+
+    enabled: bool = Field(True, description="record a clip per alert")
+    before_s: float = Field(3.0, ge=0, le=60, description="seconds of video before the alert's first observation")
+    after_s: float = Field(5.0, ge=0, le=120, description="seconds of video after the alert's first observation")
+    buffer_mb: float = Field(48.0, gt=0, le=4096, description="memory bound of each vehicle's ring of recent "
+                             "frames (JPEG bytes as received), MB; the oldest frames go first")
+    codec: Literal["h264", "vp9"] = Field("h264", description="h264 (MP4, yuv420p, faststart) or vp9 (WebM)")
+    crf: int = Field(28, ge=0, le=51, description="encoder constant rate factor (quality; lower = larger files)")
+    wait_s: float = Field(10.0, gt=0, description="write with the frames at hand when the vehicle sends none "
+                          "this long (wall s) after the window's end was due")
+    queue: int = Field(64, ge=1, description="clips waiting to be encoded at most; beyond, the oldest is skipped "
+                       "(counted in gcs_clips_failed_total)")
+    max_mb: float | None = Field(None, gt=0, description="disk budget of DATA_DIR/clips, MB: clips of closed "
+                                 "alerts go first, oldest first (None = none)")
+
+
+class LoiterOnThreatSettings(BaseModel):
+    """Loiter over a new in-right-of-way intruder (thesis 6.3.6; :mod:`gcs.zones.loiter`)."""
+
+    policy: Literal["off", "confirm", "auto"] = Field(
+        "confirm", description="off: never; confirm: the dashboard offers 'loiter over it'; auto: the station "
+        "sends it on every new alert (audited as actor 'system')")
+    hold_s: float = Field(20.0, gt=0, le=3600, description="how long the aircraft holds over the intruder, s "
+                          "(the operator's resume ends it earlier)")
+
+
 class GCSSettings(BaseSettings):
     """Everything the ground station needs to run."""
 
@@ -148,6 +179,8 @@ class GCSSettings(BaseSettings):
     events: EventSettings = Field(default_factory=EventSettings)
     auth: AuthSettings = Field(default_factory=AuthSettings)
     retention: RetentionSettings = Field(default_factory=RetentionSettings)
+    clips: ClipSettings = Field(default_factory=ClipSettings)
+    loiter_on_threat: LoiterOnThreatSettings = Field(default_factory=LoiterOnThreatSettings)
 
     @field_validator("http", "udp")
     @classmethod
@@ -181,6 +214,10 @@ class GCSSettings(BaseSettings):
     @property
     def snapshot_dir(self) -> Path:
         return self.data_dir / "snapshots"
+
+    @property
+    def clip_dir(self) -> Path:
+        return self.data_dir / "clips"
 
     @property
     def spool_dir(self) -> Path:

@@ -115,6 +115,21 @@ def _unlink(p: Path) -> int:
         return 0
 
 
+def walk_files(root: Path) -> list[tuple[Path, os.stat_result]]:
+    """Every file under ``root`` with its ``stat`` (none when ``root`` is not a directory)."""
+    out: list[tuple[Path, os.stat_result]] = []
+    if not root.is_dir():
+        return out
+    for dirpath, _dirs, files in os.walk(root):
+        for f in files:
+            p = Path(dirpath) / f
+            try:
+                out.append((p, p.stat()))
+            except OSError:
+                continue
+    return out
+
+
 class RetentionJob:
     """Periodic retention (module doc). ``start()`` / ``stop()``; :meth:`run_once` any time."""
 
@@ -327,17 +342,7 @@ class RetentionJob:
         return refs, protected
 
     def _walk(self) -> list[tuple[Path, os.stat_result]]:
-        out = []
-        if not self.snapshot_dir.is_dir():
-            return out
-        for dirpath, _dirs, files in os.walk(self.snapshot_dir):
-            for f in files:
-                p = Path(dirpath) / f
-                try:
-                    out.append((p, p.stat()))
-                except OSError:
-                    continue
-        return out
+        return walk_files(self.snapshot_dir)
 
     def _orphans(self, now: float, rep: RetentionReport) -> None:
         pending = self.spool_pending() if self.spool_pending is not None else 0

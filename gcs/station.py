@@ -266,6 +266,7 @@ class GroundStation:
         self.m_link = {k: m.gauge(f"gcs_link_{k}", f"link statistic {k} per vehicle (gcs.ingest)") for k in
                        ("fps", "loss_pct", "latency_ms_p50", "latency_ms_p95", "kbps")}
         self._classifier_lock = threading.Lock()
+        self._init_evidence()
 
     # ------------------------------------------------------------ lifecycle
     def start(self) -> None:
@@ -277,6 +278,7 @@ class GroundStation:
             w.thread.start()
         self._ticker = threading.Thread(target=self._tick_loop, name="gcs-tick", daemon=True)
         self._ticker.start()
+        self.clips.start()
 
     def stop(self, timeout: float = 10.0) -> None:
         """Process the queued frames, record each flight's frame count, flush the database.
@@ -298,6 +300,7 @@ class GroundStation:
         for st in list(self.vehicles.values()):
             self._submit_flight(st, None, force=True)
         self.writer.stop(timeout)
+        self.clips.stop(timeout)
 
     def idle(self, timeout: float = 10.0) -> bool:
         """Wait until every queued frame is processed and every write stored; True on success."""
@@ -460,6 +463,7 @@ class GroundStation:
                     st.navigator = meta[k]
             t_recv = float(getattr(frame, "t_received", now) or now)
             st.latency_ms = max(0.0, (t_recv - float(getattr(frame, "t_sent", t_recv) or t_recv)) * 1e3)
+        self.clips.push(st.vehicle_id, frame)
         if not st.online:
             st.online = True
             self.bus.publish("vehicle.online", {"vehicle_id": st.vehicle_id, "flight_id": st.flight_id})
@@ -588,20 +592,22 @@ class GroundStation:
         kind = ev.kind
         if kind == "new":
             data["_first"] = True
+            self._alert_evidence(st, tr, data)
         t_recv = float(getattr(frame, "t_received", 0.0) or 0.0) if frame is not None else 0.0
         publish = ev.publish or kind in ("new", "end", "reopen")
 
         def done(res: OpResult, kind: str = kind, tr: Track = tr) -> None:
             if res.id is not None:
                 tr.alert_id = res.id
+                if kind == "new":
+                    self._alert_committed(tr, res.id, data)
             if kind == "new":
                 if res.stored in ("db", "spool"):
                     self.m_alerts.inc(**{"class": data["class_name"]})
                 if res.stored == "db" and t_recv > 0:
                     self.m_commit.observe(max(0.0, res.committed_at - t_recv))
             if publish and res.stored == "db":
-                self._publish_alert("alert.new" if kind == "new" else "alert.end" if kind == "end" else "alert.update",
-                                    res.id)
+                self._publish_alert(alert_event_type(kind, data), res.id)
 
         if kind == "new" and image is not None:
             # commit the alert row first (the latency that matters), its snapshot right after
@@ -624,6 +630,43 @@ class GroundStation:
             if obj.lat is not None:
                 obs.update(lat=obj.lat, lon=obj.lon)
             self.writer.submit(Op("observation", obs))
+
+    # ------------------------------------------- evidence clips, zones, loiter on threat (issue 17)
+    def _init_evidence(self) -> None:
+        """The clip recorder (:mod:`gcs.clips`), the permitted-works zones (:mod:`gcs.zones`) and
+        the loiter-on-threat policy (:mod:`gcs.zones.loiter`)."""
+        from gcs.clips.recorder import ClipRecorder
+        from gcs.clips.retention import prune_clips
+        from gcs.zones.loiter import ThreatLoiter
+        from gcs.zones.store import ZoneSet
+
+        self.clips = ClipRecorder(self.settings.clips, self.settings.data_dir, self.engine, self.metrics,
+                                  on_written=lambda job, info: self.bus.publish(
+                                      "alert.clip", {"alert_id": job.alert_id, "key": job.key, "codec": info.codec,
+                                                     "frames": info.frames, "bytes": info.bytes}),
+                                  retention=(lambda: prune_clips(self.engine, self.settings.data_dir,
+                                                                 self.settings.retention, self.settings.clips))
+                                  if self.settings.retention.enabled else None,
+                                  retention_interval_s=self.settings.retention.interval_s)
+        self.zones = ZoneSet(self.engine)
+        self.threat_loiter = ThreatLoiter(self, self.settings.loiter_on_threat)
+
+    def _alert_evidence(self, st: VehicleState, tr: Track, data: dict[str, Any]) -> None:
+        """A new alert (worker thread): its zone status and its clip job."""
+        zone = self.zones.match(data, float(data.get("first_seen") or time.time()))
+        if zone is not None:
+            data.update(status="permitted", status_by=f"zone:{zone.id}", status_at=time.time(),
+                        status_note=f"inside permitted-works zone {zone.id} ({zone.name})"
+                        + (f": {zone.note}" if zone.note else ""))
+        safe_key = tr.key.replace(":", "_").replace("/", "_")
+        self.clips.alert_started(st.vehicle_id, tr.key, f"clips/{_safe(st.vehicle_id)}/{_safe(st.flight_key)}/{safe_key}",
+                                 float(tr.first_t))
+
+    def _alert_committed(self, tr: Track, alert_id: int, data: dict[str, Any]) -> None:
+        """A new alert's row is committed (writer thread): name its clip, apply the loiter policy."""
+        self.clips.alert_id_known(tr.key, alert_id)
+        if data.get("status", "new") == "new":
+            self.threat_loiter.on_new_alert(alert_id, data)
 
     def _publish_alert(self, type_: str, alert_id: int | None) -> None:
         if alert_id is None:
@@ -689,8 +732,9 @@ class GroundStation:
                 log.exception("station tick failed")
 
     def tick(self) -> None:
-        """Expire tracks of silent vehicles, offline events, link statistics."""
+        """Expire tracks of silent vehicles, offline events, link statistics, clips of silent vehicles."""
         now = time.time()
+        self.clips.tick(now)
         stats = self._receiver_stats()
         for st in list(self.vehicles.values()):
             silent = now - st.last_seen_wall
@@ -844,6 +888,15 @@ def frame_event_data(st: VehicleState, frame: FrameLike, result: FrameInterferen
                 "in_row": obj.in_row, "distance_to_pipeline": None if obj.distance_to_pipeline is None
                 else round(float(obj.distance_to_pipeline), 4)})
     return d
+
+
+def alert_event_type(kind: str, data: dict[str, Any]) -> str:
+    """The event a track event publishes: ``alert.new`` / ``alert.update`` / ``alert.end``; the
+    creation of a ``permitted`` alert (in a works zone) is an ``alert.update``, so that nothing
+    that pages on ``alert.new`` hears of it (:mod:`gcs.zones.store`)."""
+    if kind == "new":
+        return "alert.update" if data.get("status") == "permitted" else "alert.new"
+    return "alert.end" if kind == "end" else "alert.update"
 
 
 def _track_of(tracker: AlertTracker, obj: Any) -> Track | None:

@@ -34,6 +34,7 @@ from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column, relationship
 __all__ = [
     "ALERT_STATUSES",
     "Alert",
+    "AlertClip",
     "AlertObservation",
     "AlertStatusChange",
     "ApiToken",
@@ -43,11 +44,12 @@ __all__ = [
     "LinkStat",
     "Operator",
     "OperatorSession",
+    "PermittedZone",
     "Vehicle",
     "VehicleKey",
 ]
 
-ALERT_STATUSES = ("new", "acknowledged", "dismissed", "resolved")
+ALERT_STATUSES = ("new", "acknowledged", "dismissed", "resolved", "permitted")  # permitted: in a works zone
 
 NAMING = {
     "ix": "ix_%(column_0_label)s",
@@ -312,3 +314,54 @@ class VehicleKey(Base):
     retired_at: Mapped[float | None] = mapped_column(Double)
     retired_by: Mapped[str | None] = mapped_column(String(128))
     note: Mapped[str | None] = mapped_column(Text)
+
+
+# ---------------------------------------------------------------- issue 17: evidence clips, permitted-works zones
+class AlertClip(Base):
+    """An alert's evidence clip (:mod:`gcs.clips`): a video file under ``DATA_DIR/clips``.
+
+    ``window_start``/``window_end`` is the configured window, ``t_start``/``t_end`` the first and
+    last frame in it (aircraft sensor s); ``encode_ms`` the decode + encode + write time.
+    """
+
+    __tablename__ = "alert_clips"
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True, autoincrement=True)
+    alert_id: Mapped[int] = mapped_column(ForeignKey("alerts.id", ondelete="CASCADE"), unique=True)
+    path: Mapped[str] = mapped_column(String(512))
+    codec: Mapped[str] = mapped_column(String(16))
+    frames: Mapped[int] = mapped_column(Integer)
+    t_start: Mapped[float] = mapped_column(Double)
+    t_end: Mapped[float] = mapped_column(Double)
+    window_start: Mapped[float] = mapped_column(Double)
+    window_end: Mapped[float] = mapped_column(Double)
+    width: Mapped[int] = mapped_column(Integer)
+    height: Mapped[int] = mapped_column(Integer)
+    bytes: Mapped[int] = mapped_column(BigInteger)
+    encode_ms: Mapped[float] = mapped_column(Double)
+    created_at: Mapped[float] = mapped_column(Double, index=True)
+
+
+class PermittedZone(Base):
+    """A permitted-works zone (:mod:`gcs.zones`): intruders inside it while it is valid raise
+    alerts of status ``permitted`` (recorded, exported, paging no one).
+
+    ``geometry`` is a GeoJSON Polygon or MultiPolygon; ``frame`` says its coordinates:
+    ``wgs84`` (longitude, latitude degrees, RFC 7946) or ``local_ned`` ([east, north] metres in
+    the vehicles' local NED frame, for flights without a home). ``valid_from``/``valid_to`` Unix s
+    (``valid_to`` None = open-ended). Deleting a zone sets ``deleted_at`` (its alerts keep naming it).
+    """
+
+    __tablename__ = "permitted_zones"
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True, autoincrement=True)
+    name: Mapped[str] = mapped_column(String(128))
+    note: Mapped[str | None] = mapped_column(Text)
+    frame: Mapped[str] = mapped_column(String(16))
+    geometry: Mapped[dict[str, Any]] = mapped_column(JSON)
+    valid_from: Mapped[float] = mapped_column(Double)
+    valid_to: Mapped[float | None] = mapped_column(Double)
+    created_at: Mapped[float] = mapped_column(Double)
+    created_by: Mapped[str | None] = mapped_column(String(128))
+    deleted_at: Mapped[float | None] = mapped_column(Double, index=True)
+    deleted_by: Mapped[str | None] = mapped_column(String(128))

@@ -43,6 +43,8 @@ ALLOWED_TRANSITIONS: dict[str, tuple[str, ...]] = {
     "acknowledged": ("dismissed", "resolved"),
     "dismissed": (),
     "resolved": (),
+    # an alert inside a permitted-works zone (gcs.zones): the operator may still escalate or close it
+    "permitted": ("new", "acknowledged", "dismissed", "resolved"),
 }
 
 SORT_FIELDS = {"first_seen", "last_seen", "score_max", "distance_to_pipeline", "id"}

@@ -638,6 +638,7 @@ def _decode(vehicle_id: str, ff: FinishedFrame, camera: CameraModel | None, miss
         fec_recovered=ff.fec_recovered,
         depth_codec=codec_name,
         errors=errors,
+        rgb_jpeg=bytes(ff.rgb_blob) if rgb is not None and ff.rgb_blob is not None else None,
     )
 
 

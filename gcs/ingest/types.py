@@ -62,6 +62,8 @@ class ReceivedFrame:
     fec_recovered: int = 0
     depth_codec: str | None = None
     errors: list[str] = field(default_factory=list)
+    #: the colour image's JPEG bytes as received (evidence clips keep these, not the decoded array)
+    rgb_jpeg: bytes | None = None
 
     @property
     def latency_ms(self) -> float:

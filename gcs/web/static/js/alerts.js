@@ -3,6 +3,7 @@
 
 import { API, api } from './api.js';
 import { $, STATUS_PILL, ago, el, fmt, num, parseTime, setText, timeOfDay } from './util.js';
+import { showClip, showLoiter } from './evidence.js';
 
 const OPEN = ['new', 'acknowledged'];
 const NEXT = { new: ['acknowledged', 'dismissed', 'resolved'], acknowledged: ['dismissed', 'resolved'] };
@@ -179,7 +180,7 @@ export class AlertsPanel {
     if (a.status === 'new') this.newIds.add(id); else this.newIds.delete(id);
     if (this.matches(a)) this.alerts.set(id, a); else this.alerts.delete(id);
     this.render(isNew ? id : null);
-    if (isNew) this.cue(a);
+    if (isNew && a.status !== 'permitted') this.cue(a);  // permitted works page no one (issue 17)
     if (this.detailId === id) this.fillDetail(a);
   }
 
@@ -310,6 +311,7 @@ export class AlertsPanel {
       img.hidden = true;
     }
     setText('ad-snap-caption', a.frame != null ? `Best snapshot, frame ${a.frame}` : '');
+    showClip(a).then(() => showLoiter(a));  // evidence.js (issue 17)
     const votes = a.class_votes ? Object.entries(a.class_votes).sort((x, y) => y[1] - x[1]).map(([k, v]) => `${k} ${Number(v).toFixed(1)}`).join(', ') : '—';
     const size = Array.isArray(a.size) ? a.size.map((v) => Number(v).toFixed(2)).join(' × ') + ' m' : '—';
     kv('#ad-info', [
