@@ -45,6 +45,8 @@ from sqlalchemy.orm import Session
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 from gcs.api import clips as clips_api
+from gcs.api import loiter as loiter_api
+from gcs.api import zones as zones_api
 from gcs.config import GCSSettings, load_settings, parse_hostport
 from gcs.db import queries as q
 from gcs.db.engine import make_engine, upgrade
@@ -730,6 +732,8 @@ def create_app(settings: GCSSettings | None = None, *, receiver_factory: Receive
     install_auth(app, settings, keyring)
     app.include_router(build_router())
     app.include_router(clips_api.router)
+    app.include_router(zones_api.router)
+    app.include_router(loiter_api.router)
     app.add_api_route("/healthz", healthz, methods=["GET"], include_in_schema=False)
     app.add_api_route("/metrics", metrics, methods=["GET"], include_in_schema=False)
     if settings.dashboard if dashboard is None else dashboard:
