@@ -352,6 +352,34 @@ class GroundControl:
         log.info("ground command %s %s -> %s: %s", cmd.kind, cmd.params or "", result.name, message)
         return result, message
 
+    def _loiter_at(self, params: dict[str, Any], at_end: bool) -> tuple[CommandResult, str]:
+        """``loiter`` with a target (the ground's loiter on threat, :mod:`gcs.zones.loiter`):
+        ``north``, ``east`` (m, the local NED frame of the poses this agent sends), ``hold_s``
+        (s, default 30); checked here -- the aircraft never trusts the ground's numbers blindly."""
+        from onboard.navigation.navigator import LoiterReason
+
+        try:
+            n, e = float(params["north"]), float(params["east"])
+            hold_s = float(params.get("hold_s", 30.0))
+        except (KeyError, TypeError, ValueError):
+            return CommandResult.REJECTED, "loiter target needs numbers north, east (m) and hold_s (s)"
+        if not (math.isfinite(n) and math.isfinite(e) and abs(n) <= 1e5 and abs(e) <= 1e5):
+            return CommandResult.REJECTED, "loiter target outside +-100 km of the origin"
+        if not (math.isfinite(hold_s) and 0.0 < hold_s <= 3600.0):
+            return CommandResult.REJECTED, "hold_s must be in (0, 3600] s"
+        if at_end:
+            return CommandResult.REJECTED, "end of the pipeline reached: not leaving it for a target"
+        if self.override is not None:
+            return CommandResult.REJECTED, f"{self.override} in progress: resume first"
+        try:
+            ahead = self.navigator.request_hold_at(np.array([n, e]), hold_s,
+                                                   label=str(params.get("alert_id", "")) or None)
+        except ValueError as exc:
+            return CommandResult.REJECTED, str(exc)
+        self.navigator.request_loiter(LoiterReason.THREAT.value, False)
+        when = f" after {ahead} queued hold(s)" if ahead else ""
+        return CommandResult.ACCEPTED, f"holding over ({n:.3f}, {e:.3f}) m for {hold_s:g} s{when}, then resuming"
+
     def _apply(self, cmd: Command) -> tuple[CommandResult, str]:
         from onboard.autopilot.client import AutopilotError
         from onboard.navigation.navigator import LoiterReason, NavState
@@ -374,16 +402,20 @@ class GroundControl:
         if not tel.armed:
             return CommandResult.REJECTED, f"{kind}: the vehicle is disarmed (on the ground)"
         if kind == CommandType.LOITER:
+            if "north" in cmd.params or "east" in cmd.params:
+                return self._loiter_at(cmd.params, at_end)
             was_rtl = self.override == "rtl"
             self.override = None
             if at_end:
                 return CommandResult.ACCEPTED, "already loitering at the end of the pipeline"
+            nav.cancel_hold("loiter")
             nav.request_loiter(threat, True)
             return CommandResult.ACCEPTED, "loitering here until resume" + (" (RTL cancelled)" if was_rtl else "")
         if kind == CommandType.RESUME:
             if at_end:
                 return CommandResult.REJECTED, "end of the pipeline reached: nothing to resume (rtl to return)"
             held = threat in nav.holds or self.override is not None
+            held = nav.cancel_hold("resume") or held
             nav.request_loiter(threat, False)
             self.override = None
             if not held:

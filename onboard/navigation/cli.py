@@ -232,8 +232,19 @@ def fly_main(argv: list[str]) -> int:
 
             print(format_state_tables([(f"{args.scenario} closed loop", report["vision_state"])]))
     print(json.dumps({k: v for k, v in report.items() if k != "vision_state" and (not isinstance(v, list) or k.endswith("events")
-                      or k in ("blackouts", "ground_commands"))}, indent=2))
+                      or k in ("blackouts", "ground_commands", "holds"))}, indent=2))
+    for h in report.get("holds", []):
+        print(format_hold(h))
     return 0 if report["completed"] or report.get("ended") == "rtl" else 3
+
+
+def format_hold(h: dict[str, Any]) -> str:
+    """One line per hold over a target (``fly --report``): where, how long, its errors (m)."""
+    err = "" if h.get("error_m") is None else (
+        f", {h['error_m']:.3f} m from the {h['intruder']['kind']} (estimate {h['target_error_m']:.3f} m off, "
+        f"control {h['control_error_m']:.3f} m)")
+    held = "" if h.get("held_s") is None else f" held {h['held_s']:.1f} s"
+    return f"hold over alert {h.get('alert')} at {h['target']}:{held}, ended by {h['ended_by']}{err}"
 
 
 def flight_state_score(flight: Path, detections: list[Any]) -> dict[str, Any] | None:

@@ -126,6 +126,8 @@ class _SimFeed:
         self.min_visible_length = float(self.mission.min_visible_length)
         self.cross_follow = float(sc.trajectory.offset)
         self.altitude = float(sc.trajectory.altitude)
+        #: third-party objects (kind, north, east) -- the truth the report scores holds against
+        self.intruders = [(o.kind, float(o.x), float(o.y)) for o in sc.scene.objects if o.third_party]
 
     def render(self, vehicle: VehicleState, index: int) -> Frame:
         from onboard.sim.trajectory import VehicleState as SimState
@@ -682,7 +684,7 @@ class ClosedLoop:
             end_idx = next((i for i, (_, _, _, s, _) in enumerate(self.track)
                             if s == NavState.LOITERING.value and i > first and self._end_loiter_at(self.track[i][0])),
                            len(self.track))
-            mask = straight.copy()
+            mask = straight & ~self._in_holds(track[:, 0])
             mask[:first] = False
             mask[end_idx:] = False
             sel = dist[mask]
@@ -725,6 +727,8 @@ class ClosedLoop:
             out["vision_state"] = score_to_dict(score_frames(srows, len(rows)))
         if self.offset_changes:
             out["offset_changes"] = list(self.offset_changes)
+        if self.navigator.hold_log:
+            out["holds"] = self._holds_report(track)
         if self.cfg.ground is not None:
             out["ground_commands"] = list(self.ground.log) if self.ground is not None else []
             st = self.link_stats
@@ -762,6 +766,51 @@ class ClosedLoop:
                                      end_margin=0.05)
             dist[sel], straight[sel] = d, st
         return dist, straight & ~settling
+
+    def _in_holds(self, t: np.ndarray, settle_s: float = 3.0) -> np.ndarray:
+        """Samples inside a hold over a target, or within ``settle_s`` s after it (back on the course)."""
+        out = np.zeros(len(t), dtype=bool)
+        for h in self.navigator.hold_log:
+            if h.t_start is not None:
+                end = h.t_end if h.t_end is not None else np.inf
+                out |= (t >= h.t_start) & (t < end + settle_s)
+        return out
+
+    def _holds_report(self, track: np.ndarray) -> list[dict[str, Any]]:
+        """Each hold over a target: where it was asked to hold, where the vehicle held (mean
+        horizontal position from the arrival to the end) and, in simulation, the nearest
+        third-party object's true position (its placement, ``SceneObject.x/y``): ``error_m``
+        is the vehicle's horizontal distance from it (the issue's "position error over the
+        intruder"), split into ``target_error_m`` (the ground station's estimate of the intruder)
+        and ``control_error_m`` (vehicle vs target). Lengths m, times s after take-off."""
+        ft0 = self.flight_t0 or 0.0
+        truth = getattr(self.feed, "intruders", None) or []
+        out = []
+        for h in self.navigator.hold_log:
+            row: dict[str, Any] = {"alert": h.label, "target": [round(float(v), 4) for v in h.target],
+                                   "hold_s": h.hold_s, "ended_by": h.ended_by or "flight end",
+                                   "start": None if h.t_start is None else round(h.t_start - ft0, 3)}
+            if h.t_start is None:
+                out.append(row)
+                continue
+            end = h.t_end if h.t_end is not None else (track[-1, 0] if len(track) else h.t_start)
+            row.update(end=round(end - ft0, 3),
+                       arrived_after_s=None if h.arrived_t is None else round(h.arrived_t - h.t_start, 3))
+            sel = track[(track[:, 0] >= (h.arrived_t or end)) & (track[:, 0] <= end)] if len(track) else track
+            if len(sel):
+                pos = sel[:, 1:3].mean(axis=0)
+                row.update(held_s=round(float(sel[-1, 0] - sel[0, 0]), 3),
+                           position=[round(float(v), 4) for v in pos],
+                           control_error_m=round(float(np.hypot(*(pos - h.target))), 4),
+                           control_error_max_m=round(float(np.hypot(*(sel[:, 1:3] - h.target).T).max()), 4))
+                if truth:
+                    kind, n, e = min(truth, key=lambda o: np.hypot(o[1] - h.target[0], o[2] - h.target[1]))
+                    obj = np.array([n, e])
+                    row.update(intruder={"kind": kind, "position": [round(n, 4), round(e, 4)]},
+                               error_m=round(float(np.hypot(*(pos - obj))), 4),
+                               target_error_m=round(float(np.hypot(*(h.target - obj))), 4))
+            out.append(row)
+        return out
 
     def _end_loiter_at(self, t: float) -> bool:
         return any(abs(et - t) < 0.11 and s == NavState.LOITERING.value and r == LoiterReason.END_OF_PIPELINE.value

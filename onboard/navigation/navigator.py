@@ -55,6 +55,7 @@ from onboard.perception.types import PipelineDetection
 log = logging.getLogger(__name__)
 
 __all__ = [
+    "HoldTarget",
     "LoiterReason",
     "NavCommand",
     "NavState",
@@ -76,6 +77,7 @@ class LoiterReason(enum.StrEnum):
     ENDPOINTS_LOST = "endpoints lost"
     SENSOR_BLACKOUT = "sensor blackout"
     THREAT = "threat"
+    THREAT_TARGET = "threat: over the intruder"  # the ground's loiter with a target (HoldTarget)
     END_OF_PIPELINE = "end of pipeline"
 
 
@@ -111,6 +113,27 @@ class NavigatorConfig:
             raise ValueError(f"NavigatorConfig.frame must be 'world' or 'body', got {self.frame!r}")
         if self.speed <= 0 or self.rate_of_turn <= 0 or self.lookahead <= 0:
             raise ValueError("NavigatorConfig: speed, rate_of_turn and lookahead must be > 0")
+
+
+#: ground hold requests waiting behind the current one at most (a group of intruders is a few)
+MAX_HOLD_QUEUE = 8
+
+
+@dataclass
+class HoldTarget:
+    """A ground request to hold over a point (loiter on threat): ``target`` (north, east) in the
+    navigation frame, m; the hold lasts ``hold_s`` s from the arrival (within
+    ``arrive_distance``), or from ``approach_timeout`` after the start when it never arrives.
+    Times are the navigator's clock, s; ``ended_by``: ``timer``, ``resume``, ``replaced``, ``loiter``."""
+
+    target: np.ndarray
+    hold_s: float
+    label: str | None = None
+    t_start: float | None = None
+    arrived_t: float | None = None
+    until: float | None = None
+    t_end: float | None = None
+    ended_by: str | None = None
 
 
 @dataclass
@@ -197,6 +220,9 @@ class Navigator:
         self.back_ups = 0  # how many times it did
         self.last_step_t: float | None = None
         self.events: list[tuple[float, str, str]] = []  # (t, state, reason)
+        self.hold: HoldTarget | None = None  # the ground's loiter over a target, while active
+        self.hold_queue: list[HoldTarget] = []  # requests waiting for the current hold to end
+        self.hold_log: list[HoldTarget] = []  # every one, with how it ended
 
     # ------------------------------------------------------------------ inputs
     def request_loiter(self, reason: str = LoiterReason.THREAT.value, active: bool = True) -> None:
@@ -205,6 +231,79 @@ class Navigator:
             self.holds.add(reason)
         else:
             self.holds.discard(reason)
+
+    def request_hold_at(self, target: np.ndarray, hold_s: float, label: str | None = None) -> int:
+        """Ground request (loiter on threat): fly over ``target`` (north, east, m, navigation
+        frame), hold ``hold_s`` s there, then resume the course (:class:`HoldTarget`). While a
+        hold runs, requests queue (first come, first held; at most :data:`MAX_HOLD_QUEUE`, the
+        oldest waiting one is dropped): every intruder of a group gets its hold. World frame
+        only (a target needs a position). Returns the number of holds ahead of this one."""
+        if self.config.frame != "world":
+            raise ValueError("a hold target needs world-frame navigation (a vehicle position)")
+        tgt = np.asarray(target, dtype=np.float64).reshape(2)
+        if not (np.all(np.isfinite(tgt)) and math.isfinite(hold_s) and hold_s > 0):
+            raise ValueError("hold target and time must be finite, the time > 0")
+        h = HoldTarget(tgt, float(hold_s), label)
+        self.hold_log.append(h)
+        if self.hold is None:
+            self.hold = h
+            return 0
+        if len(self.hold_queue) >= MAX_HOLD_QUEUE:
+            old = self.hold_queue.pop(0)
+            old.ended_by = "dropped (queue full)"
+        self.hold_queue.append(h)
+        return len(self.hold_queue)
+
+    def cancel_hold(self, ended_by: str = "resume") -> bool:
+        """End the current hold and drop the queued ones (operator's resume or plain loiter);
+        True when there was one."""
+        for h in self.hold_queue:
+            h.ended_by = ended_by
+        had = bool(self.hold_queue)
+        self.hold_queue = []
+        return self._end_hold(ended_by) or had
+
+    def _end_hold(self, ended_by: str) -> bool:
+        """End the current hold; the next queued one (if any) starts at the next step."""
+        h = self.hold
+        if h is None:
+            return False
+        h.t_end, h.ended_by = self.last_step_t, ended_by
+        self.hold = self.hold_queue.pop(0) if self.hold_queue else None
+        return True
+
+    def _hold_step(self, t: float, vehicle: VehicleState, vz: float) -> NavCommand | None:
+        """Fly to / hold over the hold target; None once the hold is over (the caller resumes).
+
+        Guidance: GUIDED velocity ``stop_gain x`` the horizontal offset to the target, at most
+        the cruise speed (the along-track stop law of the route's end, in 2D), yaw kept.
+        """
+        h = self.hold
+        assert h is not None
+        c = self.config
+        if vehicle.position is None:
+            self._end_hold("no position")
+            return None
+        d = h.target - np.asarray(vehicle.position[:2], dtype=np.float64)
+        dist = float(np.hypot(*d))
+        if h.t_start is None:
+            h.t_start = t
+            h.until = t + 2.0 * dist / c.speed + 5.0 + h.hold_s  # approach timeout + the hold
+            self.events.append((t, NavState.LOITERING.value, LoiterReason.THREAT_TARGET.value))
+        if h.arrived_t is None and dist <= c.arrive_distance:
+            h.arrived_t = t
+            h.until = min(float(h.until or t + h.hold_s), t + h.hold_s)
+        if t >= float(h.until or t):
+            self._end_hold("timer")
+            return None
+        v = d * c.stop_gain
+        speed = float(np.hypot(*v))
+        if speed > c.speed:
+            v *= c.speed / speed
+        self.state, self.reason = NavState.LOITERING, LoiterReason.THREAT_TARGET.value
+        yaw = self.chi_cmd if self.chi_cmd is not None else vehicle.yaw
+        return NavCommand("velocity", self.state, velocity=np.array([v[0], v[1], vz]), yaw=yaw,
+                          reason=self.reason)
 
     def observe(self, t: float, detection: PipelineDetection | None, vehicle: VehicleState,
                 sensor_ok: bool = True, captured_t: float | None = None) -> None:
@@ -311,6 +410,10 @@ class Navigator:
         # --- loiter conditions (6.3.6), most specific first
         if self.state is NavState.LOITERING and self.reason == LoiterReason.END_OF_PIPELINE.value:
             return self._loiter(t, self.reason)
+        while self.hold is not None:
+            held = self._hold_step(t, vehicle, vz)
+            if held is not None:
+                return held
         if self.holds:
             return self._loiter(t, sorted(self.holds)[0])
         if self.sensor_bad_since is not None and t - self.sensor_bad_since >= c.sensor_timeout:
