@@ -49,10 +49,12 @@ def pin_to_one_core(cpu: int | None) -> int | None:
     return core
 
 
-def record_flight(out: Path, scenario: str, seed: int, frames: int) -> None:
+def record_flight(out: Path, scenario: str, seed: int, frames: int, stride: int | None = None) -> None:
+    """``onboard.sim record`` into ``out`` (``stride``: 30-fps ticks between frames; default: cover the route)."""
+    extra = ["--stride", str(stride)] if stride else []
     subprocess.run([sys.executable, "-m", "onboard.sim", "record", "--scenario", scenario, "--seed", str(seed),
-                    "--frames", str(frames), "--out", str(out), "--log-every", "100000"], cwd=ROOT, check=True,
-                   capture_output=True)
+                    "--frames", str(frames), "--out", str(out), "--log-every", "100000", *extra], cwd=ROOT,
+                   check=True, capture_output=True)
 
 
 def bench_detection(flight: Path, frames: int, repeat: int = 1) -> dict[str, float]:

@@ -10,6 +10,7 @@ the alerts it made ``permitted`` still name it.
 
 from __future__ import annotations
 
+import math
 import time
 from typing import Annotated, Any, Literal
 
@@ -30,6 +31,7 @@ router = APIRouter(prefix="/api/v1", tags=["zones"])
 Viewer = Annotated[Any, Depends(require("viewer"))]
 Operator = Annotated[Any, Depends(require("operator"))]
 ZoneId = Annotated[int, FastAPIPath(ge=1, le=2**63 - 1)]
+MAX_TIME = 253402300799.0  # 9999-12-31T23:59:59Z
 
 
 class ZoneIn(BaseModel):
@@ -47,7 +49,17 @@ class ZoneIn(BaseModel):
     @field_validator("valid_from", "valid_to")
     @classmethod
     def _time(cls, v: str | float | None) -> float | None:
-        return parse_time(v) if v is not None else None
+        t = parse_time(v) if v is not None else None
+        if t is not None and not (math.isfinite(t) and 0.0 <= t <= MAX_TIME):
+            raise ValueError("a time between 1970 and 9999")
+        return t
+
+    @field_validator("name", "note")
+    @classmethod
+    def _text(cls, v: str | None) -> str | None:
+        if v is not None and "\x00" in v:
+            raise ValueError("NUL characters are not allowed")
+        return v
 
 
 class ZoneOut(BaseModel):

@@ -59,15 +59,16 @@ def _image(f: ClipFrame) -> np.ndarray | None:
     return cv2.imdecode(np.frombuffer(f.jpeg, dtype=np.uint8), cv2.IMREAD_COLOR)
 
 
-def _encoder_options(codec: str, crf: int) -> dict[str, str]:
+def _encoder_options(codec: str, crf: int, preset: str) -> dict[str, str]:
     if codec == "h264":
-        return {"crf": str(crf), "preset": "veryfast", "threads": "1"}
+        return {"crf": str(crf), "preset": preset, "threads": "1"}
     # VP9 constant quality: crf with b:v 0; realtime speed (the clip is written off the frame path,
     # but the station has 2 cores and several vehicles)
     return {"crf": str(min(63, crf + 6)), "b:v": "0", "deadline": "realtime", "cpu-used": "8", "threads": "1"}
 
 
-def encode_clip(frames: list[ClipFrame], path: Path, codec: str = "h264", crf: int = 28) -> ClipInfo:
+def encode_clip(frames: list[ClipFrame], path: Path, codec: str = "h264", crf: int = 28,
+                preset: str = "veryfast") -> ClipInfo:
     """Write ``frames`` (sensor-time ordered) to ``path`` (via ``path.tmp``, renamed when complete).
 
     Raises ValueError when no frame decodes, OSError when the file cannot be written (disk full):
@@ -91,13 +92,15 @@ def encode_clip(frames: list[ClipFrame], path: Path, codec: str = "h264", crf: i
                     continue
                 if size is None:
                     size = (img.shape[1] // 2 * 2, img.shape[0] // 2 * 2)
-                    stream = out.add_stream(encoder, options=_encoder_options(codec, crf))
+                    stream = out.add_stream(encoder, options=_encoder_options(codec, crf, preset))
                     stream.width, stream.height, stream.pix_fmt = size[0], size[1], "yuv420p"
                     stream.codec_context.time_base = Fraction(1, 1000)
                     stream.time_base = Fraction(1, 1000)
                 img = img[: size[1], : size[0]] if img.shape[1] >= size[0] and img.shape[0] >= size[1] \
                     else cv2.resize(img, size, interpolation=cv2.INTER_AREA)
-                vf = av.VideoFrame.from_ndarray(np.ascontiguousarray(img), format="bgr24").reformat(format="yuv420p")
+                # BT.601 limited range, as swscale's bgr24 -> yuv420p (within 1 code value), ~15x faster
+                yuv = cv2.cvtColor(np.ascontiguousarray(img), cv2.COLOR_BGR2YUV_I420)
+                vf = av.VideoFrame.from_ndarray(yuv, format="yuv420p")
                 vf.pts = int(round((f.t - (written[0].t if written else f.t)) * 1000.0))
                 vf.time_base = Fraction(1, 1000)
                 if written and vf.pts <= int(round((written[-1].t - written[0].t) * 1000.0)):

@@ -253,7 +253,7 @@ class ClipRecorder:
     def _write(self, job: ClipJob) -> None:
         path = self.data_dir / job.relpath
         try:
-            info = encode_clip(job.frames, path, self.settings.codec, self.settings.crf)
+            info = encode_clip(job.frames, path, self.settings.codec, self.settings.crf, self.settings.preset)
         except ValueError as exc:
             self.m_failed.inc(reason="no_frames")
             log.warning("alert %s: no clip (%s)", job.key, exc)

@@ -139,3 +139,21 @@ def test_zone_api_validation_and_delete(tmp_path: Path) -> None:
         assert httpx.delete(f"{u}/{zid}").status_code == 404
         assert httpx.get(u).json() == []
         assert httpx.get(u, params={"include_deleted": True}).json()[0]["deleted_at"] is not None
+
+
+def test_hostile_zone_bodies_are_refused(tmp_path: Path) -> None:
+    settings = GCSSettings(data_dir=tmp_path / "var", open=True, dashboard=False, clips=ClipSettings(enabled=False))
+    app = create_app(settings, receiver_factory=None)
+    sq = _square(0, 1, 0, 1)
+    with ThreadServer(app, free_port()) as srv:
+        u = f"{srv.url}/api/v1/zones"
+        for body in ({"name": "a\x00b", "frame": "local_ned", "geometry": sq},
+                     {"name": "x", "frame": "local_ned", "geometry": sq, "valid_to": 1e308},
+                     {"name": "x", "frame": "local_ned", "geometry": sq, "valid_from": "nan"},
+                     {"name": "x", "frame": "local_ned", "geometry": {"type": "Feature", "geometry": "x"}},
+                     {"name": "x", "frame": "local_ned",
+                      "geometry": {"type": "Polygon", "coordinates": [[[i, i % 2] for i in range(20000)]]}},
+                     {"name": "x", "frame": "local_ned", "geometry": sq, "extra": 1}):
+            r = httpx.post(u, json=body)
+            assert r.status_code in (413, 422), (body.get("name"), r.status_code, r.text[:200])
+        assert httpx.get(u).json() == []
