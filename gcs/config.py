@@ -117,8 +117,9 @@ class ClipSettings(BaseModel):
     enabled: bool = Field(True, description="record a clip per alert")
     before_s: float = Field(3.0, ge=0, le=60, description="seconds of video before the alert's first observation")
     after_s: float = Field(5.0, ge=0, le=120, description="seconds of video after the alert's first observation")
-    buffer_mb: float = Field(48.0, gt=0, le=4096, description="memory bound of each vehicle's ring of recent "
-                             "frames (JPEG bytes as received), MB; the oldest frames go first")
+    buffer_mb: float = Field(16.0, gt=0, le=4096, description="memory bound of each vehicle's ring of recent "
+                             "frames (JPEG bytes as received), MB, and of each clip being collected; the oldest "
+                             "frames go first (640x480 at q80: ~48 kB a frame, 11 s at 15 fps = 8 MB)")
     codec: Literal["h264", "vp9"] = Field("h264", description="h264 (MP4, yuv420p, faststart) or vp9 (WebM)")
     crf: int = Field(28, ge=0, le=51, description="encoder constant rate factor (quality; lower = larger files)")
     preset: Literal["ultrafast", "superfast", "veryfast", "faster", "fast", "medium"] = Field(

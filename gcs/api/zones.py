@@ -111,11 +111,12 @@ def create_zone(request: Request, body: ZoneIn, who: Operator) -> ZoneOut:
     except ValueError as exc:
         raise HTTPException(422, f"geometry: {exc}") from exc
     now = time.time()
-    valid_from = body.valid_from if body.valid_from is not None else now
-    if body.valid_to is not None and body.valid_to <= valid_from:
+    valid_from = float(body.valid_from) if body.valid_from is not None else now  # numbers after validation
+    valid_to = float(body.valid_to) if body.valid_to is not None else None
+    if valid_to is not None and valid_to <= valid_from:
         raise HTTPException(422, "valid_to must be after valid_from")
     z = PermittedZone(name=body.name, note=body.note, frame=body.frame, geometry=geometry, valid_from=valid_from,
-                      valid_to=body.valid_to, created_at=now, created_by=getattr(who, "name", None))
+                      valid_to=valid_to, created_at=now, created_by=getattr(who, "name", None))
     with Session(request.app.state.engine, expire_on_commit=False) as s, s.begin():
         s.add(z)
     _invalidate(request)

@@ -20,6 +20,7 @@ import time
 from dataclasses import dataclass
 from fractions import Fraction
 from pathlib import Path
+from typing import Any
 
 import cv2
 import numpy as np
@@ -67,6 +68,31 @@ def _encoder_options(codec: str, crf: int, preset: str) -> dict[str, str]:
     return {"crf": str(min(63, crf + 6)), "b:v": "0", "deadline": "realtime", "cpu-used": "8", "threads": "1"}
 
 
+def _add_stream(out: Any, codec: str, crf: int, preset: str, size: tuple[int, int]) -> Any:
+    """The video stream of ``out`` (an av output container): yuv420p, millisecond time base."""
+    stream = out.add_stream(CODECS[codec][2], options=_encoder_options(codec, crf, preset))
+    stream.width, stream.height, stream.pix_fmt = size[0], size[1], "yuv420p"
+    stream.codec_context.time_base = Fraction(1, 1000)
+    stream.time_base = Fraction(1, 1000)
+    return stream
+
+
+def _yuv_frame(img: np.ndarray, size: tuple[int, int], pts_ms: int) -> Any:
+    """``img`` (BGR) cropped or resized to ``size`` as an av yuv420p frame with ``pts`` in ms."""
+    import av
+
+    if img.shape[1] >= size[0] and img.shape[0] >= size[1]:
+        img = img[: size[1], : size[0]]
+    else:
+        img = cv2.resize(img, size, interpolation=cv2.INTER_AREA)
+    # BT.601 limited range, as swscale's bgr24 -> yuv420p (within 1 code value), ~15x faster
+    yuv = np.asarray(cv2.cvtColor(np.ascontiguousarray(img), cv2.COLOR_BGR2YUV_I420), dtype=np.uint8)
+    vf = av.VideoFrame.from_ndarray(yuv, format="yuv420p")
+    vf.pts = pts_ms
+    vf.time_base = Fraction(1, 1000)
+    return vf
+
+
 def encode_clip(frames: list[ClipFrame], path: Path, codec: str = "h264", crf: int = 28,
                 preset: str = "veryfast") -> ClipInfo:
     """Write ``frames`` (sensor-time ordered) to ``path`` (via ``path.tmp``, renamed when complete).
@@ -77,7 +103,7 @@ def encode_clip(frames: list[ClipFrame], path: Path, codec: str = "h264", crf: i
     import av
 
     t0 = time.perf_counter()
-    fmt, _suffix, encoder, _mime = CODECS[codec]
+    fmt = CODECS[codec][0]
     tmp = path.with_name(path.name + ".tmp")
     path.parent.mkdir(parents=True, exist_ok=True)
     written: list[ClipFrame] = []
@@ -85,35 +111,27 @@ def encode_clip(frames: list[ClipFrame], path: Path, codec: str = "h264", crf: i
     try:
         with av.open(str(tmp), mode="w", format=fmt,
                      options={"movflags": "+faststart"} if fmt == "mp4" else {}) as out:
-            stream = None
+            stream: Any = None
+            last_pts = -1
             for f in frames:
                 img = _image(f)
                 if img is None:
                     continue
                 if size is None:
                     size = (img.shape[1] // 2 * 2, img.shape[0] // 2 * 2)
-                    stream = out.add_stream(encoder, options=_encoder_options(codec, crf, preset))
-                    stream.width, stream.height, stream.pix_fmt = size[0], size[1], "yuv420p"
-                    stream.codec_context.time_base = Fraction(1, 1000)
-                    stream.time_base = Fraction(1, 1000)
-                img = img[: size[1], : size[0]] if img.shape[1] >= size[0] and img.shape[0] >= size[1] \
-                    else cv2.resize(img, size, interpolation=cv2.INTER_AREA)
-                # BT.601 limited range, as swscale's bgr24 -> yuv420p (within 1 code value), ~15x faster
-                yuv = cv2.cvtColor(np.ascontiguousarray(img), cv2.COLOR_BGR2YUV_I420)
-                vf = av.VideoFrame.from_ndarray(yuv, format="yuv420p")
-                vf.pts = int(round((f.t - (written[0].t if written else f.t)) * 1000.0))
-                vf.time_base = Fraction(1, 1000)
-                if written and vf.pts <= int(round((written[-1].t - written[0].t) * 1000.0)):
+                    stream = _add_stream(out, codec, crf, preset, size)
+                pts = int(round((f.t - (written[0].t if written else f.t)) * 1000.0))
+                if pts <= last_pts:
                     continue  # same millisecond as the previous frame: pts must increase
-                out.mux(stream.encode(vf))
+                out.mux(stream.encode(_yuv_frame(img, size, pts)))
                 written.append(f)
-            if stream is None:
+                last_pts = pts
+            if stream is None or size is None:
                 raise ValueError("no decodable frame in the clip window")
             out.mux(stream.encode(None))
         os.replace(tmp, path)
     except BaseException:
         tmp.unlink(missing_ok=True)
         raise
-    assert size is not None
     return ClipInfo(path, codec, len(written), written[0].t, written[-1].t, size[0], size[1],
                     path.stat().st_size, (time.perf_counter() - t0) * 1e3)

@@ -61,6 +61,7 @@ class ClipJob:
     due_wall: float
     frames: list[ClipFrame] = field(default_factory=list)
     alert_id: int | None = None
+    nbytes: int = 0  # of ``frames``: bounded by ``clips.buffer_mb`` like a ring (a flood of frames)
 
 
 def clip_frame(frame: Any) -> ClipFrame | None:
@@ -150,9 +151,12 @@ class ClipRecorder:
         if not jobs:
             return
         with self._cv:
+            cap = self.settings.buffer_mb * 1e6
             for job in list(jobs):
-                if job.t_start <= cf.t <= job.t_end and (not job.frames or cf.t > job.frames[-1].t):
+                if job.t_start <= cf.t <= job.t_end and (not job.frames or cf.t > job.frames[-1].t) \
+                        and job.nbytes + cf.nbytes <= cap:
                     job.frames.append(cf)
+                    job.nbytes += cf.nbytes
                 if cf.t >= job.t_end:
                     self._complete(job)
 
@@ -167,7 +171,7 @@ class ClipRecorder:
         seed = [f for f in seed if f.t <= t_end]
         job = ClipJob(key, vehicle_id, relpath + CODECS[s.codec][1], t_start, t_end,
                       due_wall=time.time() + max(0.0, t_end - (seed[-1].t if seed else t_first)) + s.wait_s,
-                      frames=seed, alert_id=self._ids.pop(key, None))
+                      frames=seed, alert_id=self._ids.pop(key, None), nbytes=sum(f.nbytes for f in seed))
         with self._cv:
             self._by_key[key] = job
             if seed and seed[-1].t >= t_end:

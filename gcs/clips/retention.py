@@ -64,10 +64,10 @@ def _drop(engine: Engine, data_dir: Path, rows: list[tuple[int, str]], rep: Clip
 
 def _by_age(engine: Engine, data_dir: Path, cutoff: float, rep: ClipPruneReport) -> None:
     with Session(engine) as s:
-        rows = [tuple(r) for r in s.execute(
+        rows = [(int(r[0]), str(r[1])) for r in s.execute(
             select(AlertClip.id, AlertClip.path).join(Alert, Alert.id == AlertClip.alert_id)
             .where(_closed_before(cutoff))).all()]
-        gone = [tuple(r) for r in s.execute(
+        gone = [(int(r[0]), str(r[1])) for r in s.execute(
             select(AlertClip.id, AlertClip.path).outerjoin(Alert, Alert.id == AlertClip.alert_id)
             .where(Alert.id.is_(None))).all()]
     if rows or gone:
@@ -89,8 +89,8 @@ def _budget(engine: Engine, data_dir: Path, max_mb: float, rep: ClipPruneReport)
     limit = int(max_mb * 1e6)
     while total > limit:
         with Session(engine) as s:
-            rows = [tuple(r) for r in s.execute(
-                select(AlertClip.id, AlertClip.path, AlertClip.bytes).join(Alert, Alert.id == AlertClip.alert_id)
+            rows = [(int(r[0]), str(r[1])) for r in s.execute(
+                select(AlertClip.id, AlertClip.path).join(Alert, Alert.id == AlertClip.alert_id)
                 .where(Alert.status.in_(("resolved", "dismissed")), Alert.active.is_(False))
                 .order_by(Alert.last_seen).limit(50)).all()]
         if not rows:
@@ -99,7 +99,7 @@ def _budget(engine: Engine, data_dir: Path, max_mb: float, rep: ClipPruneReport)
                         "alerts and is kept", total / 1e6, max_mb)
             break
         before = rep.bytes_freed
-        _drop(engine, data_dir, [(r[0], r[1]) for r in rows], rep)
+        _drop(engine, data_dir, rows, rep)
         total -= rep.bytes_freed - before
     rep.total_bytes = total
 

@@ -44,6 +44,7 @@ def polygons(geometry: dict[str, Any], frame: str) -> list[list[np.ndarray]]:
     if not isinstance(geometry, dict):
         raise ValueError("geometry must be a GeoJSON object")
     kind, coords = geometry.get("type"), geometry.get("coordinates")
+    polys: list[Any] | None
     if kind == "Polygon":
         polys = [coords]
     elif kind == "MultiPolygon":

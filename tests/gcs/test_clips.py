@@ -8,8 +8,10 @@ from __future__ import annotations
 import logging
 import time
 from pathlib import Path
+from types import SimpleNamespace
 
 import av
+import cv2
 import httpx
 import numpy as np
 import pytest
@@ -34,11 +36,16 @@ CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic"
 
 
 def _fly(st: GroundStation, n: int = 200, t0: float = 1000.0) -> list:
-    """A pass north over one truck at north 1.0 m: 0.01 m per frame at 15 fps (0.15 m/s)."""
+    """A pass north over one truck at north 1.0 m: 0.01 m per frame at 15 fps (0.15 m/s); each
+    frame carries its JPEG bytes, as the UDP receiver delivers them (the ring keeps those)."""
     world = SyntheticWorld(boxes=[Box(1.0, 0.09)])
     frames = []
     for i in range(n):
         f = world.frame("uav1", i, -0.6 + 0.01 * i, t0=t0, dt=DT, flight="clip-test")
+        ok, buf = cv2.imencode(".jpg", f.rgb, [cv2.IMWRITE_JPEG_QUALITY, 90])
+        assert ok
+        f.rgb_jpeg = buf.tobytes()
+        f.rgb = cv2.imdecode(buf, cv2.IMREAD_COLOR)  # what the receiver decodes from those bytes
         st.process(f)
         frames.append(f)
     return frames
@@ -77,6 +84,19 @@ def test_ring_is_bounded_by_bytes_and_time() -> None:
     assert min(f.t for f in ring.since(-1)) >= 9.9 - 2.0 - 1e-9
     ring.push(ClipFrame(5.0, 999, jpeg=bytes(10)))  # out of order: dropped
     assert ring.since(-1)[-1].index == 99
+
+
+
+def test_a_clip_being_collected_is_bounded_like_the_ring(tmp_path: Path) -> None:
+    """A flood of frames (forged sensor times 1 ms apart) cannot grow a clip job beyond buffer_mb."""
+    st = _station(tmp_path, buffer_mb=0.05)  # 50 kB
+    rec = st.clips
+    rec.alert_started("uav1", "k1", "clips/x/k1", 10.0)
+    for i in range(5000):
+        rec.push("uav1", SimpleNamespace(t_sensor=9.0 + i * 1e-3, frame=i, rgb_jpeg=bytes(1000), rgb=None))
+    job = rec._by_key["k1"]
+    assert job.nbytes <= 50_000 and len(job.frames) == 50
+    assert rec.rings["uav1"].bytes <= 50_000
 
 
 def test_clip_decodes_and_covers_the_window(clip_station) -> None:  # noqa: ANN001
