@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import collections
 import logging
+import os
 import threading
 import time
 from collections.abc import Callable
@@ -46,6 +47,8 @@ log = logging.getLogger(__name__)
 #: extra seconds the ring keeps beyond ``before_s``: an alert is created up to the tracker's
 #: confirm window after its first observation (3 s by default), plus a margin for late frames
 RING_EXTRA_S = 8.0
+#: how much nicer than the process the encoder thread runs (nice values: 0 normal, 19 lowest)
+ENCODER_NICENESS = 10
 WRITE_BUCKETS = (0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0)
 
 
@@ -62,6 +65,17 @@ class ClipJob:
     frames: list[ClipFrame] = field(default_factory=list)
     alert_id: int | None = None
     nbytes: int = 0  # of ``frames``: bounded by ``clips.buffer_mb`` like a ring (a flood of frames)
+
+
+def background_priority(niceness: int = ENCODER_NICENESS) -> None:
+    """Lower the calling thread's CPU priority (Linux: a thread's own nice value): under
+    contention the receiver and the detection workers run first, clips wait (they are evidence
+    written seconds after the fact, not the alert itself)."""
+    try:
+        tid = threading.get_native_id()
+        os.setpriority(os.PRIO_PROCESS, tid, min(19, os.getpriority(os.PRIO_PROCESS, tid) + niceness))
+    except (AttributeError, OSError) as exc:  # not Linux, or refused: run at normal priority
+        log.debug("clip encoder priority unchanged (%s)", exc)
 
 
 def clip_frame(frame: Any) -> ClipFrame | None:
@@ -219,6 +233,7 @@ class ClipRecorder:
 
     # -------------------------------------------------------------- encoder
     def _run(self) -> None:
+        background_priority()
         while True:
             with self._cv:
                 while self._running and not self._ready:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import os
 import signal
 import socket
@@ -9,8 +10,10 @@ import subprocess
 import sys
 import threading
 import time
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import httpx
 
@@ -110,3 +113,27 @@ class ThreadServer:
     def __exit__(self, *exc: object) -> None:
         self.server.should_exit = True
         self.thread.join(15)
+
+
+@contextlib.contextmanager
+def alert_dialog(base: str, alert_id: int) -> Iterator[tuple[Any, list[str]]]:
+    """Debian's headless Chromium (tests/web's settings) on the dashboard at ``base`` with the
+    detail dialog of ``alert_id`` open: ``(page, page_errors)``."""
+    from playwright import sync_api
+
+    sys.path.insert(0, str(ROOT / "tests" / "web"))
+    from webharness import CHROMIUM, CHROMIUM_ARGS
+
+    with sync_api.sync_playwright() as p:
+        browser = p.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS)
+        try:
+            page = browser.new_page(viewport={"width": 1600, "height": 1000})
+            errors: list[str] = []
+            page.on("pageerror", lambda e: errors.append(str(e)))
+            page.goto(base + "/")
+            item = page.locator(f"#alert-list .alert-item[data-alert-id='{alert_id}']")
+            item.wait_for(timeout=15_000)
+            item.click()
+            yield page, errors
+        finally:
+            browser.close()

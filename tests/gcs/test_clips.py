@@ -16,7 +16,7 @@ import httpx
 import numpy as np
 import pytest
 from gcs_synthetic import SyntheticWorld
-from gcs_testutil import ThreadServer, free_port
+from gcs_testutil import ThreadServer, alert_dialog, free_port
 from sqlalchemy import select
 from sqlalchemy.orm import Session
 
@@ -28,11 +28,10 @@ from gcs.db.models import Alert, AlertClip
 from gcs.loadgen import Box
 from gcs.station import GroundStation
 
+CHROMIUM = "/usr/bin/chromium"
+
 FPS = 15.0
 DT = 1.0 / FPS
-CHROMIUM = "/usr/bin/chromium"  # as tests/web/webharness.py
-CHROMIUM_ARGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-                 "--disable-background-networking", "--disable-component-update", "--disable-sync"]
 
 
 def _fly(st: GroundStation, n: int = 200, t0: float = 1000.0) -> list:
@@ -170,36 +169,23 @@ def test_clip_served_with_ranges_and_plays_in_chromium(clip_station, system_dep)
         part = httpx.get(srv.url + info["url"], headers={"Range": "bytes=100-199"})
         assert part.status_code == 206 and part.content == full.content[100:200]
         assert httpx.get(f"{srv.url}/api/v1/alerts/{aid}/clip.webm").status_code == 404
-        _play_in_dashboard(srv.url, aid, CHROMIUM, CHROMIUM_ARGS)
+        _play_in_dashboard(srv.url, aid)
 
 
-def _play_in_dashboard(base: str, alert_id: int, chromium: str, args: list[str]) -> None:
-    from playwright import sync_api
-
-    with sync_api.sync_playwright() as p:
-        browser = p.chromium.launch(executable_path=chromium, args=args)
-        try:
-            page = browser.new_page(viewport={"width": 1600, "height": 1000})
-            errors: list[str] = []
-            page.on("pageerror", lambda e: errors.append(str(e)))
-            page.goto(base + "/")
-            item = page.locator(f"#alert-list .alert-item[data-alert-id='{alert_id}']")
-            item.wait_for(timeout=15_000)
-            item.click()
-            page.locator("#ad-clip").wait_for(state="attached", timeout=15_000)
-            t0 = time.monotonic()
-            state = page.evaluate("""() => new Promise((res) => {
-                const v = document.getElementById('ad-clip');
-                if (v.readyState >= 3) return res('canplay ' + v.duration);
-                v.addEventListener('canplay', () => res('canplay ' + v.duration));
-                v.addEventListener('error', () => res('error ' + (v.error && v.error.code)));
-            })""")
-            assert state.startswith("canplay"), state
-            assert float(state.split()[1]) == pytest.approx(8.0, abs=0.2)
-            assert errors == []
-            print(f"canplay after {time.monotonic() - t0:.2f} s: {state}")
-        finally:
-            browser.close()
+def _play_in_dashboard(base: str, alert_id: int) -> None:
+    with alert_dialog(base, alert_id) as (page, errors):
+        page.locator("#ad-clip").wait_for(state="attached", timeout=15_000)
+        t0 = time.monotonic()
+        state = page.evaluate("""() => new Promise((res) => {
+            const v = document.getElementById('ad-clip');
+            if (v.readyState >= 3) return res('canplay ' + v.duration);
+            v.addEventListener('canplay', () => res('canplay ' + v.duration));
+            v.addEventListener('error', () => res('error ' + (v.error && v.error.code)));
+        })""")
+        assert state.startswith("canplay"), state
+        assert float(state.split()[1]) == pytest.approx(8.0, abs=0.2)
+        assert errors == []
+        print(f"canplay after {time.monotonic() - t0:.2f} s: {state}")
 
 
 def test_retention_keeps_open_alerts_clips_and_ages_closed_ones(clip_station) -> None:  # noqa: ANN001

@@ -6,12 +6,13 @@ tests/integration/test_loiter_on_threat.py."""
 
 from __future__ import annotations
 
+import threading
 import time
 from pathlib import Path
 
 import httpx
 from gcs_synthetic import SyntheticWorld
-from gcs_testutil import ThreadServer, free_port
+from gcs_testutil import ThreadServer, alert_dialog, free_port
 from sqlalchemy import select
 from sqlalchemy.orm import Session
 
@@ -21,13 +22,15 @@ from gcs.db.models import Alert, AuditEntry
 from gcs.ingest import start_receiver_thread
 from gcs.loadgen import Box
 
+CHROMIUM = "/usr/bin/chromium"
+
 
 def _receiver(settings: GCSSettings, station):  # noqa: ANN001, ANN202 - the app's receiver factory
     return start_receiver_thread("127.0.0.1", 0, None, on_frame=station.submit, insecure=True)
 
 
-def _run(tmp: Path, policy: str) -> tuple:
-    settings = GCSSettings(data_dir=tmp / "var", open=True, dashboard=False, clips=ClipSettings(enabled=False),
+def _run(tmp: Path, policy: str, dashboard: bool = False) -> tuple:
+    settings = GCSSettings(data_dir=tmp / "var", open=True, dashboard=dashboard, clips=ClipSettings(enabled=False),
                            loiter_on_threat=LoiterOnThreatSettings(policy=policy, hold_s=12.0))
     app = create_app(settings, receiver_factory=_receiver)
     world = SyntheticWorld(boxes=[Box(1.0, 0.09)])
@@ -76,3 +79,37 @@ def test_off_offers_nothing(tmp_path: Path) -> None:
         assert httpx.get(f"{srv.url}/api/v1/alerts/{aid}/loiter").json()["policy"] == "off"
     finally:
         srv.__exit__(None, None, None)
+
+
+def test_dashboard_offers_loiter_over_it_and_sends_it(tmp_path: Path, system_dep) -> None:  # noqa: ANN001
+    """Policy ``confirm`` in Debian's headless Chromium: the alert dialog shows "Loiter over it"
+    (evidence.js, from GET .../loiter); clicking it POSTs, the command goes out over the real
+    receiver and the request is audited."""
+    system_dep(Path(CHROMIUM), "Debian's chromium: make system-deps")
+    srv, st, aid, _ = _run(tmp_path, "confirm", dashboard=True)
+    world = SyntheticWorld(boxes=[Box(1.0, 0.09)])
+    stop = threading.Event()
+
+    def keep_flying() -> None:  # the vehicle stays online and the truck in view
+        i = 1000
+        while not stop.wait(0.2):
+            st.submit(world.frame("uav1", i, 0.99, flight="loiter"))
+            i += 1
+
+    feeder = threading.Thread(target=keep_flying, daemon=True)
+    feeder.start()
+    try:
+        with alert_dialog(srv.url, aid) as (page, errors):
+            page.locator("#ad-loiter").wait_for(timeout=15_000)
+            page.click("#ad-loiter")
+            page.wait_for_function("() => (document.getElementById('ad-loiter-msg') || {}).textContent"
+                                   " === 'loiter sent to uav1'", timeout=10_000)
+            assert errors == []
+        assert [s["alert_id"] for s in st.threat_loiter.sent] == [aid]
+    finally:
+        stop.set()
+        feeder.join(5)
+        srv.__exit__(None, None, None)
+    with Session(st.engine) as s:
+        audit = [(a.action, a.target) for a in s.execute(select(AuditEntry)).scalars()]
+    assert ("http.POST", f"/api/v1/alerts/{aid}/loiter") in audit

@@ -41,15 +41,20 @@ export async function showClip(a) {
   video.dataset.frames = String(info.frames);
 }
 
-/** "Loiter over it" for a new alert when the station's policy is ``confirm`` (POST .../loiter). */
+/** "Loiter over it" for a new alert when the station's policy is ``confirm`` (POST .../loiter).
+ * Offered once per alert shown (the dialog refills on every alert.update: the row and its
+ * message stay), withdrawn when the alert is no longer new. */
 export async function showLoiter(a) {
   const box = slot();
   if (!box || !a || a.id === undefined) return;
-  document.getElementById('ad-loiter')?.remove();
-  if (a.status !== 'new' || !a.active) return;
+  const id = String(a.id);
+  let row = document.getElementById('ad-loiter-row');
+  if (row && (row.dataset.alertId !== id || a.status !== 'new')) { row.remove(); row = null; }
+  if (row || a.status !== 'new' || !a.active) return;
   let offer = null;
   try { offer = await api(`/alerts/${encodeURIComponent(a.id)}/loiter`); } catch { offer = null; }
-  if (!offer || offer.policy !== 'confirm' || !offer.available || shown !== String(a.id)) return;
+  if (!offer || offer.policy !== 'confirm' || !offer.available || shown !== id) return;
+  if (document.getElementById('ad-loiter-row')) return;  // a concurrent call offered it already
   const msg = el('span', { class: 'muted small', id: 'ad-loiter-msg' });
   const btn = el('button', {
     id: 'ad-loiter', class: 'btn', type: 'button', text: 'Loiter over it',
@@ -65,5 +70,5 @@ export async function showLoiter(a) {
       }
     },
   });
-  box.append(el('p', {}, btn, ' ', msg));
+  box.append(el('p', { id: 'ad-loiter-row', dataset: { alertId: id } }, btn, ' ', msg));
 }
