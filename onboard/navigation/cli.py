@@ -243,8 +243,9 @@ def format_hold(h: dict[str, Any]) -> str:
     err = "" if h.get("error_m") is None else (
         f", {h['error_m']:.3f} m from the {h['intruder']['kind']} (estimate {h['target_error_m']:.3f} m off, "
         f"control {h['control_error_m']:.3f} m)")
-    held = "" if h.get("held_s") is None else f" held {h['held_s']:.1f} s"
-    return f"hold over alert {h.get('alert')} at {h['target']}:{held}, ended by {h['ended_by']}{err}"
+    held = " never started" if h.get("start") is None else (
+        " never arrived" if h.get("held_s") is None else f" held {h['held_s']:.1f} s")
+    return f"hold over alert {h.get('alert') or '-'} at {h['target']}:{held}, ended by {h['ended_by']}{err}"
 
 
 def flight_state_score(flight: Path, detections: list[Any]) -> dict[str, Any] | None:
