@@ -123,8 +123,8 @@ class ClipSettings(BaseModel):
     codec: Literal["h264", "vp9"] = Field("h264", description="h264 (MP4, yuv420p, faststart) or vp9 (WebM)")
     crf: int = Field(28, ge=0, le=51, description="encoder constant rate factor (quality; lower = larger files)")
     preset: Literal["ultrafast", "superfast", "veryfast", "faster", "fast", "medium"] = Field(
-        "veryfast", description="libx264 speed preset (bench/bench_clips.py: veryfast 4.5 s, 269 kB per 8 s 640x480 "
-        "clip on one loaded core; superfast 3.3 s, 579 kB; ultrafast 2.0 s, 931 kB)")
+        "veryfast", description="libx264 speed preset (bench/bench_clips.py, 8 s of 640x480 at 15 fps on one "
+        "core, machine reference 26 ms: veryfast 0.97 s, 269 kB; superfast 0.71 s, 579 kB; ultrafast 0.49 s, 931 kB)")
     wait_s: float = Field(10.0, gt=0, description="write with the frames at hand when the vehicle sends none "
                           "this long (wall s) after the window's end was due")
     queue: int = Field(64, ge=1, description="clips waiting to be encoded at most; beyond, the oldest is skipped "
