@@ -463,7 +463,6 @@ class GroundStation:
                     st.navigator = meta[k]
             t_recv = float(getattr(frame, "t_received", now) or now)
             st.latency_ms = max(0.0, (t_recv - float(getattr(frame, "t_sent", t_recv) or t_recv)) * 1e3)
-        self.clips.push(st.vehicle_id, frame)
         if not st.online:
             st.online = True
             self.bus.publish("vehicle.online", {"vehicle_id": st.vehicle_id, "flight_id": st.flight_id})
@@ -471,8 +470,7 @@ class GroundStation:
         if pose is not None and t_sensor - st._last_track_t >= 0.25:
             st._last_track_t = t_sensor
             st.track.append((now, *map(float, pose.t)))
-        self._maybe_publish_telemetry(st, now)
-        self._submit_flight(st, frame)
+        self._bookkeeping(st, frame, now)
         depth = getattr(frame, "depth", None)
         if depth is None or not self._ensure_pipeline(st, frame):
             self.m_skipped.inc(vehicle=st.vehicle_id)
@@ -502,6 +500,12 @@ class GroundStation:
         st.last_result = result
         self._maybe_publish_frame(st, frame, result, now)
         return result
+
+    def _bookkeeping(self, st: VehicleState, frame: FrameLike, now: float) -> None:
+        """Per received frame, before detection: telemetry event, flight row, the clip ring."""
+        self._maybe_publish_telemetry(st, now)
+        self._submit_flight(st, frame)
+        self.clips.push(st.vehicle_id, frame)
 
     def _ground_pipeline(self, st: VehicleState, frame: FrameLike, depth: np.ndarray,
                          pose: Pose | None) -> PipelineDetection | None:
