@@ -123,6 +123,12 @@ def create_app(settings: GCSSettings | None = None, *, receiver_factory: Receive
     from gcs.api.link_rejects import router as link_rejects_router  # refused datagrams per source (issue #20)
 
     app.include_router(link_rejects_router)
+    from gcs.api import clips as clips_api  # evidence clips, permitted-works zones, loiter on threat (issue #17)
+    from gcs.api import loiter as loiter_api
+    from gcs.api import zones as zones_api
+
+    for router in (clips_api.router, zones_api.router, loiter_api.router):
+        app.include_router(router)
     install_publish(app, settings)
     _add_station_steps(app, settings, receiver_factory)
     if settings.dashboard if dashboard is None else dashboard:

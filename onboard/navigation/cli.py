@@ -276,7 +276,19 @@ def _print_report(args: argparse.Namespace, loop: Any, report: dict[str, Any]) -
 
             print(format_state_tables([(f"{args.scenario} closed loop", report["vision_state"])]))
     print(json.dumps({k: v for k, v in report.items() if k != "vision_state" and (not isinstance(v, list) or k.endswith("events")
-                      or k in ("blackouts", "ground_commands"))}, indent=2))
+                      or k in ("blackouts", "ground_commands", "holds"))}, indent=2))
+    for h in report.get("holds", []):
+        print(format_hold(h))
+
+
+def format_hold(h: dict[str, Any]) -> str:
+    """One line per hold over a target (``fly --report``): where, how long, its errors (m)."""
+    err = "" if h.get("error_m") is None else (
+        f", {h['error_m']:.3f} m from the {h['intruder']['kind']} (estimate {h['target_error_m']:.3f} m off, "
+        f"control {h['control_error_m']:.3f} m)")
+    held = " never started" if h.get("start") is None else (
+        " never arrived" if h.get("held_s") is None else f" held {h['held_s']:.1f} s")
+    return f"hold over alert {h.get('alert') or '-'} at {h['target']}:{held}, ended by {h['ended_by']}{err}"
 
 
 def flight_state_score(flight: Path, detections: list[Any]) -> dict[str, Any] | None:
