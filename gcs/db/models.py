@@ -364,7 +364,6 @@ class WebhookDelivery(Base):
     payload: Mapped[dict[str, Any]] = mapped_column(JSON, doc="the body, kept to retry after a restart")
 
 
-from gcs.db import geo as _geo_tables  # noqa: E402,F401 - registers routes / track_points (issue #16) on Base
 # ---------------------------------------------------------------- issue 17: evidence clips, permitted-works zones
 class AlertClip(Base):
     """An alert's evidence clip (:mod:`gcs.clips`): a video file under ``DATA_DIR/clips``.
@@ -414,3 +413,6 @@ class PermittedZone(Base):
     created_by: Mapped[str | None] = mapped_column(String(128))
     deleted_at: Mapped[float | None] = mapped_column(Double, index=True)
     deleted_by: Mapped[str | None] = mapped_column(String(128))
+
+
+from gcs.db import geo as _geo_tables  # noqa: E402,F401 - registers routes / track_points (issue #16) on Base

@@ -404,7 +404,7 @@ class Navigator:
         c = self.config
         dt = self._advance_clock(t, vehicle)
         vz = self._climb()
-        loiter = self._loiter_conditions(t)
+        loiter = self._loiter_conditions(t, vehicle, vz)
         if loiter is not None:
             return loiter
         chain, pos, end_confirmed = self._route(vehicle)
@@ -441,8 +441,9 @@ class Navigator:
             self.agl -= dt * float(vehicle.velocity[2])  # dead-reckon between plane fits
         return dt
 
-    def _loiter_conditions(self, t: float) -> NavCommand | None:
-        """The loiter command when a condition of 6.3.6 holds (most specific first), else None (may resume)."""
+    def _loiter_conditions(self, t: float, vehicle: VehicleState, vz: float) -> NavCommand | None:
+        """The loiter command when a condition of 6.3.6 holds (most specific first; a ground hold over a
+        target comes right after the end of the pipeline), else None (may resume)."""
         c = self.config
         if self.state is NavState.LOITERING and self.reason == LoiterReason.END_OF_PIPELINE.value:
             return self._loiter(t, self.reason)
