@@ -301,7 +301,6 @@ def demo_main(argv: list[str]) -> int:
     if problem:
         print(problem, file=sys.stderr)
         return 1
-    py = sys.executable
     data_dir = args.data_dir or Path(tempfile.mkdtemp(prefix="pipewatch-demo-"))
     data_dir.mkdir(parents=True, exist_ok=True)
     logs = data_dir / "logs"
@@ -315,69 +314,115 @@ def demo_main(argv: list[str]) -> int:
     old = {s: signal.signal(s, _on_signal) for s in (signal.SIGINT, signal.SIGTERM)}
     t0 = time.monotonic()
     try:
-        gcs = group.start(
-            "gcs",
-            [py, "-m", "gcs", "serve", "--open", "--http", args.http, "--udp", args.udp, "--data-dir", str(data_dir),
-             "--key-file", str(key)],
-            logs, env={"GCS_VIZ3D": args.viz3d},
-        )
-        if not wait_for_http(f"http://{args.http}/healthz", 60.0, ok=(200, 503), alive=gcs) or not _alive(gcs):
-            # (a server that answers while our child has exited is another program's: never report its URLs)
-            print(f"demo: the ground station did not start: {_last_error(gcs)} (log {gcs.log_path})", file=sys.stderr)
+        gcs = _start_station(group, args, data_dir, key, logs)
+        if gcs is None:
             return 1
-        t_gcs = time.monotonic() - t0
+        watch = _Watch(args, data_dir, logs, group, gcs, t0, t_gcs=time.monotonic() - t0)
         route_id = store_scenario_route(args.http, args.scenario)
-        air_argv = aircraft_argv(py, args.scenario, args.udp, key, data_dir, args.aircraft_arg, args.end_hold)
-        group.start("aircraft", air_argv, logs)
-        cfg = _get_json(f"http://{args.http}/ui/config.json")
-        port = cfg.get("viz3d_port") if isinstance(cfg, dict) else None
-        host = args.http.rpartition(":")[0] or "127.0.0.1"
-        print(f"PipeWatch demo: scenario {args.scenario}, vehicle {args.vehicle} flying in closed loop, data in {data_dir}")
-        print(f"  dashboard  http://{args.http}/")
-        print(f"  3D view    http://{host}:{port}/" if port else "  3D view    (off)")
-        print(f"  REST API   http://{args.http}/api/v1/docs")
-        print(f"  logs       {logs}/   -- Ctrl-C stops everything", flush=True)
-        if route_id is not None:
-            print(f"  route      http://{args.http}/api/v1/routes/{route_id} (the {args.scenario} pipeline, WGS84)")
-        first: float | None = None
-        alert_seen = False
-        air = group.children[-1]
-        air_done = False
-        flights = 1
+        watch.air_argv = aircraft_argv(sys.executable, args.scenario, args.udp, key, data_dir, args.aircraft_arg,
+                                       args.end_hold)
+        watch.air = group.start("aircraft", watch.air_argv, logs)
+        _print_urls(args, data_dir, logs, route_id)
         while not stop["now"]:
-            if not air_done and air.proc is not None and air.proc.poll() is not None:
-                report = save_patrol_report(args.http, data_dir / "flight")
-                if report is not None:
-                    print(f"  patrol report {report}", flush=True)
-                completed = flight_completed(data_dir / "flight" / "report.json")
-                if math.isfinite(args.end_hold) and (completed or air.proc.returncode == 0):
-                    flights += 1
-                    how = "completed" if completed else "ended (returned to launch or landed on command)"
-                    print(f"  flight {flights - 1} {how}; flying the route again (flight {flights})", flush=True)
-                    air = group.start("aircraft", air_argv, logs)
-                    continue
-                air_done = True
-                print(f"  the aircraft finished (exit {air.proc.returncode}, see {air.log_path}); the ground station "
-                      "keeps running for review -- Ctrl-C to stop", flush=True)
-            if first is None and first_frame_vehicle(args.http):
-                first = time.monotonic() - t0
-                print(f"  first live frame at the ground station {first:.1f} s after start "
-                      f"(ground station up after {t_gcs:.1f} s)", flush=True)
-            if first is not None and not alert_seen:
-                alert = first_alert(args.http)
-                if alert is not None:
-                    alert_seen = True
-                    print(f"  first alert ({alert.get('class')}, in the right-of-way) "
-                          f"{time.monotonic() - t0:.1f} s after start", flush=True)
-            if gcs.proc is not None and gcs.proc.poll() is not None:
-                print(f"demo: the ground station exited ({gcs.proc.returncode}); see {gcs.log_path}", file=sys.stderr)
-                return 1
+            status = watch.step()
+            if status is not None:
+                return status
             if args.duration and time.monotonic() - t0 >= args.duration:
                 break
-            time.sleep(0.25 if first is None else 1.0)
+            time.sleep(0.25 if watch.first is None else 1.0)
         return 0
     finally:
         print("demo: stopping…", flush=True)
         group.stop()
         for s, h in old.items():
             signal.signal(s, h)
+
+
+def _start_station(group: ProcessGroup, args: argparse.Namespace, data_dir: Path, key: Path, logs: Path) -> Child | None:
+    """``gcs serve`` for the demo, once it answers ``/healthz``; None (after one line) when it did not start."""
+    gcs = group.start(
+        "gcs",
+        [sys.executable, "-m", "gcs", "serve", "--open", "--http", args.http, "--udp", args.udp, "--data-dir",
+         str(data_dir), "--key-file", str(key)],
+        logs, env={"GCS_VIZ3D": args.viz3d},
+    )
+    if not wait_for_http(f"http://{args.http}/healthz", 60.0, ok=(200, 503), alive=gcs) or not _alive(gcs):
+        # (a server that answers while our child has exited is another program's: never report its URLs)
+        print(f"demo: the ground station did not start: {_last_error(gcs)} (log {gcs.log_path})", file=sys.stderr)
+        return None
+    return gcs
+
+
+def _print_urls(args: argparse.Namespace, data_dir: Path, logs: Path, route_id: int | None) -> None:
+    """What the newcomer opens: the dashboard, the 3D view, the API reference, logs and the stored route."""
+    cfg = _get_json(f"http://{args.http}/ui/config.json")
+    port = cfg.get("viz3d_port") if isinstance(cfg, dict) else None
+    host = args.http.rpartition(":")[0] or "127.0.0.1"
+    print(f"PipeWatch demo: scenario {args.scenario}, vehicle {args.vehicle} flying in closed loop, data in {data_dir}")
+    print(f"  dashboard  http://{args.http}/")
+    print(f"  3D view    http://{host}:{port}/" if port else "  3D view    (off)")
+    print(f"  REST API   http://{args.http}/api/v1/docs")
+    print(f"  logs       {logs}/   -- Ctrl-C stops everything", flush=True)
+    if route_id is not None:
+        print(f"  route      http://{args.http}/api/v1/routes/{route_id} (the {args.scenario} pipeline, WGS84)")
+
+
+@dataclass
+class _Watch:
+    """The demo's supervision loop state: re-flies the route after each flight, reports first frame and alert."""
+
+    args: argparse.Namespace
+    data_dir: Path
+    logs: Path
+    group: ProcessGroup
+    gcs: Child
+    t0: float
+    t_gcs: float
+    air_argv: list[str] = field(default_factory=list)
+    air: Child | None = None
+    air_done: bool = False
+    flights: int = 1
+    first: float | None = None
+    alert_seen: bool = False
+
+    def step(self) -> int | None:
+        """One look at the children and the API; an exit status when the demo must stop."""
+        air = self.air
+        if not self.air_done and air is not None and air.proc is not None and air.proc.poll() is not None:
+            self._flight_ended(air, air.proc.returncode)
+        self._report_progress()
+        if self.gcs.proc is not None and self.gcs.proc.poll() is not None:
+            print(f"demo: the ground station exited ({self.gcs.proc.returncode}); see {self.gcs.log_path}",
+                  file=sys.stderr)
+            return 1
+        return None
+
+    def _flight_ended(self, air: Child, returncode: int) -> None:
+        """Save the patrol report; fly again (finite end hold) or leave the station up for review."""
+        report = save_patrol_report(self.args.http, self.data_dir / "flight")
+        if report is not None:
+            print(f"  patrol report {report}", flush=True)
+        completed = flight_completed(self.data_dir / "flight" / "report.json")
+        if math.isfinite(self.args.end_hold) and (completed or returncode == 0):
+            self.flights += 1
+            how = "completed" if completed else "ended (returned to launch or landed on command)"
+            print(f"  flight {self.flights - 1} {how}; flying the route again (flight {self.flights})", flush=True)
+            self.air = self.group.start("aircraft", self.air_argv, self.logs)
+            return
+        self.air_done = True
+        print(f"  the aircraft finished (exit {returncode}, see {air.log_path}); the ground station "
+              "keeps running for review -- Ctrl-C to stop", flush=True)
+
+    def _report_progress(self) -> None:
+        """The first live frame and the first alert, each once, in seconds since the demo started."""
+        http = self.args.http
+        if self.first is None and first_frame_vehicle(http):
+            self.first = time.monotonic() - self.t0
+            print(f"  first live frame at the ground station {self.first:.1f} s after start "
+                  f"(ground station up after {self.t_gcs:.1f} s)", flush=True)
+        if self.first is not None and not self.alert_seen:
+            alert = first_alert(http)
+            if alert is not None:
+                self.alert_seen = True
+                print(f"  first alert ({alert.get('class')}, in the right-of-way) "
+                      f"{time.monotonic() - self.t0:.1f} s after start", flush=True)
