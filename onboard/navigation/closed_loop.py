@@ -700,19 +700,23 @@ class ClosedLoop:
             out["holds"] = self._holds_report(track)
         if self.cfg.ground is not None:
             out["ground_commands"] = list(self.ground.log) if self.ground is not None else []
-            st = self.link_stats
-            out["link"] = {
-                "gcs": f"{self.cfg.ground.gcs[0]}:{self.cfg.ground.gcs[1]}",
-                "vehicle_id": getattr(self.link, "vehicle_id", None),
-                "secure": not self.cfg.ground.insecure,
-                "pending_max": self.link_pending_max,
-                "pending_end": link_pending(st) if st else None,
-                **{k: st.get(k) for k in ("frames_submitted", "metadata_records", "metadata_dropped", "images_sent",
-                                          "images_skipped_rate", "images_replaced", "images_over_budget",
-                                          "datagrams_sent", "bytes_sent", "send_errors", "commands_received",
-                                          "acks_sent", "rx_auth_failures", "jpeg_quality", "depth_codec")},
-            }
+            out["link"] = self._link_report(self.cfg.ground)
         return out
+
+    def _link_report(self, ground: Any) -> dict[str, Any]:
+        """The ground link's part of the report: where it streamed, and the sender's counters."""
+        st = self.link_stats
+        return {
+            "gcs": f"{ground.gcs[0]}:{ground.gcs[1]}",
+            "vehicle_id": getattr(self.link, "vehicle_id", None),
+            "secure": not ground.insecure,
+            "pending_max": self.link_pending_max,
+            "pending_end": link_pending(st) if st else None,
+            **{k: st.get(k) for k in ("frames_submitted", "metadata_records", "metadata_dropped", "images_sent",
+                                      "images_skipped_rate", "images_replaced", "images_over_budget",
+                                      "datagrams_sent", "bytes_sent", "send_errors", "commands_received",
+                                      "acks_sent", "rx_auth_failures", "jpeg_quality", "depth_codec")},
+        }
 
     def _errors_by_offset(self, track: np.ndarray, settle_s: float = 3.0) -> tuple[np.ndarray, np.ndarray]:
         """Cross-track distance (m) and straight-phase mask of ``track`` (t, n, e) against the course
