@@ -1,40 +1,34 @@
-"""A frame's images as one bundle split into fragments, with 2-D XOR parity (FEC).
+"""A frame's images as one bundle split into fragments, with erasure coding (FEC).
 
 The bundle of a frame is ``depth blob || RGB blob`` (either may be empty). It is cut into
-``n`` data fragments of ``S`` bytes (the last one shorter), laid out row-major on a grid of
-``cols`` columns and ``rows = ceil(n / cols)`` rows (cells past ``n`` are virtual zeros and
-never sent). With FEC on, the sender adds one XOR parity fragment per column (covering the
-fragments ``c, c + cols, c + 2 cols, ...``) and one per row (``r cols .. r cols + cols - 1``):
-a product code. The receiver repeatedly repairs any row or column that misses exactly one
-fragment, so every pattern of isolated losses is repaired, as is a burst of up to ``cols``
-consecutive datagrams (one row, one per column). ``cols = ceil(sqrt(n))`` gives an overhead of
-about ``2 / sqrt(n)`` (15 % for a 180-fragment frame). A frame fails only when losses form a
-closed pattern (e.g. four in a rectangle), which at 1 % random loss happens to well under
-1 % of VGA RGB-D frames; see bench/bench_link.py. XOR runs on uint64 words in numpy.
+``n`` data fragments of ``S`` bytes (the last one shorter) followed by ``repair`` repair
+fragments of the code named in the header (``onboard.link.fec``: none, the 2-D XOR product
+code of link v2, Reed-Solomon, or RaptorQ -- the default). Data fragments are always the
+raw bundle bytes, so a part whose fragments all arrived is usable without any decoding.
 
-FRAG body (big-endian, 28-byte header then the payload)::
+FRAG body (link v3, big-endian, 30-byte header then the payload)::
 
-    u32 frame, f64 t_sensor, u8 fec (0 none, 1 xor-2d), u8 cols, u16 frag_size S,
-    u16 index (data 0..n-1, then column parities n..n+cols-1, then row parities),
+    u32 frame, f64 t_sensor, u8 fec (onboard.link.fec ids), u8 param (per code),
+    u16 frag_size S, u16 index (data 0..n-1, then repair n..n+repair-1), u16 repair,
     u8 depth_codec (0 = no depth), u8 rgb_codec (0 = no RGB), u32 depth_len, u32 rgb_len
 """
 
 from __future__ import annotations
 
-import math
 import struct
 from typing import NamedTuple
 
 import numpy as np
 
+from onboard.link import fec as fec_codes
+from onboard.link.fec import FEC_NONE, FEC_RAPTORQ, FEC_RS, FEC_XOR2D, check_layout, choose_cols, xor_grid  # noqa: F401
 from onboard.link.protocol import ProtocolError
 
 __all__ = ["FRAG", "MAX_BUNDLE", "BundleAssembler", "FragHeader", "fragment_bundle", "frag_payload_size", "parse_frag"]
 
-FRAG = struct.Struct(">IdBBHHBBII")  # 28 bytes
+FRAG = struct.Struct(">IdBBHHHBBII")  # 30 bytes
 MAX_BUNDLE = 8 * 1024 * 1024  # bytes; refuse larger bundles before allocating
-FEC_NONE = 0
-FEC_XOR2D = 1
+MIN_REPAIR = 2  # repair fragments of an MDS code at least (RaptorQ decodes k + 2 with ~1e-6 failure)
 
 
 def frag_payload_size(max_body: int) -> int:
@@ -46,9 +40,10 @@ class FragHeader(NamedTuple):
     frame: int
     t_sensor: float
     fec: int
-    cols: int
+    param: int
     frag_size: int
     index: int
+    repair: int
     depth_codec: int
     rgb_codec: int
     depth_len: int
@@ -58,56 +53,87 @@ class FragHeader(NamedTuple):
     def total(self) -> int:
         return self.depth_len + self.rgb_len
 
+    @property
+    def cols(self) -> int:
+        """XOR2D: the grid's columns."""
+        return self.param
+
+    @property
+    def n_data(self) -> int:
+        return -(-self.total // self.frag_size)
+
     def layout_key(self) -> tuple[int, ...]:
         """Fields every fragment of one bundle must agree on."""
         return self[2:5] + self[6:]
 
 
-def _layout(total: int, frag_size: int, cols: int, fec: int) -> tuple[int, int, int, int]:
-    """``(n_data, rows, n_colpar, n_rowpar)`` of a bundle."""
-    n = -(-total // frag_size)
-    rows = -(-n // cols)
-    n_col = cols if fec and rows >= 2 else 0
-    n_row = rows if fec and cols >= 2 else 0
-    return n, rows, n_col, n_row
+def repair_count(fec: int, n: int, overhead: float) -> int:
+    """Repair fragments of code ``fec`` for ``n`` data fragments at ``overhead`` (repair / data)."""
+    if fec == FEC_NONE:
+        return 0
+    if fec == FEC_XOR2D:
+        return fec_codes.xor_repair_count(n)
+    return int(min(max(n, 4), max(MIN_REPAIR, round(overhead * n + 0.4999))))
 
 
-def choose_cols(n_data: int) -> int:
-    return int(min(255, max(1, math.ceil(math.sqrt(n_data)))))
+def _resolve_code(fec: bool | int) -> int:
+    if fec is True:
+        return fec_codes.default_code()
+    if fec is False:
+        return FEC_NONE
+    if int(fec) not in fec_codes.available_codes():
+        raise ValueError(f"FEC code {fec} is not available here")
+    return int(fec)
 
 
 def fragment_bundle(frame: int, t_sensor: float, depth_codec: int, depth_blob: bytes, rgb_codec: int, rgb_blob: bytes,
-                    frag_size: int, fec: bool = True) -> list[bytes]:
-    """FRAG bodies of one frame: data fragments in order, then column and row parities."""
+                    frag_size: int, fec: bool | int = True, overhead: float = 0.2) -> list[bytes]:
+    """FRAG bodies of one frame: data fragments in order, then the repair fragments.
+
+    ``fec``: a code id of :mod:`onboard.link.fec`, True for the default code, False for none;
+    ``overhead``: repair fragments per data fragment for RS and RaptorQ (XOR2D's is fixed).
+    """
     total = len(depth_blob) + len(rgb_blob)
     if total == 0 or total > MAX_BUNDLE:
         raise ValueError(f"bundle of {total} bytes (limit {MAX_BUNDLE})")
     if frag_size % 8 or frag_size < 8:
         raise ValueError("frag_size must be a positive multiple of 8")
+    code = _resolve_code(fec)
     n = -(-total // frag_size)
-    cols = choose_cols(n)
-    fec_id = FEC_XOR2D if fec else FEC_NONE
-    n, rows, n_col, n_row = _layout(total, frag_size, cols, fec_id)
-    if n + n_col + n_row > 0xFFFF:
+    repair = repair_count(code, n, overhead)
+    if n + repair > 0xFFFF:
         raise ValueError("bundle needs more than 65535 fragments")
-    buf = np.zeros(rows * cols * frag_size, dtype=np.uint8)
+    param = fec_codes.code_param(code, n, repair)
+    rows = -(-n // param) if code == FEC_XOR2D else n
+    cells_n = rows * param if code == FEC_XOR2D else n
+    buf = np.zeros(cells_n * frag_size, dtype=np.uint8)
     buf[: len(depth_blob)] = np.frombuffer(depth_blob, dtype=np.uint8)
     buf[len(depth_blob): total] = np.frombuffer(rgb_blob, dtype=np.uint8)
     raw = buf.tobytes()
+    head = FRAG.pack(frame & 0xFFFFFFFF, t_sensor, code, param, frag_size, 0, repair, depth_codec, rgb_codec,
+                     len(depth_blob), len(rgb_blob))
+    pre, post = head[:16], head[18:]  # everything but the u16 index at offset 16
+    out = [pre + i.to_bytes(2, "big") + post + raw[i * frag_size: min((i + 1) * frag_size, total)] for i in range(n)]
+    if code == FEC_XOR2D:
+        payloads = _xor_parities(buf, rows, param, frag_size)
+    elif repair:
+        payloads = fec_codes.encode_repair(code, buf.reshape(n, frag_size), total, repair)
+    else:
+        payloads = []
+    out += [pre + (n + t).to_bytes(2, "big") + post + p for t, p in enumerate(payloads)]
+    return out
 
-    def head(i: int) -> bytes:
-        return FRAG.pack(frame & 0xFFFFFFFF, t_sensor, fec_id, cols, frag_size, i, depth_codec, rgb_codec,
-                         len(depth_blob), len(rgb_blob))
 
-    out = [head(i) + raw[i * frag_size: min((i + 1) * frag_size, total)] for i in range(n)]
-    if n_col or n_row:
-        words = buf.view(np.uint64).reshape(rows, cols, frag_size // 8)
-        if n_col:
-            colpar = np.bitwise_xor.reduce(words, axis=0).tobytes()
-            out += [head(n + c) + colpar[c * frag_size:(c + 1) * frag_size] for c in range(n_col)]
-        if n_row:
-            rowpar = np.bitwise_xor.reduce(words, axis=1).tobytes()
-            out += [head(n + n_col + r) + rowpar[r * frag_size:(r + 1) * frag_size] for r in range(n_row)]
+def _xor_parities(buf: np.ndarray, rows: int, cols: int, S: int) -> list[bytes]:
+    """Column parities (if >= 2 rows), then row parities (if >= 2 columns) of the XOR2D grid."""
+    words = buf.view(np.uint64).reshape(rows, cols, S // 8)
+    out: list[bytes] = []
+    if rows >= 2:
+        colpar = np.bitwise_xor.reduce(words, axis=0).tobytes()
+        out += [colpar[c * S:(c + 1) * S] for c in range(cols)]
+    if cols >= 2:
+        rowpar = np.bitwise_xor.reduce(words, axis=1).tobytes()
+        out += [rowpar[r * S:(r + 1) * S] for r in range(rows)]
     return out
 
 
@@ -116,16 +142,15 @@ def parse_frag(body: memoryview) -> tuple[FragHeader, memoryview]:
     if len(body) < FRAG.size:
         raise ProtocolError("FRAG truncated")
     h = FragHeader._make(FRAG.unpack_from(body))
-    if h.fec not in (FEC_NONE, FEC_XOR2D) or h.cols == 0:
-        raise ProtocolError("FRAG with unknown FEC or zero columns")
     if h.frag_size < 8 or h.frag_size % 8:
         raise ProtocolError("FRAG size must be a positive multiple of 8")
     if not 0 < h.total <= MAX_BUNDLE:
         raise ProtocolError(f"FRAG bundle size {h.total} out of range")
     if (h.depth_len > 0) != (h.depth_codec != 0) or (h.rgb_len > 0) != (h.rgb_codec != 0):
         raise ProtocolError("FRAG codec ids disagree with part lengths")
-    n, rows, n_col, n_row = _layout(h.total, h.frag_size, h.cols, h.fec)
-    if h.index >= n + n_col + n_row:
+    n = h.n_data
+    check_layout(h.fec, n, h.param, h.repair)
+    if h.index >= n + h.repair:
         raise ProtocolError("FRAG index out of range")
     payload = body[FRAG.size:]
     want = h.frag_size if h.index != n - 1 else h.total - (n - 1) * h.frag_size
@@ -135,28 +160,32 @@ def parse_frag(body: memoryview) -> tuple[FragHeader, memoryview]:
 
 
 class BundleAssembler:
-    """Collects the fragments of one bundle and repairs missing ones from the parities."""
+    """Collects the fragments of one bundle and rebuilds missing data fragments from repair ones."""
 
     def __init__(self, first: FragHeader):
         self.key = first.layout_key()
         self.frame = first.frame
         self.t_sensor = first.t_sensor
+        self.fec = first.fec
         self.depth_codec, self.rgb_codec = first.depth_codec, first.rgb_codec
         self.depth_len, self.rgb_len = first.depth_len, first.rgb_len
         self.total = first.total
         self.S = first.frag_size
-        self.cols = first.cols
-        self.n, self.rows, self.n_col, self.n_row = _layout(self.total, self.S, self.cols, first.fec)
+        self.n = first.n_data
+        self.n_repair = first.repair
+        if self.fec == FEC_XOR2D:
+            self.cols = first.param
+            self.rows, self.n_col, self.n_row = xor_grid(self.n, self.cols)
+        else:
+            self.cols, self.rows, self.n_col, self.n_row = 1, self.n, 0, 0
         cells = self.rows * self.cols
         self._buf = bytearray(cells * self.S)  # data cells, row-major; memcpy target of add()
         self._mv = memoryview(self._buf)
         self.grid = np.frombuffer(self._buf, dtype=np.uint8).reshape(cells, self.S)
         self.have = np.zeros(cells, dtype=bool)
-        self.have[self.n:] = True  # virtual zero cells
-        self.colpar = np.zeros((self.n_col, self.S), dtype=np.uint8)
-        self.have_col = np.zeros(self.n_col, dtype=bool)
-        self.rowpar = np.zeros((self.n_row, self.S), dtype=np.uint8)
-        self.have_row = np.zeros(self.n_row, dtype=bool)
+        self.have[self.n:] = True  # XOR2D's virtual zero cells
+        self.repair = np.zeros((self.n_repair, self.S), dtype=np.uint8)
+        self.have_repair = np.zeros(self.n_repair, dtype=bool)
         self.data_count = 0
         self.parity_count = 0
         self.recovered = 0
@@ -164,7 +193,7 @@ class BundleAssembler:
 
     @property
     def nbytes(self) -> int:
-        return self.grid.nbytes + self.colpar.nbytes + self.rowpar.nbytes
+        return self.grid.nbytes + self.repair.nbytes
 
     @property
     def complete(self) -> bool:
@@ -184,57 +213,104 @@ class BundleAssembler:
             self.data_count += 1
             return True
         j = i - self.n
-        if j < self.n_col:
-            if self.have_col[j]:
-                return False
-            self.colpar[j] = np.frombuffer(payload, dtype=np.uint8)
-            self.have_col[j] = True
-        else:
-            j -= self.n_col
-            if self.have_row[j]:
-                return False
-            self.rowpar[j] = np.frombuffer(payload, dtype=np.uint8)
-            self.have_row[j] = True
+        if self.have_repair[j]:
+            return False
+        self.repair[j] = np.frombuffer(payload, dtype=np.uint8)
+        self.have_repair[j] = True
         self.parity_count += 1
         return True
 
     def try_repair(self) -> int:
-        """Rebuild whatever missing data fragments the parities allow; returns how many."""
+        """Rebuild whatever missing data fragments the repair fragments allow; returns how many."""
         if self.complete or self.data_count + self.parity_count < self.n:
             return 0
         received = self.data_count + self.parity_count
         if received == self._stuck_at:
             return 0
+        if self.fec == FEC_XOR2D:
+            fixed = self._repair_xor()
+        elif self.fec == FEC_RAPTORQ:
+            fixed = self._repair_raptorq()
+        elif self.fec == FEC_RS:
+            fixed = self._repair_rs()
+        else:
+            fixed = 0
+        self.recovered += fixed
+        if not self.complete:
+            self._stuck_at = received
+        return fixed
+
+    def _fill(self, cell: int, data: bytes | np.ndarray) -> None:
+        self.grid[cell] = np.frombuffer(data, dtype=np.uint8) if isinstance(data, bytes) else data
+        self.have[cell] = True
+
+    def _repair_raptorq(self) -> int:
+        S, n = self.S, self.n
+        pad = self.grid.reshape(-1)
+        last = self.total - (n - 1) * S
+        if self.have[n - 1] and last < S:
+            pad[(n - 1) * S + last:] = 0  # the coded last symbol is zero-padded
+        got = [(i, self._mv[i * S:(i + 1) * S]) for i in np.flatnonzero(self.have[:n])]
+        got += [(n + int(j), self.repair[j].data) for j in np.flatnonzero(self.have_repair)]
+        out = fec_codes.raptorq_decode(got, self.total, S)
+        if out is None:
+            return 0
+        missing = np.flatnonzero(~self.have[:n])
+        self._mv[:self.total] = out
+        self.have[:n] = True
+        return len(missing)
+
+    def _repair_rs(self) -> int:
+        n, r, S = self.n, self.n_repair, self.S
+        B = fec_codes.code_param(FEC_RS, n, r)
+        fixed = 0
+        for b in range(B):
+            data_idx = list(range(b, n, B))
+            if all(self.have[i] for i in data_idx):
+                continue
+            k, m = fec_codes.rs_block_sizes(n, r, B, b)
+            shares = [(q, self.grid[i].tobytes()) for q, i in enumerate(data_idx) if self.have[i]]
+            shares += [(k + q, self.repair[j].tobytes()) for q, j in enumerate(range(b, r, B)) if self.have_repair[j]]
+            if len(shares) < k:
+                continue
+            data = fec_codes.rs_decode_block([x for _, x in shares], [q for q, _ in shares], k, m)
+            for q, i in enumerate(data_idx):
+                if not self.have[i]:
+                    self._fill(i, data[q])
+                    fixed += 1
+        if self.have[n - 1]:
+            last = self.total - (n - 1) * S
+            self.grid[n - 1, last:] = 0
+        return fixed
+
+    def _repair_xor(self) -> int:
+        """Repeat "repair every row, then every column, that misses one cell and has its parity"."""
         fixed = 0
         words = self.grid.view(np.uint64)
         have2 = self.have.reshape(self.rows, self.cols)
+        colpar, have_col = self.repair[:self.n_col], self.have_repair[:self.n_col]
+        rowpar, have_row = self.repair[self.n_col:], self.have_repair[self.n_col:]
         progress = True
-        while progress and not self.complete:
+        while progress and self.data_count + self.recovered + fixed < self.n:
             progress = False
             if self.n_row:
                 miss = self.cols - have2.sum(axis=1)
-                for r in np.flatnonzero((miss == 1) & self.have_row):
-                    c = int(np.argmin(have2[r]))
-                    cell = r * self.cols + c
+                for r in np.flatnonzero((miss == 1) & have_row):
+                    cell = r * self.cols + int(np.argmin(have2[r]))
                     block = words[r * self.cols:(r + 1) * self.cols]
-                    words[cell] = np.bitwise_xor.reduce(block, axis=0) ^ self.rowpar[r].view(np.uint64)
+                    words[cell] = np.bitwise_xor.reduce(block, axis=0) ^ rowpar[r].view(np.uint64)
                     self.have[cell] = True
                     fixed += 1
-                    self.recovered += 1
                     progress = True
             if self.n_col:
                 miss = self.rows - have2.sum(axis=0)
-                for c in np.flatnonzero((miss == 1) & self.have_col):
-                    r = int(np.argmin(have2[:, c]))
-                    cell = r * self.cols + c
+                for c in np.flatnonzero((miss == 1) & have_col):
+                    cell = int(np.argmin(have2[:, c])) * self.cols + c
                     block = words.reshape(self.rows, self.cols, -1)[:, c]
-                    words[cell] = np.bitwise_xor.reduce(block, axis=0) ^ self.colpar[c].view(np.uint64)
+                    words[cell] = np.bitwise_xor.reduce(block, axis=0) ^ colpar[c].view(np.uint64)
                     self.have[cell] = True
                     fixed += 1
-                    self.recovered += 1
                     progress = True
-        if not self.complete:
-            self._stuck_at = received
         return fixed
 
     def _range_present(self, start: int, end: int) -> bool:

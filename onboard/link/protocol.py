@@ -4,7 +4,7 @@ Every datagram, in both directions, is::
 
     offset size  field
     0      2     magic  b"PW"
-    2      1     version (2)
+    2      1     version (3; v2 and v1 are refused)
     3      1     message type (:class:`MsgType`)
     4      1     flags: bit 0 = HMAC tag present (else CRC-32), bit 1 = sent by the ground
     5      1     vehicle id length n (1..32)
@@ -61,7 +61,7 @@ __all__ = [
 ]
 
 MAGIC = b"PW"
-VERSION = 2
+VERSION = 3  # v3: FRAG names its erasure code (RaptorQ, Reed-Solomon, XOR2D), REPORT feedback
 MAX_DATAGRAM = 1200
 TAG_LEN = 16
 CRC_LEN = 4

@@ -41,7 +41,7 @@ def test_header_round_trip_tag_and_limits(key1) -> None:
     h = parse_header(d)
     assert (h.type, h.vehicle_id, h.key_id, h.session, h.peer) == (MsgType.META, "uav1", key1.key_id, w.session,
                                                                    0x1234_5678_9ABC_DEF0)
-    assert d[2] == 2 and len(d) == 34 + 4 + 11 + 16  # version 2, 34-byte header
+    assert d[2] == 3 and len(d) == 34 + 4 + 11 + 16  # version 3, 34-byte header
     assert h.authenticated and not h.from_ground and bytes(h.body) == b"\x01" + b"x" * 10
     assert verify(d, h, key1.key)
     assert not verify(d, h, generate_key("uav1").key)

@@ -114,7 +114,7 @@ def test_ten_percent_loss_keeps_metadata_flowing(qvga_frames, key1) -> None:
     v = rs["vehicles"]["uav1"]
     assert v["metadata_received"] >= 0.97 * n  # target 99 %; 0.1^4 per frame expected
     assert v["frames_complete"] > 0 and 5.0 < v["loss_pct"] < 20.0
-    assert sum(1 for f in got if not f.complete and f.has_metadata and f.images_sent) > 0  # delivered w/o images
+    assert sum(f.complete for f in got if f.images_sent) >= 0.8 * sum(f.images_sent for f in got)  # RaptorQ (#22)
     for f in got:
         if f.complete:
             assert np.array_equal(f.depth, qvga_frames[f.frame % len(qvga_frames)].depth)
