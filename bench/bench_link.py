@@ -49,6 +49,8 @@ from onboard.link.codecs import (  # noqa: E402
     encode_depth,
     encode_rgb,
 )
+from onboard.link.fec import CODE_NAMES, FEC_RAPTORQ, FEC_RS, FEC_XOR2D, available_codes  # noqa: E402
+from onboard.link.impair import Impairment  # noqa: E402
 from onboard.link.protocol import MsgType, PacketWriter, parse_header, verify  # noqa: E402
 from onboard.sources.base import Frame  # noqa: E402
 
@@ -172,6 +174,56 @@ def bench_pipeline(frames: list[Frame]) -> dict[str, Any]:
     return out
 
 
+# ----------------------------------------------------------------------------- 3b
+LOSS_MODELS = {"1% independent": (0.01, 1.0), "10% independent": (0.10, 1.0), "GE 10%, bursts 5": (0.10, 5.0)}
+
+
+def _code_trials(parsed: list, loss: float, burst: float, trials: int, seed: int) -> tuple[float, float]:
+    """(complete fraction, median decode CPU ms) of ``trials`` loss patterns over one bundle's fragments."""
+    imp = Impairment(loss=loss, burst=burst, seed=seed)
+    ok, cpu = 0, []
+    for _ in range(trials):
+        keep = [hp for hp in parsed if not imp._lose()]
+        c0 = time.process_time()
+        a = BundleAssembler(parsed[0][0])
+        for h, p in keep:
+            a.add(h, p)
+            if not a.complete:
+                a.try_repair()
+        cpu.append(time.process_time() - c0)
+        ok += a.complete
+    return ok / trials, ms(cpu)
+
+
+def bench_codes(frames: list[Frame], trials: int = 100) -> dict[str, Any]:
+    """Erasure codes compared on one real VGA bundle: overhead, loss survived, encode/decode CPU per frame."""
+    f = frames[0]
+    d, r = encode_depth(f.depth, best_depth_codec()), encode_rgb(f.rgb, 80)
+    S = frag_payload_size(PacketWriter("uav1", 1, b"k" * 32).max_body)
+    configs = [(FEC_XOR2D, 0.0)] + [(c, o) for c in (FEC_RS, FEC_RAPTORQ) if c in available_codes()
+                                    for o in (0.10, 0.20, 0.30)]
+    print(f"\n== erasure codes on one VGA RGB-D bundle ({(len(d) + len(r)) / 1000:.0f} kB, "
+          f"{-(-(len(d) + len(r)) // S)} data fragments of {S} B; {trials} loss patterns per cell, seeded)")
+    print(f"{'code':8s} {'overhead':>8s} {'enc CPU ms':>10s} " + " ".join(f"{k:>22s}" for k in LOSS_MODELS)
+          + "   (complete % / decode CPU ms)")
+    out: dict[str, Any] = {}
+    for code, overhead in configs:
+        encs = []
+        for _ in range(5):
+            c0 = time.process_time()
+            bodies = fragment_bundle(1, 0.0, int(best_depth_codec()), d, 1, r, S, code, overhead)
+            encs.append(time.process_time() - c0)
+        parsed = [parse_frag(memoryview(b)) for b in bodies]
+        n = parsed[0][0].n_data
+        row = {"overhead_pct": 100.0 * (len(bodies) - n) / n, "encode_cpu_ms": ms(encs)}
+        for k, (loss, burst) in LOSS_MODELS.items():
+            row[k] = _code_trials(parsed, loss, burst, trials, seed=17)
+        out[f"{CODE_NAMES[code]} {row['overhead_pct']:.0f}%"] = row
+        print(f"{CODE_NAMES[code]:8s} {row['overhead_pct']:7.1f}% {row['encode_cpu_ms']:10.2f} "
+              + " ".join(f"{100 * row[k][0]:14.1f}% {row[k][1]:6.2f}" for k in LOSS_MODELS))
+    return out
+
+
 # ----------------------------------------------------------------------------- 4
 def sender_role(args: argparse.Namespace) -> int:
     """Child process: stream frames from an .npz at ``--fps`` for ``--seconds``; print stats JSON."""
@@ -179,7 +231,7 @@ def sender_role(args: argparse.Namespace) -> int:
     depths, rgbs = data["depth"], data["rgb"]
     link = LinkSender(LinkConfig(gcs=("127.0.0.1", args.port), settings=StreamSettings(max_kbps=args.max_kbps,
                                                                                        fps=args.fps),
-                                 impair=parse_impair(args.impair)), key=load_key_file(args.key))
+                                 impair=parse_impair(args.impair), fec=args.fec), key=load_key_file(args.key))
     link.start()
     n = int(args.seconds * args.fps)
     t0 = time.monotonic()
@@ -206,7 +258,7 @@ def sender_role(args: argparse.Namespace) -> int:
 
 
 def run_stream(npz: Path, key_path: Path, fps: float, seconds: float, impair: str | None,
-               max_kbps: float) -> dict[str, Any]:
+               max_kbps: float, fec: int = FEC_RAPTORQ) -> dict[str, Any]:
     key = load_key_file(key_path)
 
     async def main() -> tuple[dict, dict]:
@@ -214,7 +266,7 @@ def run_stream(npz: Path, key_path: Path, fps: float, seconds: float, impair: st
                                   config=ReceiverConfig(queue_size=4))
         cmd = [sys.executable, __file__, "--role", "sender", "--npz", str(npz), "--key", str(key_path),
                "--port", str(rx.address[1]), "--fps", str(fps), "--seconds", str(seconds),
-               "--max-kbps", str(max_kbps)]
+               "--max-kbps", str(max_kbps), "--fec", str(fec)]
         if impair:
             cmd += ["--impair", impair]
         c0 = time.process_time()
@@ -241,6 +293,9 @@ def run_stream(npz: Path, key_path: Path, fps: float, seconds: float, impair: st
         "metadata_pct": 100.0 * v["metadata_received"] / n,
         "loss_pct": v["loss_pct"],
         "fec_recovered": v["fec_recovered"],
+        "frames_rescued": v["frames_rescued"],
+        "overhead_pct": 100.0 * sent["repair_datagrams"] / max(1, sent["data_datagrams"]),
+        "adaptation": sent.get("adaptation"),
         "latency_ms_p50": v["latency_ms_p50"],
         "latency_ms_p95": v["latency_ms_p95"],
         "meta_latency_ms_p50": v["meta_latency_ms_p50"],
@@ -255,34 +310,39 @@ def run_stream(npz: Path, key_path: Path, fps: float, seconds: float, impair: st
     }
 
 
-def bench_stream(frames: list[Frame], seconds: float) -> dict[str, Any]:
+def bench_stream(frames: list[Frame], seconds: float, codes: list[int]) -> dict[str, Any]:
     with tempfile.TemporaryDirectory(prefix="bench-link-") as d:
-        return _bench_stream(frames, seconds, Path(d))
+        return _bench_stream(frames, seconds, Path(d), codes)
 
 
-def _bench_stream(frames: list[Frame], seconds: float, tmp: Path) -> dict[str, Any]:
+STREAM_CASES = [  # (name, --impair spec, sender's max_kbps)
+    ("no loss", None, 200_000.0),
+    ("1% loss", "loss=0.01,reorder=0.02,dup=0.01,seed=1", 200_000.0),
+    ("10% loss", "loss=0.10,reorder=0.02,dup=0.01,corrupt=0.001,seed=2", 200_000.0),
+    ("GE 10%/5", "loss=0.10,burst=5,seed=3", 200_000.0),
+    ("4 Mbit/s + GE 10%/5", "loss=0.10,burst=5,rate=4000,queue=200,jitter=5,seed=4", 20_000.0),
+]
+
+
+def _bench_stream(frames: list[Frame], seconds: float, tmp: Path, codes: list[int]) -> dict[str, Any]:
     npz = tmp / "frames.npz"
     np.savez(npz, depth=np.stack([f.depth for f in frames]), rgb=np.stack([f.rgb for f in frames]))
     key_path = write_key_file(generate_key("uav1"), tmp / "uav1.key")
-    out = {}
+    out: dict[str, Any] = {}
     print(f"\n== one vehicle, 30 frames/s over loopback UDP for {seconds:g} s (sender in its own process)")
-    print(f"{'case':22s} {'complete':>9s} {'of sent':>8s} {'metadata':>9s} {'loss':>6s} {'FEC':>5s} {'Mbit/s':>7s}"
-          f" {'lat p50/p95 ms':>15s} {'meta p50':>9s}")
-    cases = [("no loss", None), ("1% loss", "loss=0.01,reorder=0.02,dup=0.01,seed=1"),
-             ("10% loss", "loss=0.10,reorder=0.02,dup=0.01,corrupt=0.001,seed=2")]
-    for name, imp in cases:
-        r = run_stream(npz, key_path, 30.0, seconds, imp, 200_000.0)
-        out[name] = r
-        print(f"{name:22s} {r['complete_pct']:8.2f}% {r['complete_of_sent_pct']:7.2f}% {r['metadata_pct']:8.2f}% "
-              f"{r['loss_pct']:5.2f}% {r['fec_recovered']:5d} {r['mbps']:7.1f} "
-              f"{r['latency_ms_p50'] or 0:7.1f}/{r['latency_ms_p95'] or 0:<7.1f} {r['meta_latency_ms_p50'] or 0:8.1f}")
-    nl = out["no loss"]
-    print(f"CPU-induced drops (no loss): {100 - nl['complete_pct']:.2f} % of {nl['frames']} frames "
-          f"(sender skipped {nl['sender_dropped']}, late submits {nl['late_submits']}); target < 1 %")
-    print(f"CPU per frame (no loss): sender {nl['sender_cpu_ms_per_frame']:.1f} ms (incl. start-up), "
-          f"receiver {nl['receiver_cpu_ms_per_frame']:.1f} ms = {nl['sender_cpu_ms_per_frame'] * 3:.0f} % and "
-          f"{nl['receiver_cpu_ms_per_frame'] * 3:.0f} % of a core at 30 frames/s")
-    print("targets: 1 % loss >= 95 % complete and >= 99.9 % metadata; 10 % loss >= 99 % metadata")
+    print(f"{'code':8s} {'case':20s} {'complete':>9s} {'of sent':>8s} {'metadata':>9s} {'loss':>6s} {'ovh':>6s} "
+          f"{'rescued':>7s} {'Mbit/s':>7s} {'lat p50/p95 ms':>15s} {'CPU ms/frame tx/rx':>18s}")
+    for code in codes:
+        for name, imp, cap in STREAM_CASES:
+            r = run_stream(npz, key_path, 30.0, seconds, imp, cap, code)
+            out[f"{CODE_NAMES[code]} {name}"] = r
+            print(f"{CODE_NAMES[code]:8s} {name:20s} {r['complete_pct']:8.2f}% {r['complete_of_sent_pct']:7.2f}% "
+                  f"{r['metadata_pct']:8.2f}% {r['loss_pct']:5.2f}% {r['overhead_pct']:5.1f}% {r['frames_rescued']:7d} "
+                  f"{r['mbps']:7.1f} {r['latency_ms_p50'] or 0:7.1f}/{r['latency_ms_p95'] or 0:<7.1f} "
+                  f"{r['sender_cpu_ms_per_frame']:8.2f}/{r['receiver_cpu_ms_per_frame']:.2f}")
+    print("targets (#22): uncapped, 10 % independent >= 99 % complete, GE 10 %/5 >= 95 %, overhead <= 30 %, "
+          "metadata >= 99.9 %, 1 % = 100 %; 4 Mbit/s + GE: >= 90 % of sent complete, latency p95 <= 300 ms; "
+          "CPU per frame at 1 % <= 1.5x link v2's (bench/bench_link.py at e53d273.. d5a0d25)")
     return out
 
 
@@ -334,6 +394,9 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--fps", type=float, default=30.0, help=argparse.SUPPRESS)
     p.add_argument("--impair", default=None, help=argparse.SUPPRESS)
     p.add_argument("--max-kbps", type=float, default=200_000.0, help=argparse.SUPPRESS)
+    p.add_argument("--fec", type=int, default=FEC_RAPTORQ, help=argparse.SUPPRESS)
+    p.add_argument("--codes", default="xor2d,raptorq", help="codes of the streaming cases (xor2d, rs, raptorq)")
+    p.add_argument("--trials", type=int, default=100, help="loss patterns per cell of the code comparison")
     args = p.parse_args(argv)
     if args.role == "sender":
         return sender_role(args)
@@ -342,8 +405,10 @@ def main(argv: list[str] | None = None) -> int:
     results: dict[str, Any] = {"frames": origin}
     results["codecs"] = bench_codecs(frames)
     results["pipeline"] = bench_pipeline(frames)
+    results["fec_codes"] = bench_codes(frames, args.trials)
     if not args.skip_stream:
-        results["stream"] = bench_stream(frames, args.seconds)
+        codes = [{v: k for k, v in CODE_NAMES.items()}[c.strip()] for c in args.codes.split(",")]
+        results["stream"] = bench_stream(frames, args.seconds, codes)
     if args.fuzz:
         results["fuzz"] = bench_fuzz(args.fuzz)
     if args.json:

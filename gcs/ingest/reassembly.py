@@ -22,6 +22,7 @@ from dataclasses import dataclass
 
 from gcs.ingest.stats import VehicleStats
 from onboard.link.bundle import BundleAssembler, FragHeader
+from onboard.link.fec import CODE_NAMES
 from onboard.link.messages import FrameMeta
 from onboard.link.protocol import ProtocolError
 
@@ -114,9 +115,14 @@ class FrameTracker:
             c["frames_metadata_only"] += 1
         elif ff.complete:
             c["frames_complete"] += 1
+            self.stats.w["complete"] += 1
+            if ff.fec_recovered:
+                c["frames_rescued"] += 1
+                self.stats.w["rescued"] += 1
             self.stats.on_complete(now)
         else:
             c["frames_incomplete"] += 1
+            self.stats.w["incomplete"] += 1
         return ff
 
     # ------------------------------------------------------------------ input
@@ -150,6 +156,8 @@ class FrameTracker:
             p = self._get(h.frame, now)
             p.bundle = b
             self._bytes += b.nbytes
+            self.stats.fec_code = CODE_NAMES.get(h.fec, str(h.fec))
+            self.stats.repair_overhead = h.repair / max(1, b.n)
         if p.t_ready is not None:
             self.stats.c["surplus_fragments"] += 1
             return []

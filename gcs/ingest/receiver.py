@@ -54,6 +54,7 @@ from gcs.ingest.reassembly import FinishedFrame, FrameTracker
 from gcs.ingest.stats import VehicleStats
 from gcs.ingest.types import ReceivedFrame
 from onboard.camera import CalibrationError, CameraModel
+from onboard.link.adapt import LinkReport, encode_report
 from onboard.link.auth import KeyEntry, Keyring, ReplayWindow
 from onboard.link.bundle import parse_frag
 from onboard.link.codecs import CodecError, DepthCodec, ImageTooLargeError, decode_depth, decode_rgb
@@ -112,6 +113,7 @@ class ReceiverConfig:
     tick_s: float = 0.02
     command_retry_s: float = 0.25
     command_timeout_s: float = 5.0
+    report_s: float = 0.25  # REPORT (loss, bursts, delivered rate, queueing delay) to each aircraft; 0 = never
 
 
 @dataclass
@@ -423,6 +425,7 @@ class Receiver:
                     self._enqueue(v, ff)
                 if v.stats.c["metadata_received"] > before:
                     v.stats.meta_latency.append((wall - m.t_sensor) * 1000.0)
+                    v.stats.on_transit(wall - m.t_sent, now)
         elif mtype is MsgType.CALIB:
             raw = bytes(body)
             if raw != v.camera_raw:
@@ -459,9 +462,13 @@ class Receiver:
         v.event.set()
 
     async def _tick(self) -> None:
+        next_report = time.monotonic()
         while True:
             await asyncio.sleep(self.config.tick_s)
             now = time.monotonic()
+            if self.config.report_s > 0 and now >= next_report:
+                next_report = now + self.config.report_s
+                self._send_reports(now)
             for v in list(self._vehicles.values()):
                 try:
                     for ff in v.tracker.expire(now):
@@ -469,6 +476,21 @@ class Receiver:
                 except Exception:
                     self.global_counts["task_errors"] += 1
                     log.exception("ingest: expiry failed for %s", v.vehicle_id)
+
+    def _send_reports(self, now: float) -> None:
+        """A REPORT to every vehicle with a current session and route (docs/protocol.md §7.1)."""
+        for v in self._vehicles.values():
+            if v.session is None or v.addr is None or self._transport is None:
+                continue
+            w = v.stats.report_window(now)
+            rep = LinkReport(w["window_ms"], w["received"], w["lost"], w["bursts"], w["kbps"], w["queue_delay_ms"],
+                             w["complete"], w["incomplete"], w["rescued"])
+            try:
+                self._transport.sendto(self._writer(v).pack(MsgType.REPORT, encode_report(rep)), v.addr)
+                v.stats.c["reports_sent"] += 1
+            except (OSError, ValueError) as exc:
+                self.global_counts["socket_errors"] += 1
+                log.debug("ingest: REPORT to %s failed: %s", v.vehicle_id, exc)
 
     # ------------------------------------------------------------------ delivery
     async def _deliver_loop(self, v: _Vehicle) -> None:

@@ -20,6 +20,9 @@ COUNTERS = (
     "datagrams_received",  # authenticated, fresh, well-formed datagrams
     "bytes_received",
     "fec_recovered",  # fragments rebuilt from parity
+    "frames_rescued",  # complete frames that needed FEC repair (lost without it)
+    "loss_bursts",  # runs of consecutive lost datagrams (sequence gaps)
+    "reports_sent",  # REPORTs (loss, bursts, delivered rate, queueing delay) sent to the aircraft
     "auth_failures",  # bad or missing tag for this vehicle's key
     "malformed",  # authentic but unparsable body
     "replayed",  # sequence number seen before or older than the window (replays, duplicates)
@@ -89,12 +92,46 @@ class VehicleStats:
         self._delivered = RateWindow()
         self.last_seen: float | None = None
         self.address: str | None = None
+        self.fec_code = "none"  # code of the last bundle started
+        self.repair_overhead = 0.0  # its repair / data fragments
+        self._report_reset(0.0)
+        self._highest = 0
+        self._transit_min: deque[tuple[float, float]] = deque()  # (second, min transit s) of the last 10 s
+
+    def _report_reset(self, now: float) -> None:
+        """Start a new REPORT window (see :meth:`report_window`)."""
+        self.w_start = now
+        self.w = dict.fromkeys(("received", "lost", "bursts", "bytes", "complete", "incomplete", "rescued"), 0)
+        self.w_transit: list[float] = []
+
+    def on_transit(self, transit_s: float, now: float) -> None:
+        """One first metadata copy's ``receive wall time - t_sent`` (clock offset included, it cancels)."""
+        self.w_transit.append(transit_s)
+        sec = now - (now % 1.0)
+        tm = self._transit_min
+        if tm and tm[-1][0] == sec:
+            tm[-1] = (sec, min(tm[-1][1], transit_s))
+        else:
+            tm.append((sec, transit_s))
+        while tm and tm[0][0] < now - 10.0:
+            tm.popleft()
+
+    def report_window(self, now: float) -> dict[str, float]:
+        """The figures of the REPORT window since the last call, then a new window."""
+        w, span = self.w, max(1e-3, now - self.w_start)
+        delay = 0.0
+        if self.w_transit and self._transit_min:
+            delay = max(0.0, float(np.median(self.w_transit)) - min(t for _, t in self._transit_min))
+        out = dict(w, window_ms=int(span * 1000), kbps=w["bytes"] * 8 / 1000 / span, queue_delay_ms=delay * 1000)
+        self._report_reset(now)
+        return out
 
     def new_session(self) -> None:
         if self._first_seq is not None:
             self._lost_before += self._session_lost()
         self._first_seq = None
         self._in_session = 0
+        self._highest = 0
         self.c["sessions"] += 1
 
     def _session_lost(self) -> int:
@@ -109,6 +146,17 @@ class VehicleStats:
         self._bytes.add(nbytes, now)
         self.last_seen = now
         self._in_session += 1
+        w = self.w
+        w["received"] += 1
+        w["bytes"] += nbytes
+        if seq > self._highest:
+            if self._highest and seq > self._highest + 1:
+                w["lost"] += seq - self._highest - 1
+                w["bursts"] += 1
+                c["loss_bursts"] += 1
+            self._highest = seq
+        elif w["lost"]:
+            w["lost"] -= 1  # a late (reordered) datagram: not lost after all
         if self._first_seq is None or seq < self._first_seq:
             if self._first_seq is None:
                 self._max_seq = seq
@@ -133,6 +181,9 @@ class VehicleStats:
         d["datagrams_lost"] = lost
         seen = lost + d["datagrams_received"]
         d["loss_pct"] = round(100.0 * lost / seen, 3) if seen else 0.0
+        d["mean_burst"] = round(lost / d["loss_bursts"], 2) if d["loss_bursts"] else None
+        d["fec_code"] = self.fec_code
+        d["repair_overhead_pct"] = round(100.0 * self.repair_overhead, 1)
         d["kbps"] = round(self._bytes.per_second(now) * 8 / 1000, 1)
         d["fps"] = round(self._complete.per_second(now), 2)
         d["delivered_fps"] = round(self._delivered.per_second(now), 2)

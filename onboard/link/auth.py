@@ -146,9 +146,6 @@ class Keyring:
     def get(self, key_id: int) -> KeyEntry | None:
         return self._by_id.get(key_id)
 
-    def for_vehicle(self, vehicle_id: str) -> list[KeyEntry]:
-        return [e for e in self._by_id.values() if e.vehicle_id == vehicle_id]
-
     @property
     def vehicles(self) -> set[str]:
         return {e.vehicle_id for e in self._by_id.values()}

@@ -95,11 +95,12 @@ class MsgType(IntEnum):
     HELLO = 6  # aircraft opens a link session (its nonce in the header's session field)
     COMMAND = 16  # operator command to the aircraft
     HELLO_ACK = 17  # ground answers a HELLO with its nonce for that session
+    REPORT = 18  # ground reports measured loss, bursts, delivered rate, queueing delay (onboard.link.adapt)
 
 
 _TYPES = {int(t): t for t in MsgType}
 AIR_TYPES = frozenset({MsgType.META, MsgType.FRAG, MsgType.CALIB, MsgType.MISSION, MsgType.ACK, MsgType.HELLO})
-GROUND_TYPES = frozenset({MsgType.COMMAND, MsgType.HELLO_ACK})
+GROUND_TYPES = frozenset({MsgType.COMMAND, MsgType.HELLO_ACK, MsgType.REPORT})
 
 
 class Header(NamedTuple):

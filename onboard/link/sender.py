@@ -48,6 +48,7 @@ from typing import Any
 import numpy as np
 
 from onboard.camera import CameraModel
+from onboard.link.adapt import ProtectionController, RateController, decode_report
 from onboard.link.auth import KeyEntry
 from onboard.link.bundle import frag_payload_size, fragment_bundle
 from onboard.link.codecs import CodecError, DepthCodec, RgbCodec, best_depth_codec, encode_depth, encode_rgb
@@ -67,7 +68,7 @@ from onboard.link.messages import (
     validate_command,
 )
 from onboard.link.pacing import FrameRateLimiter, QualityController, TokenBucket
-from onboard.link.protocol import MsgType, PacketWriter, ProtocolError, parse_header, verify
+from onboard.link.protocol import GROUND_TYPES, MsgType, PacketWriter, ProtocolError, parse_header, verify
 from onboard.link.session import COMMAND_MAX_AGE_S, AirSession
 from onboard.mission import Mission
 from onboard.perception.types import PipelineDetection
@@ -102,7 +103,10 @@ class LinkConfig:
     gcs: tuple[str, int]
     settings: StreamSettings = field(default_factory=StreamSettings)
     depth_codec: DepthCodec | None = None  # None = best available (codecs.DEPTH_PREFERENCE)
-    fec: bool = True
+    fec: bool | int = True  # True = the default code (RaptorQ, else XOR2D), False = none, or an onboard.link.fec id
+    fec_overhead: float = 0.2  # repair / data fragments before the first REPORT (fixed when not adaptive)
+    fec_max_overhead: float = 0.3  # the adaptive overhead's ceiling
+    adaptive: bool = True  # follow the ground's REPORTs: repair overhead and send rate (onboard.link.adapt)
     metadata_copies: int = 3
     copy_spacing_s: float = 0.006
     calib_period_s: float = 2.0
@@ -110,6 +114,8 @@ class LinkConfig:
     jpeg_min_quality: int = 50  # below this the ground-side classifiers suffer; drop frames instead
     jpeg_max_quality: int = 90
     max_bundle_s: float = 1.5  # never start a bundle that would occupy the link longer than this
+    latency_budget_s: float = 0.2  # adaptive: a bundle longer than this on the link goes without depth ...
+    depth_period_s: float = 2.0  # ... unless no depth went for this long (the ground keeps its range data)
     impair: Impairment | None = None
     bind: tuple[str, int] = ("0.0.0.0", 0)
     sndbuf: int = 4 * 1024 * 1024
@@ -157,6 +163,24 @@ def _resolve(host: str, port: int) -> tuple[int, tuple[Any, ...]]:
     return fam, addr
 
 
+def _open_socket(config: LinkConfig) -> tuple[socket.socket, tuple[Any, ...]]:
+    """The sender's UDP socket (bound, 0.2 s receive timeout) and the ground station's address."""
+    fam, addr = _resolve(*config.gcs)
+    sock = socket.socket(fam, socket.SOCK_DGRAM)
+    with contextlib.suppress(OSError):
+        sock.setsockopt(socket.SOL_SOCKET, socket.SO_SNDBUF, config.sndbuf)
+    sock.bind(config.bind if fam == socket.AF_INET else ("::", config.bind[1]))
+    sock.settimeout(0.2)
+    return sock, addr
+
+
+_COUNTERS = ("frames_submitted", "metadata_records", "metadata_datagrams", "metadata_dropped", "images_sent",
+             "images_skipped_rate", "images_replaced", "images_over_budget", "encode_errors", "datagrams_sent",
+             "bytes_sent", "data_datagrams", "repair_datagrams", "send_errors", "calibration_sent", "mission_sent", "commands_received",
+             "commands_duplicate", "commands_stale", "acks_sent", "rx_auth_failures", "rx_malformed", "rx_replayed",
+             "rx_stale_session", "hellos_sent", "handshakes", "reports_received", "depth_skipped_latency")
+
+
 class LinkSender:
     """Streams to one ground station; see the module docstring."""
 
@@ -187,14 +211,13 @@ class LinkSender:
         self.depth_codec = DepthCodec(config.depth_codec) if config.depth_codec is not None else best_depth_codec()
         self._max_body = self._link.max_body()
         self.frag_size = frag_payload_size(self._max_body)
-        fam, self._gcs_addr = _resolve(*config.gcs)
-        self.sock = socket.socket(fam, socket.SOCK_DGRAM)
-        with contextlib.suppress(OSError):
-            self.sock.setsockopt(socket.SOL_SOCKET, socket.SO_SNDBUF, config.sndbuf)
-        bind = config.bind if fam == socket.AF_INET else ("::", config.bind[1])
-        self.sock.bind(bind)
-        self.sock.settimeout(0.2)
+        self.sock, self._gcs_addr = _open_socket(config)
         self._impair = config.impair
+        self._init_state()
+
+    def _init_state(self) -> None:
+        """Queues, pacing and adaptation state, counters (no I/O)."""
+        config, s = self.config, self._settings
         self._emit_lock = threading.Lock()
         self._lock = threading.Condition()
         self._slot: _Job | None = None
@@ -208,19 +231,20 @@ class LinkSender:
         self._prev_record: bytes | None = None
         self._next_calib = 0.0
         self._calib_burst = 3
-        self._limiter = FrameRateLimiter(self._settings.fps)
-        self._bucket = TokenBucket(self._settings.max_kbps * 125.0)
+        self._limiter = FrameRateLimiter(s.fps)
+        self._bucket = TokenBucket(s.max_kbps * 125.0)
         self._quality = QualityController(config.jpeg_start_quality, config.jpeg_min_quality, config.jpeg_max_quality)
+        self._protect = ProtectionController(config.fec_overhead, rho_max=max(config.fec_overhead,
+                                                                              config.fec_max_overhead))
+        self._rate = RateController(s.max_kbps)
+        self._fps_scale = 1.0  # image-rate reduction when the JPEG quality is at its floor
+        self._last_depth = -1e9  # when depth last went out (monotonic s)
         self._meta_rate = _RateWindow()
         self._tx_rate = _RateWindow()
         self._acks: dict[int, CommandAck] = {}
-        self._counts = dict.fromkeys(
-            ("frames_submitted", "metadata_records", "metadata_datagrams", "metadata_dropped", "images_sent",
-             "images_skipped_rate", "images_replaced", "images_over_budget", "encode_errors", "datagrams_sent",
-             "bytes_sent", "send_errors", "calibration_sent", "mission_sent", "commands_received",
-             "commands_duplicate", "commands_stale", "acks_sent", "rx_auth_failures", "rx_malformed", "rx_replayed",
-             "rx_stale_session", "hellos_sent", "handshakes"), 0)
+        self._counts = dict.fromkeys(_COUNTERS, 0)
         self._last_bundle: dict[str, Any] = {}
+        self._last_report: dict[str, Any] = {}
         self._unbilled = 0
 
     # ------------------------------------------------------------------ lifecycle
@@ -228,6 +252,8 @@ class LinkSender:
         if self._running:
             return self
         self._running = True
+        if self._impair is not None:
+            self._impair.start(self._sendto)
         for target, name in ((self._send_loop, "link-send"), (self._recv_loop, "link-recv")):
             t = threading.Thread(target=target, name=name, daemon=True)
             t.start()
@@ -247,6 +273,7 @@ class LinkSender:
         if self._impair is not None:
             for d in self._impair.poll(force=True):
                 self._sendto(d)
+            self._impair.stop()
         self.sock.close()
 
     def __enter__(self) -> LinkSender:
@@ -286,22 +313,11 @@ class LinkSender:
         with self._lock:
             s = dataclasses.replace(self._settings, **changes)
             self._settings = s
-            self._limiter.set_fps(s.fps)
-            self._bucket.set_rate(s.max_kbps * 125.0)
+            self._limiter.set_fps(s.fps * self._fps_scale)
+            self._rate.set_max(s.max_kbps)
+            self._bucket.set_rate(self._pacing_kbps() * 125.0)
         log.info("stream settings now %s", s)
         return s
-
-    def set_camera(self, camera: CameraModel) -> None:
-        with self._lock:
-            self._camera = camera
-            self._calib_burst = 3
-            self._next_calib = 0.0
-
-    def set_mission(self, mission: Mission) -> None:
-        with self._lock:
-            self._mission = mission
-            self._calib_burst = 3
-            self._next_calib = 0.0
 
     def submit(
         self,
@@ -381,6 +397,10 @@ class LinkSender:
             d["depth_codec"] = self.depth_codec.name
             d["settings"] = dataclasses.asdict(self._settings)
             d["last_bundle"] = dict(self._last_bundle)
+            d["adaptation"] = {"fec_overhead": round(self._protect.overhead(max(1, self._last_bundle.get("data", 150))), 3),
+                               "loss_estimate": self._protect.loss, "burst_estimate": round(self._protect.burst, 2),
+                               "rate_kbps": round(self._bucket.rate * 8 / 1000, 1),
+                               "image_fps": round(self._limiter.fps, 2), "last_report": dict(self._last_report)}
         if self._impair is not None:
             d["impairment"] = dict(self._impair.counts)
         return d
@@ -568,9 +588,8 @@ class LinkSender:
             d = self._pack(MsgType.META, encode_meta([rec]))
             heapq.heappush(self._copies, (now + k * self.config.copy_spacing_s, next(self._tie), d))
 
-    def _send_bundle(self, job: _Job) -> None:
-        s = self._settings
-        q = s.jpeg_quality or self._quality.quality
+    def _encode_images(self, job: _Job, q: int) -> tuple[bytes, bytes]:
+        """``(depth blob, JPEG)`` of a frame (empty when not wanted or on a codec error, logged)."""
         depth_blob = rgb_blob = b""
         try:
             if job.depth is not None:
@@ -581,22 +600,43 @@ class LinkSender:
             self._counts["encode_errors"] += 1
             log.error("frame %d: cannot encode images (%s); sending metadata only", job.frame_id, exc)
             depth_blob = rgb_blob = b""
+        return depth_blob, rgb_blob
+
+    def _fit_budget(self, depth_blob: bytes, rgb_blob: bytes, overhead: float) -> tuple[bytes, bytes]:
+        """Drop depth (then everything) when the bundle would occupy the link longer than ``max_bundle_s``."""
         total = len(depth_blob) + len(rgb_blob)
-        rate = self._bucket.rate
-        budget_s = self.config.max_bundle_s
-        if total and total * 1.2 / rate > budget_s and rgb_blob and len(rgb_blob) * 1.2 / rate <= budget_s:
-            depth_blob = b""  # depth alone does not fit the cap this frame: colour only
+        rate, budget_s, grow = self._bucket.rate, self.config.max_bundle_s, 1.05 + overhead
+        now = time.monotonic()
+        if (self.config.adaptive and depth_blob and rgb_blob and total * grow / rate > self.config.latency_budget_s
+                and now - self._last_depth < self.config.depth_period_s):
+            self._counts["depth_skipped_latency"] += 1
+            return b"", rgb_blob
+        if depth_blob:
+            self._last_depth = now
+        if total and total * grow / rate > budget_s and rgb_blob and len(rgb_blob) * grow / rate <= budget_s:
             self._counts["images_over_budget"] += 1
-        elif total and total * 1.2 / rate > budget_s:
-            depth_blob = rgb_blob = b""
+            return b"", rgb_blob  # depth alone does not fit the cap this frame: colour only
+        if total and total * grow / rate > budget_s:
             self._counts["images_over_budget"] += 1
+            return b"", b""
+        return depth_blob, rgb_blob
+
+    def _send_bundle(self, job: _Job) -> None:
+        q = self._settings.jpeg_quality or self._quality.quality
+        depth_blob, rgb_blob = self._encode_images(job, q)
+        total = len(depth_blob) + len(rgb_blob)
+        n_data = -(-total // self.frag_size)
+        overhead = self._protect.overhead(n_data) if self.config.adaptive else self.config.fec_overhead
+        depth_blob, rgb_blob = self._fit_budget(depth_blob, rgb_blob, overhead)
         parts = (PART_DEPTH if depth_blob else 0) | (PART_RGB if rgb_blob else 0)
         self._send_meta(job, parts)
         if not parts:
             self._adapt(total, q)
             return
         bodies = fragment_bundle(job.frame_id, job.t_sensor, self.depth_codec if depth_blob else 0, depth_blob,
-                                 RgbCodec.JPEG if rgb_blob else 0, rgb_blob, self.frag_size, self.config.fec)
+                                 RgbCodec.JPEG if rgb_blob else 0, rgb_blob, self.frag_size, self.config.fec,
+                                 overhead)
+        n_data = -(-(len(depth_blob) + len(rgb_blob)) // self.frag_size)
         sent = 0
         for i, body in enumerate(bodies):
             if not self._running:
@@ -608,18 +648,29 @@ class LinkSender:
                 self._service()
         self._bill()
         self._counts["images_sent"] += 1
+        self._counts["repair_datagrams"] += len(bodies) - n_data
+        self._counts["data_datagrams"] += n_data
         self._last_bundle = {"frame": job.frame_id, "depth_bytes": len(depth_blob), "rgb_bytes": len(rgb_blob),
-                             "datagrams": len(bodies), "bytes": sent, "jpeg_quality": q}
+                             "datagrams": len(bodies), "data": n_data, "repair": len(bodies) - n_data,
+                             "bytes": sent, "jpeg_quality": q}
         self._adapt(sent, q)
 
     def _adapt(self, sent: int, q: int) -> None:
-        """Move the JPEG quality so that one image frame fits its share of the cap."""
+        """JPEG quality so that one image frame fits its share of the rate; fewer frames at the quality floor."""
         s = self._settings
-        if s.jpeg_quality is not None:
+        avail = max(0.0, self._bucket.rate - self._meta_rate.rate(time.monotonic()))
+        share = avail / max(0.1, s.fps * self._fps_scale)
+        if s.jpeg_quality is None:
+            self._quality.update(sent, share)
+        if not self.config.adaptive:
             return
-        now = time.monotonic()
-        avail = max(0.0, self._bucket.rate - self._meta_rate.rate(now))
-        self._quality.update(sent, avail / max(0.1, s.fps))
+        floor = s.jpeg_quality is not None or self._quality.quality <= self._quality.q_min
+        if sent > 1.05 * share and floor:
+            self._fps_scale = max(0.05, self._fps_scale * max(0.5, share / sent))
+        elif sent < 0.8 * share and self._fps_scale < 1.0:
+            self._fps_scale = min(1.0, self._fps_scale * 1.1)
+        with self._lock:
+            self._limiter.set_fps(s.fps * self._fps_scale)
 
     # ------------------------------------------------------------------ commands
     def _recv_loop(self) -> None:
@@ -648,7 +699,7 @@ class LinkSender:
         except ProtocolError:
             self._counts["rx_malformed"] += 1
             return
-        if not h.from_ground or h.type not in (MsgType.COMMAND, MsgType.HELLO_ACK) or h.vehicle_id != self.vehicle_id:
+        if not h.from_ground or h.type not in GROUND_TYPES or h.vehicle_id != self.vehicle_id:
             self._counts["rx_malformed"] += 1
             return
         if self.key is not None:
@@ -664,6 +715,9 @@ class LinkSender:
         verdict = self._link.accept_ground(h)
         if verdict != "ok":
             self._counts["rx_stale_session" if verdict == "stale" else "rx_replayed"] += 1
+            return
+        if h.type is MsgType.REPORT:
+            self._on_report(h.body)
             return
         try:
             cmd = decode_command(h.body)
@@ -687,6 +741,29 @@ class LinkSender:
                 self._acks.pop(next(iter(self._acks)))
         self._emit(self._pack(MsgType.ACK, encode_ack(ack)))
         self._counts["acks_sent"] += 1
+
+    def _on_report(self, body: memoryview) -> None:
+        """Adapt repair overhead and send rate to the ground's measurements (onboard.link.adapt)."""
+        try:
+            rep = decode_report(body)
+        except ProtocolError:
+            self._counts["rx_malformed"] += 1
+            return
+        self._counts["reports_received"] += 1
+        with self._lock:
+            self._last_report = {"loss": round(rep.loss, 4), "mean_burst": round(rep.mean_burst, 2),
+                                 "delivered_kbps": round(rep.delivered_kbps, 1),
+                                 "queue_delay_ms": round(rep.queue_delay_ms, 1)}
+            if not self.config.adaptive:
+                return
+            self._protect.update(rep)
+            self._rate.update(rep, self._tx_rate.rate(time.monotonic()) * 8 / 1000)
+            self._bucket.set_rate(self._pacing_kbps() * 125.0)
+
+    def _pacing_kbps(self) -> float:
+        """The token bucket's rate: the operator's cap, or below it what the link delivers (adaptive)."""
+        cap = self._settings.max_kbps
+        return min(cap, self._rate.rate_kbps) if self.config.adaptive else cap
 
     def _on_hello_ack(self, h: Any) -> None:
         try:
