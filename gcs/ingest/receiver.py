@@ -113,7 +113,7 @@ class ReceiverConfig:
     tick_s: float = 0.02
     command_retry_s: float = 0.25
     command_timeout_s: float = 5.0
-    report_s: float = 0.25  # REPORT (loss, bursts, delivered rate, queueing delay) to each aircraft; 0 = never
+    report_s: float = 0.2  # REPORT (loss, bursts, delivered rate, queueing delay) to each aircraft; 0 = never
 
 
 @dataclass

@@ -1,6 +1,6 @@
 """Adaptive protection and rate of the sender from the ground station's REPORTs (docs/protocol.md §7.1).
 
-The ground station measures, per report window (~0.25 s), the datagrams it received and lost
+The ground station measures, per report window (0.2 s), the datagrams it received and lost
 (sequence gaps), the number of loss runs (so the mean burst length), the delivered payload
 rate and the queueing delay (one-way transit of first metadata copies minus its minimum over
 10 s: the clock offset cancels). From that the aircraft sets:
@@ -17,15 +17,20 @@ rate and the queueing delay (one-way transit of first metadata copies minus its 
   ``[rho_min, rho_max]`` (5 %, 30 %: beyond that the bits buy more as a lower image rate).
 * **Send rate** (:class:`RateController`), delay-based in the spirit of GCC (over-use is a
   growing queue, not a loss: radio loss is the FEC's job) with BBR's bottleneck estimate
-  (the maximum delivered rate of the last 10 reports): queueing delay above ``high_ms`` (50 ms)
-  in two consecutive reports (one late report is a scheduling stall of either end, not a queue)
-  -> rate = ``0.85 x`` the bottleneck estimate's send-side equivalent (delivered / (1 - loss));
+  (the maximum delivered rate of the last 10 reports, 2 s): queueing delay above ``high_ms`` (50 ms)
+  in two consecutive reports, or above ``2 high_ms`` in one (one slightly late report is a
+  scheduling stall of either end, not a queue) -> rate = ``0.75 x`` the bottleneck estimate, which
+  drains the standing queue (BBR's drain phase) before probing resumes;
   below ``low_ms`` (20 ms) -> probe up by 2 % + 16 kbit/s per report (~8 %/s, GCC's pace), up to the operator's
   ``max_kbps``; in between hold. A queue that is already full shows no *growing* delay (its
-  minimum is inflated too), so BBR's drain rule comes first: when the bottleneck estimate
-  is below 80 % of what the aircraft itself sent over the last 2 s (radio loss alone costs
+  minimum is inflated too), so a delivery check comes first: when the bottleneck estimate
+  is below 80 % of what the aircraft itself sent over the last 0.5 s (radio loss alone costs
   ``loss``; more is a bottleneck dropping), the rate drops to 90 % of the bottleneck estimate
-  at once -- one report after the link narrows. Over-use is ``high_ms`` = 50 ms. Never below ``min_kbps`` (metadata must fit).
+  at once -- one report after the link narrows. Over-use is ``high_ms`` = 50 ms.
+  **Start-up** (BBR's): the rate starts at ``start_kbps`` (2 Mbit/s, below what Wi-Fi at range or a
+  COFDM radio carries, or the operator's cap if lower) and doubles every report until the first
+  over-use or delivery shortfall (or the cap): 20 Mbit/s in 0.7 s, so a narrow link is found
+  with one report's worth of overshoot instead of a full second of drops. Never below ``min_kbps`` (metadata must fit).
   The JPEG quality controller (onboard.link.pacing) then sizes images to the new rate, and
   when the quality sits at its floor the image rate drops (``LinkSender._adapt``).
 """
@@ -117,31 +122,40 @@ class ProtectionController:
 class RateController:
     """Pacing rate, kbit/s, from delivered rate and queueing delay (see module doc)."""
 
-    def __init__(self, max_kbps: float, min_kbps: float = 256.0, high_ms: float = 50.0, low_ms: float = 20.0):
+    def __init__(self, max_kbps: float, min_kbps: float = 256.0, high_ms: float = 50.0, low_ms: float = 20.0,
+                 start_kbps: float = 2000.0):
         self.max_kbps = max_kbps
         self.min_kbps = min_kbps
         self.high_ms, self.low_ms = high_ms, low_ms
-        self.rate_kbps = max_kbps
-        self._delivered: deque[float] = deque(maxlen=10)
+        self.rate_kbps = min(max_kbps, start_kbps)
+        self.startup = True
+        self._delivered: deque[float] = deque(maxlen=10)  # 2 s of reports at 0.2 s
         self._overuse = 0  # consecutive reports over high_ms
 
     def set_max(self, max_kbps: float) -> None:
         self.max_kbps = max_kbps
-        self.rate_kbps = min(self.rate_kbps, max_kbps) if self._delivered else max_kbps
+        self.rate_kbps = min(self.rate_kbps, max_kbps)
 
     def update(self, report: LinkReport, sent_kbps: float | None = None) -> float:
-        """New pacing rate from a report and the aircraft's own send rate (kbit/s, last 2 s)."""
+        """New pacing rate from a report and the aircraft's own send rate (kbit/s, last 0.5 s)."""
         self._delivered.append(report.delivered_kbps)
         if report.received + report.lost < 5:
             return self.rate_kbps
         btl = max(self._delivered)
-        self._overuse = self._overuse + 1 if report.queue_delay_ms > self.high_ms else 0
-        draining = sent_kbps is not None and len(self._delivered) >= 2 and btl < 0.8 * sent_kbps
-        if draining:
-            self.rate_kbps = min(self.rate_kbps, 0.9 * btl)
-        elif self._overuse >= 2:
-            self.rate_kbps = min(self.rate_kbps, 0.85 * btl / max(0.1, 1.0 - report.loss))
-        elif report.queue_delay_ms < self.low_ms:
+        delay = report.queue_delay_ms
+        self._overuse = self._overuse + 1 if delay > self.high_ms else 0
+        short = sent_kbps is not None and len(self._delivered) >= 2 and btl < 0.8 * sent_kbps
+        overuse = self._overuse >= 2 or delay > 2 * self.high_ms
+        if short:
+            self.rate_kbps = min(self.rate_kbps, 0.9 * btl)  # the link carries less than we send
+        if overuse:
+            self.rate_kbps = min(self.rate_kbps, 0.75 * btl)  # drain the standing queue
+        if short or overuse:
+            self.startup = False
+        elif self.startup and delay < self.high_ms:
+            self.rate_kbps *= 2.0
+            self.startup = self.rate_kbps < self.max_kbps
+        elif delay < self.low_ms:
             self.rate_kbps = self.rate_kbps * 1.02 + 16.0
         self.rate_kbps = float(min(self.max_kbps, max(self.min_kbps, self.rate_kbps)))
         return self.rate_kbps

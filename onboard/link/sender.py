@@ -241,6 +241,7 @@ class LinkSender:
         self._last_depth = -1e9  # when depth last went out (monotonic s)
         self._meta_rate = _RateWindow()
         self._tx_rate = _RateWindow()
+        self._ctl_rate = _RateWindow(0.5)  # the rate controller's view of what we send
         self._acks: dict[int, CommandAck] = {}
         self._counts = dict.fromkeys(_COUNTERS, 0)
         self._last_bundle: dict[str, Any] = {}
@@ -444,7 +445,9 @@ class LinkSender:
         n, self._unbilled = self._unbilled, 0
         if not n:
             return
-        self._tx_rate.add(n, time.monotonic())
+        now = time.monotonic()
+        self._tx_rate.add(n, now)
+        self._ctl_rate.add(n, now)
         delay = self._bucket.consume(n)
         if delay > 0:
             time.sleep(delay)
@@ -757,7 +760,7 @@ class LinkSender:
             if not self.config.adaptive:
                 return
             self._protect.update(rep)
-            self._rate.update(rep, self._tx_rate.rate(time.monotonic()) * 8 / 1000)
+            self._rate.update(rep, self._ctl_rate.rate(time.monotonic()) * 8 / 1000)
             self._bucket.set_rate(self._pacing_kbps() * 125.0)
 
     def _pacing_kbps(self) -> float:
