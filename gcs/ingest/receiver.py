@@ -483,7 +483,7 @@ class Receiver:
             if v.session is None or v.addr is None or self._transport is None:
                 continue
             w = v.stats.report_window(now)
-            rep = LinkReport(w["window_ms"], w["received"], w["lost"], w["bursts"], w["kbps"], w["queue_delay_ms"],
+            rep = LinkReport(w["window_ms"], w["received"], w["lost"], w["bursts"], w["kbps_2s"], w["queue_delay_ms"],
                              w["complete"], w["incomplete"], w["rescued"])
             try:
                 self._transport.sendto(self._writer(v).pack(MsgType.REPORT, encode_report(rep)), v.addr)

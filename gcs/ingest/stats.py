@@ -122,7 +122,8 @@ class VehicleStats:
         delay = 0.0
         if self.w_transit and self._transit_min:
             delay = max(0.0, float(np.median(self.w_transit)) - min(t for _, t in self._transit_min))
-        out = dict(w, window_ms=int(span * 1000), kbps=w["bytes"] * 8 / 1000 / span, queue_delay_ms=delay * 1000)
+        out = dict(w, window_ms=int(span * 1000), kbps=w["bytes"] * 8 / 1000 / span, queue_delay_ms=delay * 1000,
+                   kbps_2s=self._bytes.per_second(now) * 8 / 1000)
         self._report_reset(now)
         return out
 

@@ -18,19 +18,24 @@ rate and the queueing delay (one-way transit of first metadata copies minus its 
 * **Send rate** (:class:`RateController`), delay-based in the spirit of GCC (over-use is a
   growing queue, not a loss: radio loss is the FEC's job) with BBR's bottleneck estimate
   (the maximum delivered rate of the last 10 reports, 2 s): queueing delay above ``high_ms`` (50 ms)
-  in two consecutive reports, or above ``2 high_ms`` in one (one slightly late report is a
-  scheduling stall of either end, not a queue) -> rate = ``0.75 x`` the bottleneck estimate, which
+  in two consecutive reports (one late report is a scheduling stall of either end, not a
+  queue), while the aircraft sends at >= 70 % of its pacing rate (an app-limited sender far below
+  its rate did not build that queue: a ground station busy decoding delays its receive loop and
+  shows the same "delay" -- measured on the CLI recorder test) -> rate = ``0.75 x`` the bottleneck estimate, which
   drains the standing queue (BBR's drain phase) before probing resumes;
   below ``low_ms`` (20 ms) -> probe up by 2 % + 16 kbit/s per report (~8 %/s, GCC's pace), up to the operator's
   ``max_kbps``; in between hold. A queue that is already full shows no *growing* delay (its
   minimum is inflated too), so a delivery check comes first: when the bottleneck estimate
-  is below 80 % of what the aircraft itself sent over the last 0.5 s (radio loss alone costs
-  ``loss``; more is a bottleneck dropping), the rate drops to 90 % of the bottleneck estimate
+  is below 60 % of what the aircraft itself sent over the same 2 s (radio loss alone, up to
+  ~30 %, and the two windows' misalignment of one report for bursty frames cost less; more is a
+  bottleneck dropping) *and* the report's loss exceeds 30 % (datagrams not yet counted by a busy
+  ground station are late, not lost: no false alarm), the rate drops to 90 % of the bottleneck estimate
   at once -- one report after the link narrows. Over-use is ``high_ms`` = 50 ms.
-  **Start-up** (BBR's): the rate starts at ``start_kbps`` (2 Mbit/s, below what Wi-Fi at range or a
-  COFDM radio carries, or the operator's cap if lower) and doubles every report until the first
-  over-use or delivery shortfall (or the cap): 20 Mbit/s in 0.7 s, so a narrow link is found
-  with one report's worth of overshoot instead of a full second of drops. Never below ``min_kbps`` (metadata must fit).
+  **Start-up**: the rate starts at ``start_kbps`` (default: the operator's cap, as link v2 did --
+  the first frames of a short recording must not wait for the link to be measured) and, when
+  that is lower, doubles every report (BBR's start-up) until the first over-use or delivery
+  shortfall or the cap. From the cap, a narrower link is found by the delivery check in one
+  report (0.2 s + a round trip; what was sent meanwhile overflows the bottleneck's queue). Never below ``min_kbps`` (metadata must fit).
   The JPEG quality controller (onboard.link.pacing) then sizes images to the new rate, and
   when the quality sits at its floor the image rate drops (``LinkSender._adapt``).
 """
@@ -57,7 +62,7 @@ class LinkReport:
     received: int  # u32: datagrams received in the window
     lost: int  # u32: datagrams lost in the window (sequence gaps, late arrivals subtracted)
     bursts: int  # u32: loss runs in the window
-    delivered_kbps: float  # f32: UDP payload received, kbit/s
+    delivered_kbps: float  # f32: UDP payload received over the last 2 s (or since the session began), kbit/s
     queue_delay_ms: float  # f32: transit of first metadata copies minus its 10 s minimum, ms
     frames_complete: int  # u32: frames finished complete in the window
     frames_incomplete: int  # u32: frames finished with images missing
@@ -123,11 +128,11 @@ class RateController:
     """Pacing rate, kbit/s, from delivered rate and queueing delay (see module doc)."""
 
     def __init__(self, max_kbps: float, min_kbps: float = 256.0, high_ms: float = 50.0, low_ms: float = 20.0,
-                 start_kbps: float = 2000.0):
+                 start_kbps: float | None = None):
         self.max_kbps = max_kbps
         self.min_kbps = min_kbps
         self.high_ms, self.low_ms = high_ms, low_ms
-        self.rate_kbps = min(max_kbps, start_kbps)
+        self.rate_kbps = max_kbps if start_kbps is None else min(max_kbps, start_kbps)
         self.startup = True
         self._delivered: deque[float] = deque(maxlen=10)  # 2 s of reports at 0.2 s
         self._overuse = 0  # consecutive reports over high_ms
@@ -137,15 +142,17 @@ class RateController:
         self.rate_kbps = min(self.rate_kbps, max_kbps)
 
     def update(self, report: LinkReport, sent_kbps: float | None = None) -> float:
-        """New pacing rate from a report and the aircraft's own send rate (kbit/s, last 0.5 s)."""
+        """New pacing rate from a report and the aircraft's own send rate (kbit/s, last 2 s)."""
         self._delivered.append(report.delivered_kbps)
         if report.received + report.lost < 5:
             return self.rate_kbps
         btl = max(self._delivered)
         delay = report.queue_delay_ms
         self._overuse = self._overuse + 1 if delay > self.high_ms else 0
-        short = sent_kbps is not None and len(self._delivered) >= 2 and btl < 0.8 * sent_kbps
-        overuse = self._overuse >= 2 or delay > 2 * self.high_ms
+        short = (sent_kbps is not None and len(self._delivered) >= 2 and btl < 0.6 * sent_kbps
+                 and report.loss > 0.3)
+        app_limited = sent_kbps is not None and sent_kbps < 0.7 * self.rate_kbps
+        overuse = self._overuse >= 2 and not app_limited
         if short:
             self.rate_kbps = min(self.rate_kbps, 0.9 * btl)  # the link carries less than we send
         if overuse:

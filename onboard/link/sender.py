@@ -150,9 +150,13 @@ class _RateWindow:
             self._buckets.popleft()
 
     def rate(self, now: float) -> float:
+        """Bytes/s over the window, or over the time since the first sample when that is shorter."""
         while self._buckets and self._buckets[0][0] < now - self.window:
             self._buckets.popleft()
-        return sum(b[1] for b in self._buckets) / self.window
+        if not self._buckets:
+            return 0.0
+        span = min(self.window, max(0.25, now - self._buckets[0][0]))
+        return sum(b[1] for b in self._buckets) / span
 
 
 def _resolve(host: str, port: int) -> tuple[int, tuple[Any, ...]]:
@@ -241,7 +245,6 @@ class LinkSender:
         self._last_depth = -1e9  # when depth last went out (monotonic s)
         self._meta_rate = _RateWindow()
         self._tx_rate = _RateWindow()
-        self._ctl_rate = _RateWindow(0.5)  # the rate controller's view of what we send
         self._acks: dict[int, CommandAck] = {}
         self._counts = dict.fromkeys(_COUNTERS, 0)
         self._last_bundle: dict[str, Any] = {}
@@ -447,7 +450,6 @@ class LinkSender:
             return
         now = time.monotonic()
         self._tx_rate.add(n, now)
-        self._ctl_rate.add(n, now)
         delay = self._bucket.consume(n)
         if delay > 0:
             time.sleep(delay)
@@ -760,7 +762,7 @@ class LinkSender:
             if not self.config.adaptive:
                 return
             self._protect.update(rep)
-            self._rate.update(rep, self._ctl_rate.rate(time.monotonic()) * 8 / 1000)
+            self._rate.update(rep, self._tx_rate.rate(time.monotonic()) * 8 / 1000)
             self._bucket.set_rate(self._pacing_kbps() * 125.0)
 
     def _pacing_kbps(self) -> float:

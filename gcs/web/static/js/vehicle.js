@@ -56,6 +56,38 @@ export function readLink(s) {
   };
 }
 
+/** Issue 22: loss bursts, the erasure code and repair overhead in use, frames rescued by FEC (gcs.ingest stats). */
+export function readLinkProtection(s) {
+  s = s || {};
+  const code = typeof s.fec_code === 'string' ? s.fec_code : null;
+  const ovh = num(pick(s, 'repair_overhead_pct'));
+  return {
+    burst: num(pick(s, 'mean_burst')),
+    fec: code === null ? null : code === 'none' ? 'none' : `${code}${ovh === null ? '' : ` +${ovh.toFixed(0)} %`}`,
+    rescued: num(pick(s, 'frames_rescued')),
+  };
+}
+
+/** Adds its rows to the link panel's list (after Loss) once, then fills them. */
+function renderLinkProtection(s) {
+  const loss = document.getElementById('link-loss');
+  if (!loss || !loss.parentElement) return;
+  const rows = [['link-burst', 'Mean burst'], ['link-fec', 'FEC'], ['link-rescued', 'Rescued by FEC']];
+  let after = loss;
+  for (const [id, label] of rows) {
+    let dd = document.getElementById(id);
+    if (!dd) {
+      dd = el('dd', { id, class: 'mono', text: '—' });
+      after.after(el('dt', { text: label }), dd);
+    }
+    after = dd;
+  }
+  const p = readLinkProtection(s);
+  setText('link-burst', fmt(p.burst, 1, 'pkts'));
+  setText('link-fec', p.fec ?? '—');
+  setText('link-rescued', p.rescued === null ? '—' : `${p.rescued} frames`);
+}
+
 const NAV_PILL = { following: 'pill-ok', turning: 'pill-info', loitering: 'pill-warn', loiter: 'pill-warn', lost: 'pill-danger', searching: 'pill-warn' };
 
 export class VehiclePanel {
@@ -166,6 +198,7 @@ export class VehiclePanel {
     setText('link-loss', fmt(l.loss, 1, '%'));
     setText('link-latency', fmt(l.latency, 0, 'ms'));
     setText('link-kbps', fmt(l.kbps, 0, 'kbit/s'));
+    renderLinkProtection(s);
   }
 
   async send(command, args = {}) {
