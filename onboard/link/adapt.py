@@ -28,8 +28,9 @@ rate and the queueing delay (one-way transit of first metadata copies minus its 
   minimum is inflated too), so a delivery check comes first: when the bottleneck estimate
   is below 60 % of what the aircraft itself sent over the same 2 s (radio loss alone, up to
   ~30 %, and the two windows' misalignment of one report for bursty frames cost less; more is a
-  bottleneck dropping) *and* the report's loss exceeds 30 % (datagrams not yet counted by a busy
-  ground station are late, not lost: no false alarm), the rate drops to 90 % of the bottleneck estimate
+  bottleneck dropping) *and* the report's loss exceeds 40 % over at least 50 datagrams (datagrams
+  not yet counted by a busy ground station are late, not lost; a Gilbert-Elliott burst of mean 5
+  in a 10 %-loss channel rarely takes 40 % of 50: no false alarm), the rate drops to 90 % of the bottleneck estimate
   at once -- one report after the link narrows. Over-use is ``high_ms`` = 50 ms.
   **Start-up**: the rate starts at ``start_kbps`` (default: the operator's cap, as link v2 did --
   the first frames of a short recording must not wait for the link to be measured) and, when
@@ -150,7 +151,7 @@ class RateController:
         delay = report.queue_delay_ms
         self._overuse = self._overuse + 1 if delay > self.high_ms else 0
         short = (sent_kbps is not None and len(self._delivered) >= 2 and btl < 0.6 * sent_kbps
-                 and report.loss > 0.3)
+                 and report.loss > 0.4 and report.received + report.lost >= 50)
         app_limited = sent_kbps is not None and sent_kbps < 0.7 * self.rate_kbps
         overuse = self._overuse >= 2 and not app_limited
         if short:

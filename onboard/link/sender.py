@@ -615,7 +615,7 @@ class LinkSender:
         if (self.config.adaptive and depth_blob and rgb_blob and total * grow / rate > self.config.latency_budget_s
                 and now - self._last_depth < self.config.depth_period_s):
             self._counts["depth_skipped_latency"] += 1
-            return b"", rgb_blob
+            depth_blob, total = b"", len(rgb_blob)
         if depth_blob:
             self._last_depth = now
         if total and total * grow / rate > budget_s and rgb_blob and len(rgb_blob) * grow / rate <= budget_s:
