@@ -304,6 +304,8 @@ def run_stream(npz: Path, key_path: Path, fps: float, seconds: float, impair: st
         "late_submits": sent["late_submits"],
         "sender_cpu_ms_per_frame": 1000.0 * sent["cpu_s"] / n,
         "receiver_cpu_ms_per_frame": 1000.0 * st["receiver_cpu_s"] / n,
+        "sender_cpu_ms_per_image": 1000.0 * sent["cpu_s"] / max(1, sent["images_sent"]),
+        "receiver_cpu_ms_per_image": 1000.0 * st["receiver_cpu_s"] / max(1, sent["images_sent"]),
         "receiver": {k: v[k] for k in ("datagrams_received", "datagrams_lost", "replayed", "auth_failures",
                                        "malformed", "frames_dropped_slow", "frames_incomplete")},
         "impairment": sent.get("impairment"),
@@ -331,7 +333,7 @@ def _bench_stream(frames: list[Frame], seconds: float, tmp: Path, codes: list[in
     out: dict[str, Any] = {}
     print(f"\n== one vehicle, 30 frames/s over loopback UDP for {seconds:g} s (sender in its own process)")
     print(f"{'code':8s} {'case':20s} {'complete':>9s} {'of sent':>8s} {'metadata':>9s} {'loss':>6s} {'ovh':>6s} "
-          f"{'rescued':>7s} {'Mbit/s':>7s} {'lat p50/p95 ms':>15s} {'CPU ms/frame tx/rx':>18s}")
+          f"{'rescued':>7s} {'Mbit/s':>7s} {'lat p50/p95 ms':>15s} {'CPU ms/frame tx/rx':>18s} {'per image':>11s}")
     for code in codes:
         for name, imp, cap in STREAM_CASES:
             r = run_stream(npz, key_path, 30.0, seconds, imp, cap, code)
@@ -339,7 +341,8 @@ def _bench_stream(frames: list[Frame], seconds: float, tmp: Path, codes: list[in
             print(f"{CODE_NAMES[code]:8s} {name:20s} {r['complete_pct']:8.2f}% {r['complete_of_sent_pct']:7.2f}% "
                   f"{r['metadata_pct']:8.2f}% {r['loss_pct']:5.2f}% {r['overhead_pct']:5.1f}% {r['frames_rescued']:7d} "
                   f"{r['mbps']:7.1f} {r['latency_ms_p50'] or 0:7.1f}/{r['latency_ms_p95'] or 0:<7.1f} "
-                  f"{r['sender_cpu_ms_per_frame']:8.2f}/{r['receiver_cpu_ms_per_frame']:.2f}")
+                  f"{r['sender_cpu_ms_per_frame']:8.2f}/{r['receiver_cpu_ms_per_frame']:.2f} "
+                  f"{r['sender_cpu_ms_per_image']:6.2f}/{r['receiver_cpu_ms_per_image']:.2f}")
     print("targets (#22): uncapped, 10 % independent >= 99 % complete, GE 10 %/5 >= 95 %, overhead <= 30 %, "
           "metadata >= 99.9 %, 1 % = 100 %; 4 Mbit/s + GE: >= 90 % of sent complete, latency p95 <= 300 ms; "
           "CPU per frame at 1 % <= 1.5x link v2's (bench/bench_link.py at e53d273.. d5a0d25)")

@@ -150,7 +150,7 @@ class RateController:
         btl = max(self._delivered)
         delay = report.queue_delay_ms
         self._overuse = self._overuse + 1 if delay > self.high_ms else 0
-        short = (sent_kbps is not None and len(self._delivered) >= 2 and btl < 0.6 * sent_kbps
+        short = (sent_kbps is not None and btl < 0.6 * sent_kbps
                  and report.loss > 0.4 and report.received + report.lost >= 50)
         app_limited = sent_kbps is not None and sent_kbps < 0.7 * self.rate_kbps
         overuse = self._overuse >= 2 and not app_limited

@@ -115,7 +115,8 @@ class LinkConfig:
     jpeg_max_quality: int = 90
     max_bundle_s: float = 1.5  # never start a bundle that would occupy the link longer than this
     latency_budget_s: float = 0.2  # adaptive: a bundle longer than this on the link goes without depth ...
-    depth_period_s: float = 2.0  # ... unless no depth went for this long (the ground keeps its range data)
+    depth_every_images: int = 25  # ... unless the last 25 image frames had none: <= 4 % of image frames are
+    #                               over the budget, so the latency p95 is the colour frames' (the ground keeps depth)
     impair: Impairment | None = None
     bind: tuple[str, int] = ("0.0.0.0", 0)
     sndbuf: int = 4 * 1024 * 1024
@@ -242,7 +243,7 @@ class LinkSender:
                                                                               config.fec_max_overhead))
         self._rate = RateController(s.max_kbps)
         self._fps_scale = 1.0  # image-rate reduction when the JPEG quality is at its floor
-        self._last_depth = -1e9  # when depth last went out (monotonic s)
+        self._images_since_depth = 1 << 30  # image frames sent since the last one with depth
         self._meta_rate = _RateWindow()
         self._tx_rate = _RateWindow()
         self._acks: dict[int, CommandAck] = {}
@@ -611,13 +612,11 @@ class LinkSender:
         """Drop depth (then everything) when the bundle would occupy the link longer than ``max_bundle_s``."""
         total = len(depth_blob) + len(rgb_blob)
         rate, budget_s, grow = self._bucket.rate, self.config.max_bundle_s, 1.05 + overhead
-        now = time.monotonic()
         if (self.config.adaptive and depth_blob and rgb_blob and total * grow / rate > self.config.latency_budget_s
-                and now - self._last_depth < self.config.depth_period_s):
+                and self._images_since_depth < self.config.depth_every_images):
             self._counts["depth_skipped_latency"] += 1
             depth_blob, total = b"", len(rgb_blob)
-        if depth_blob:
-            self._last_depth = now
+        self._images_since_depth = 0 if depth_blob else self._images_since_depth + 1
         if total and total * grow / rate > budget_s and rgb_blob and len(rgb_blob) * grow / rate <= budget_s:
             self._counts["images_over_budget"] += 1
             return b"", rgb_blob  # depth alone does not fit the cap this frame: colour only
