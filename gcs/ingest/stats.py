@@ -122,6 +122,7 @@ class VehicleStats:
         delay = 0.0
         if self.w_transit and self._transit_min:
             delay = max(0.0, float(np.median(self.w_transit)) - min(t for _, t in self._transit_min))
+        w["bursts"] = min(w["bursts"], w["lost"])  # gaps filled by late datagrams are no bursts
         out = dict(w, window_ms=int(span * 1000), kbps=w["bytes"] * 8 / 1000 / span, queue_delay_ms=delay * 1000,
                    kbps_2s=self._bytes.per_second(now) * 8 / 1000)
         self._report_reset(now)
@@ -182,7 +183,10 @@ class VehicleStats:
         d["datagrams_lost"] = lost
         seen = lost + d["datagrams_received"]
         d["loss_pct"] = round(100.0 * lost / seen, 3) if seen else 0.0
-        d["mean_burst"] = round(lost / d["loss_bursts"], 2) if d["loss_bursts"] else None
+        # a gap later filled by a reordered datagram counted as a burst: never more bursts than losses
+        bursts = min(d["loss_bursts"], lost)
+        d["loss_bursts"] = bursts
+        d["mean_burst"] = round(lost / bursts, 2) if bursts else None
         d["fec_code"] = self.fec_code
         d["repair_overhead_pct"] = round(100.0 * self.repair_overhead, 1)
         d["kbps"] = round(self._bytes.per_second(now) * 8 / 1000, 1)
