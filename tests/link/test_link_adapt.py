@@ -163,3 +163,24 @@ def test_bottleneck_with_queue_and_jitter_over_udp(qvga_frames, key1) -> None:
     assert sent["reports_received"] > 5
     assert sent["adaptation"]["rate_kbps"] < 10_000  # followed the bottleneck down (it cannot deliver 20)
     _check(qvga_frames, sent, v, got, 0.70)
+
+
+def test_a_report_outside_the_current_session_changes_nothing(key1) -> None:
+    """A recorded or forged REPORT (other session, wrong key, wrong direction) never moves the controllers."""
+    from onboard.link.protocol import MsgType, PacketWriter
+
+    link = LinkSender(LinkConfig(gcs=("127.0.0.1", 9), settings=StreamSettings(max_kbps=8000)), key=key1)
+    try:
+        body = encode_report(_report(100, 900, 10, kbps=100.0, delay=900.0))
+        stale = PacketWriter("uav1", key1.key_id, key1.key, from_ground=True, session=7, peer=8)
+        link._on_datagram(stale.pack(MsgType.REPORT, body), ("127.0.0.1", 9))
+        other = PacketWriter("uav1", key1.key_id, b"x" * 32, from_ground=True, session=7, peer=8)
+        link._on_datagram(other.pack(MsgType.REPORT, body), ("127.0.0.1", 9))
+        up = PacketWriter("uav1", key1.key_id, key1.key, from_ground=False, session=7, peer=8)
+        link._on_datagram(up.pack(MsgType.REPORT, body), ("127.0.0.1", 9))
+        s = link.stats()
+        assert s["reports_received"] == 0
+        assert s["rx_stale_session"] == 1 and s["rx_auth_failures"] == 1 and s["rx_malformed"] == 1
+        assert s["adaptation"]["loss_estimate"] is None and s["adaptation"]["rate_kbps"] == 8000
+    finally:
+        link.close()
