@@ -469,6 +469,8 @@ class Receiver:
             if self.config.report_s > 0 and now >= next_report:
                 next_report = now + self.config.report_s
                 self._send_reports(now)
+            elif self.config.report_s > 0:
+                self._send_reports(now, urgent_only=True)
             for v in list(self._vehicles.values()):
                 try:
                     for ff in v.tracker.expire(now):
@@ -477,10 +479,17 @@ class Receiver:
                     self.global_counts["task_errors"] += 1
                     log.exception("ingest: expiry failed for %s", v.vehicle_id)
 
-    def _send_reports(self, now: float) -> None:
-        """A REPORT to every vehicle with a current session and route (docs/protocol.md §7.1)."""
+    def _send_reports(self, now: float, urgent_only: bool = False) -> None:
+        """A REPORT to every vehicle with a current session and route (docs/protocol.md §7.1).
+
+        ``urgent_only``: only to vehicles whose window already shows a link in trouble (>= 64
+        datagrams, > 40 % lost, 50 ms since the last report) -- the aircraft learns of an overflowing
+        bottleneck after ~50 ms instead of up to ``report_s``.
+        """
         for v in self._vehicles.values():
             if v.session is None or v.addr is None or self._transport is None:
+                continue
+            if urgent_only and not v.stats.report_urgent(now):
                 continue
             w = v.stats.report_window(now)
             rep = LinkReport(w["window_ms"], w["received"], w["lost"], w["bursts"], w["kbps_2s"], w["queue_delay_ms"],

@@ -116,6 +116,11 @@ class VehicleStats:
         while tm and tm[0][0] < now - 10.0:
             tm.popleft()
 
+    def report_urgent(self, now: float) -> bool:
+        """The window shows heavy loss already (>= 64 datagrams, > 40 % lost, >= 50 ms long)."""
+        seen = self.w["received"] + self.w["lost"]
+        return seen >= 64 and self.w["lost"] > 0.4 * seen and now - self.w_start >= 0.05
+
     def report_window(self, now: float) -> dict[str, float]:
         """The figures of the REPORT window since the last call, then a new window."""
         w, span = self.w, max(1e-3, now - self.w_start)

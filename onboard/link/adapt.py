@@ -163,7 +163,7 @@ class RateController:
         elif self.startup and delay < self.high_ms:
             self.rate_kbps *= 2.0
             self.startup = self.rate_kbps < self.max_kbps
-        elif delay < self.low_ms:
-            self.rate_kbps = self.rate_kbps * 1.02 + 16.0
+        elif delay < self.low_ms:  # probe up, and never below what the link demonstrably delivered
+            self.rate_kbps = max(self.rate_kbps * 1.02 + 16.0, 0.9 * btl)
         self.rate_kbps = float(min(self.max_kbps, max(self.min_kbps, self.rate_kbps)))
         return self.rate_kbps

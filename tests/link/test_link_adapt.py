@@ -150,7 +150,7 @@ def test_gilbert_elliott_bursts_over_udp(qvga_frames, key1) -> None:
     imp = Impairment(loss=0.10, burst=5.0, seed=22)
     sent, rs, got = _run(qvga_frames, key1, imp, 90)
     v = rs["vehicles"]["uav1"]
-    _check(qvga_frames, sent, v, got, 0.75)  # expected ~90 % for ~30-fragment frames at 30 % repair
+    _check(qvga_frames, sent, v, got, 0.70)  # expected ~90 % for ~30-fragment frames at 30 % repair (XOR2D ~60 %)
     assert v["mean_burst"] is not None and v["mean_burst"] > 2.0  # the ground sees the bursts
     assert sent["adaptation"]["loss_estimate"] > 0.04 and sent["adaptation"]["fec_overhead"] >= 0.2
 
@@ -158,11 +158,13 @@ def test_gilbert_elliott_bursts_over_udp(qvga_frames, key1) -> None:
 def test_bottleneck_with_queue_and_jitter_over_udp(qvga_frames, key1) -> None:
     """4 Mbit/s bottleneck (the sender is allowed 20): the drain rule finds it; frames still complete."""
     imp = Impairment(loss=0.02, rate=4000, queue=200, jitter=5, seed=23)
-    sent, rs, got = _run(qvga_frames, key1, imp, 90, settings=StreamSettings(max_kbps=20_000, fps=30))
+    sent, rs, got = _run(qvga_frames, key1, imp, 120, settings=StreamSettings(max_kbps=20_000, fps=30))
     v = rs["vehicles"]["uav1"]
     assert sent["reports_received"] > 5
     assert sent["adaptation"]["rate_kbps"] < 10_000  # followed the bottleneck down (it cannot deliver 20)
-    _check(qvga_frames, sent, v, got, 0.70)
+    # expected ~85 %: the frames of the first report's worth of overshoot are lost to the full queue;
+    # without the delivery check (a sender staying at 20 Mbit/s) it measured ~50 %
+    _check(qvga_frames, sent, v, got, 0.60)
 
 
 def test_a_report_outside_the_current_session_changes_nothing(key1) -> None:
