@@ -73,7 +73,7 @@ def repair_count(fec: int, n: int, overhead: float) -> int:
         return 0
     if fec == FEC_XOR2D:
         return fec_codes.xor_repair_count(n)
-    return int(min(max(n, 4), max(MIN_REPAIR, round(overhead * n + 0.4999))))
+    return int(min(max(n, 4), max(MIN_REPAIR, int(overhead * n + 1e-9))))  # floor: never above ``overhead``
 
 
 def _resolve_code(fec: bool | int) -> int:
