@@ -448,6 +448,24 @@ class FrameEvent(ApiModel):
     complete: bool = True
 
 
+class AlertClipEvent(ApiModel):
+    """``alert.clip``: an alert's evidence clip was written (:mod:`gcs.clips`)."""
+
+    alert_id: int
+    key: str
+    codec: str = Field(description="h264 (MP4) or vp9 (WebM)")
+    frames: int
+    bytes: int
+
+
+class LoiterOfferEvent(ApiModel):
+    """``alert.loiter_offer``: policy ``confirm`` offers the operator a hold over a new in-ROW alert."""
+
+    alert_id: int
+    vehicle_id: str
+    hold_s: float = Field(description="how long the aircraft would hold over it, s")
+
+
 class AlertStatusEvent(ApiModel):
     """``alert.status``: an operator changed an alert."""
 

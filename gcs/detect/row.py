@@ -152,6 +152,15 @@ class RouteMemory:
             del self._pending[:-self.max_pending]
             self._expire(t)
 
+    def seed(self, world: np.ndarray, t: float) -> None:
+        """Trusted route ``(M, 2, 3)`` in the world frame (an operator's stored GIS route, issue #16):
+        stored as route at once, without the second sighting a detected stretch needs."""
+        seg = np.asarray(world, dtype=np.float64).reshape(-1, 2, 3)
+        with self._lock:
+            self._frames += 1
+            self._segments.extend(_Stored(s, t, self._frames) for s in seg)
+            self._expire(t)
+
     def _hold_camera(self, seg: np.ndarray, t: float) -> None:
         """Keep the stretches of this frame's camera-frame ``seg`` that the previous frame (within
         ``hold_s``) also saw: the pose-less fallback of :meth:`in_camera` (between two frames the

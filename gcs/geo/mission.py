@@ -69,12 +69,10 @@ def seed_route_memory(memory: Any, routes: list[Route], home: tuple[float, float
     segments carry a time far in the future, so the memory's age limit never drops them; as the
     memory ages out from its oldest entry, the flight's own segments stored after the seeds are
     then kept too, bounded by ``max_segments`` alone. Returns the number of segments seeded."""
-    from onboard.geometry import Pose
-
     segs = [s for r in routes for s in [route_segments_ned(r, home)]
             if len(s) and float(np.min(np.hypot(s[:, :, 0], s[:, :, 1]))) <= SEED_RADIUS_M]
     if not segs:
         return 0
     world = np.concatenate(segs)
-    memory.add(world, t + 1e9, Pose(t=np.zeros(3), q=np.array([0.0, 0.0, 0.0, 1.0])))
+    memory.seed(world, t + 1e9)
     return int(len(world))

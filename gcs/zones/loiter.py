@@ -90,12 +90,12 @@ class ThreatLoiter:
         """Send ``loiter`` over the alert to its vehicle; returns what was sent. Raises LoiterError."""
         vid = str(alert["vehicle_id"])
         params = loiter_params(alert, hold_s if hold_s is not None else self.settings.hold_s, alert_id)
+        st = self.station.vehicle(vid)
+        if st is None or not st.online:  # first, as the vehicle command route: the caller's problem (409)
+            raise LoiterError(409, f"vehicle {vid!r} is not online")
         rx = self.station.receiver
         if rx is None or not hasattr(rx, "send_command"):
             raise LoiterError(503, "no link receiver running")
-        st = self.station.vehicle(vid)
-        if st is None or not st.online:
-            raise LoiterError(409, f"vehicle {vid!r} is not online")
         record: dict[str, Any] = {"alert_id": alert_id, "vehicle_id": vid, "params": params, "actor": actor,
                                   "t": time.time(), "result": None}
 

@@ -15,7 +15,8 @@ from gcs.station import GroundStation
 
 MODELS = {"vehicle.online": schemas.VehicleEvent, "vehicle.offline": schemas.VehicleEvent,
           "telemetry": schemas.TelemetryEvent, "frame": schemas.FrameEvent, "link": schemas.LinkEvent,
-          "alert.new": schemas.AlertOut, "alert.update": schemas.AlertOut, "alert.end": schemas.AlertOut}
+          "alert.new": schemas.AlertOut, "alert.update": schemas.AlertOut, "alert.end": schemas.AlertOut,
+          "alert.clip": schemas.AlertClipEvent, "alert.loiter_offer": schemas.LoiterOfferEvent}
 
 
 def test_published_events_validate_against_their_models(tmp_path: Path) -> None:

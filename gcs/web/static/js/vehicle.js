@@ -283,12 +283,15 @@ export class VehiclePanel {
   }
 
   renderLink(s) {
+    renderLinkProtection(s);
+    // the station keeps sending link statistics of a vehicle it no longer hears (fps 0.0 ...):
+    // an offline vehicle shows no live figures (setOnline), whichever of the two events comes last
+    if (this.online === false) return;
     const l = readLink(s);
     setText('link-fps', fmt(l.fps, 1));
     setText('link-loss', fmt(l.loss, 1, '%'));
     setText('link-latency', fmt(l.latency, 0, 'ms'));
     setText('link-kbps', fmt(l.kbps, 0, 'kbit/s'));
-    renderLinkProtection(s);
   }
 
   async send(command, args = {}) {

@@ -55,7 +55,7 @@ function hookItem(hook, refresh, note) {
 
 function addForm(refresh, note) {
   const name = el('input', { name: 'name', required: true, maxlength: 128, placeholder: 'name' });
-  const url = el('input', { name: 'url', type: 'url', required: true, placeholder: 'https://…' });
+  const url = el('input', { name: 'url', type: 'url', required: true, placeholder: 'receiver URL (http or https)' });
   const boxes = EVENTS.map((e) => el('input', { type: 'checkbox', value: e, checked: e === 'new' }));
   const submit = async (ev) => {
     ev.preventDefault();
