@@ -12,7 +12,7 @@ from fastapi.responses import FileResponse, StreamingResponse
 from pydantic import BaseModel, Field
 from sqlalchemy.orm import Session
 
-from gcs.api.deps import Filter, Operator, RowId, Viewer, session
+from gcs.api.deps import Filter, Operator, RowId, Viewer, caller_username, session
 from gcs.api.problems import Problem
 from gcs.api.schemas import AlertHistory, AlertOut, Page
 from gcs.config import GCSSettings
@@ -33,6 +33,10 @@ class AlertPatch(BaseModel):
 
     status: Literal["new", "acknowledged", "dismissed", "resolved"] | None = None
     note: str | None = Field(None, max_length=2000)
+    assigned_to: str | None = Field(
+        None, min_length=1, max_length=64,
+        description="operator username to assign the alert to, 'me' (the caller) or null (nobody); "
+                    "omitted = unchanged")
 
 
 @router.get("/alerts", summary="List alerts (filters, pagination, sort)", response_model=Page[AlertOut])
@@ -120,11 +124,30 @@ def alert_thumbnail(request: Request, alert_id: RowId, _: Viewer) -> FileRespons
     return _image(request, alert_id, "thumbnail_path")
 
 
-@router.patch("/alerts/{alert_id}", summary="Change status and/or add a note (audited)", response_model=AlertOut)
+def _assignee(s: Session, body: AlertPatch, who: Any) -> tuple[bool, str | None]:
+    """``(assign, username)`` of a PATCH body: ``assigned_to`` given (``me`` = the caller) and
+    checked (:func:`gcs.db.queries.check_assignee`; unknown, disabled or viewer: 422)."""
+    if "assigned_to" not in body.model_fields_set:
+        return False, None
+    if body.assigned_to is None:
+        return True, None
+    me = caller_username(who)
+    name = me if body.assigned_to == "me" else body.assigned_to.strip().lower()
+    try:
+        return True, q.check_assignee(s, name, me)
+    except q.Invalid as exc:
+        raise Problem(422, str(exc), errors=[{"loc": ["body", "assigned_to"], "msg": str(exc),
+                                              "type": "value_error"}]) from exc
+
+
+@router.patch("/alerts/{alert_id}", summary="Change status, add a note and/or (re)assign (audited)",
+              response_model=AlertOut)
 def patch_alert(request: Request, alert_id: RowId, body: AlertPatch, who: Operator) -> dict[str, Any]:
     with session(request) as s:
+        assign, assignee = _assignee(s, body, who)
         try:
-            a, change = q.change_status(s, alert_id, body.status, body.note, who.name)
+            a, change = q.change_status(s, alert_id, body.status, body.note, who.name, assign=assign,
+                                        assignee=assignee)
         except q.NotFound as exc:
             raise Problem(404, str(exc)) from exc
         except q.Conflict as exc:

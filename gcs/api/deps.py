@@ -21,7 +21,7 @@ from gcs.db import queries as q
 from gcs.station import GroundStation
 
 __all__ = ["MAX_ID", "Admin", "AuthBackend", "Filter", "OpenAuth", "Operator", "Principal", "RowId", "TokensUser",
-           "Viewer", "alert_filter", "session", "station"]
+           "Viewer", "alert_filter", "caller_username", "session", "station"]
 
 #: row ids fit a signed 64-bit integer (SQLite INTEGER, PostgreSQL BIGINT): larger ones are a 422, not a 500
 MAX_ID = 2**63 - 1
@@ -56,6 +56,15 @@ Viewer = Annotated[Any, Depends(require("viewer"))]
 Operator = Annotated[Any, Depends(require("operator"))]
 Admin = Annotated[Any, Depends(require_scope("admin", "admin"))]
 TokensUser = Annotated[Any, Depends(require_scope("tokens:manage", "viewer"))]
+
+
+def caller_username(who: Any) -> str:
+    """The caller's operator username: an API token's principal is named ``owner/token name``,
+    its owner is the operator; any other caller (session, ``--open``, static token) by its name."""
+    name = str(who.name)
+    if getattr(who, "kind", None) == "token" and getattr(who, "operator_id", None) is not None:
+        return name.split("/", 1)[0]
+    return name
 
 
 def session(request: Request) -> Session:
@@ -110,6 +119,7 @@ AlertStatus = Literal["new", "acknowledged", "dismissed", "resolved"]
 
 
 def alert_filter(
+    who: Viewer,
     since: Annotated[str | None, Query(description="ISO 8601 or Unix seconds")] = None,
     until: Annotated[str | None, Query(description="ISO 8601 or Unix seconds")] = None,
     classes: Annotated[list[str] | None, Query(alias="class", max_length=32)] = None,
@@ -121,16 +131,21 @@ def alert_filter(
     near: Annotated[str | None, Query(description="LAT,LON")] = None,
     radius_m: Annotated[float, Query(gt=0, le=1e7)] = 100.0,
     bbox: Annotated[str | None, Query(description="MIN_LON,MIN_LAT,MAX_LON,MAX_LAT")] = None,
+    assigned_to: Annotated[str | None, Query(min_length=1, max_length=64,
+                                             description="an operator's username, or 'me' (the caller)")] = None,
+    unassigned: Annotated[bool | None, Query(description="true: nobody's alerts; false: somebody's")] = None,
     sort: Annotated[AlertSort, Query()] = "-first_seen",
     limit: Annotated[int, Query(ge=1, le=1000)] = 100,
     offset: Annotated[int, Query(ge=0, le=10_000_000)] = 0,
 ) -> q.AlertFilter:
     """The query parameters of the alert listing and export (docs/api.md)."""
+    if assigned_to is not None:
+        assigned_to = caller_username(who) if assigned_to == "me" else assigned_to.strip().lower()
     flt = q.AlertFilter(
         since=_parse_t(since, "since"), until=_parse_t(until, "until"), classes=list(classes or []),
         statuses=list(status or []), vehicle=vehicle, flight=flight, min_score=min_score, active=active,
         near=_parse_pair(near, "near"), radius_m=radius_m, bbox=_parse_bbox(bbox), sort=sort, limit=limit,
-        offset=offset,
+        offset=offset, assigned_to=assigned_to, unassigned=unassigned,
     )
     try:
         flt.validate()

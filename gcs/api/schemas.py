@@ -113,6 +113,7 @@ class AlertOut(ApiModel):
     status_by: str | None = None
     status_at: str | None = None
     status_note: str | None = None
+    assigned_to: str | None = Field(None, description="username of the operator working on it; null = nobody")
     snapshot_url: str | None = None
     thumbnail_url: str | None = None
     snapshot_missing: bool
@@ -121,7 +122,7 @@ class AlertOut(ApiModel):
 
 
 class StatusChangeOut(ApiModel):
-    """An audited status change of an alert."""
+    """An audited status change, note or (re)assignment of an alert."""
 
     id: int
     at: str | None = None
@@ -129,6 +130,8 @@ class StatusChangeOut(ApiModel):
     from_: str | None = Field(None, alias="from")
     to: str | None = None
     note: str | None = None
+    assigned_from: str | None = Field(None, description="assignee before the change (null = nobody)")
+    assigned_to: str | None = Field(None, description="assignee after it: differs from assigned_from on a (re)assignment")
 
 
 class ObservationOut(ApiModel):

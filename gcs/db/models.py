@@ -158,6 +158,8 @@ class Alert(Base):
     status_note: Mapped[str | None] = mapped_column(Text)
     created_at: Mapped[float] = mapped_column(Double)
     updated_at: Mapped[float] = mapped_column(Double)
+    # issue 20 item 8 (migration 0007_alert_assignment): the operator (username) working on it, None = nobody
+    assigned_to: Mapped[str | None] = mapped_column(String(64), index=True)
 
     status_changes: Mapped[list[AlertStatusChange]] = relationship(
         back_populates="alert", order_by="AlertStatusChange.id", cascade="all, delete-orphan"
@@ -191,7 +193,7 @@ class AlertObservation(Base):
 
 
 class AlertStatusChange(Base):
-    """Audit trail: every status change or note of an alert, with the operator."""
+    """Audit trail: every status change, note or (re)assignment of an alert, with the operator."""
 
     __tablename__ = "alert_status_changes"
 
@@ -202,6 +204,10 @@ class AlertStatusChange(Base):
     old_status: Mapped[str] = mapped_column(String(16))
     new_status: Mapped[str] = mapped_column(String(16))
     note: Mapped[str | None] = mapped_column(Text)
+    # the assignee before and after the change (migration 0007_alert_assignment): equal unless it
+    # (re)assigned the alert; both None on rows written before assignment existed
+    old_assigned_to: Mapped[str | None] = mapped_column(String(64))
+    new_assigned_to: Mapped[str | None] = mapped_column(String(64))
 
     alert: Mapped[Alert] = relationship(back_populates="status_changes")
 

@@ -19,14 +19,16 @@ from typing import Any
 from sqlalchemy import Select, func, select
 from sqlalchemy.orm import Session
 
-from gcs.db.models import ALERT_STATUSES, Alert, AlertObservation, AlertStatusChange, Flight, LinkStat
+from gcs.db.models import ALERT_STATUSES, Alert, AlertObservation, AlertStatusChange, Flight, LinkStat, Operator
 
 __all__ = [
     "ALLOWED_TRANSITIONS",
     "AlertFilter",
     "Conflict",
+    "Invalid",
     "NotFound",
     "alert_to_dict",
+    "check_assignee",
     "change_status",
     "export_csv",
     "export_geojson",
@@ -57,6 +59,10 @@ class NotFound(LookupError):  # noqa: N818
 
 class Conflict(ValueError):  # noqa: N818
     """The request contradicts the current state (e.g. a forbidden status transition)."""
+
+
+class Invalid(ValueError):  # noqa: N818
+    """A value the request names does not exist or may not be used (e.g. an unknown assignee): a 422."""
 
 
 def iso(t: float | None) -> str | None:
@@ -101,6 +107,8 @@ class AlertFilter:
     near: tuple[float, float] | None = None  # lat, lon
     radius_m: float = 100.0
     bbox: tuple[float, float, float, float] | None = None  # min_lon, min_lat, max_lon, max_lat
+    assigned_to: str | None = None  # an operator's username (the API resolves ``me`` to the caller)
+    unassigned: bool | None = None  # True: nobody's; False: somebody's
     sort: str = "-first_seen"
     limit: int | None = 100
     offset: int = 0
@@ -124,6 +132,8 @@ class AlertFilter:
                 raise ValueError("near: expected LAT,LON in degrees")
         if not self.radius_m > 0:
             raise ValueError("radius_m must be > 0")
+        if self.assigned_to is not None and self.unassigned:
+            raise ValueError("assigned_to and unassigned=true contradict each other")
 
     def statement(self) -> Select:
         """The page query: the filter's conditions and its sort (with ``id`` as the tie-break)."""
@@ -155,6 +165,10 @@ class AlertFilter:
             q.append(Alert.score_max >= self.min_score)
         if self.active is not None:
             q.append(Alert.active.is_(self.active))
+        if self.assigned_to is not None:
+            q.append(Alert.assigned_to == self.assigned_to)
+        if self.unassigned is not None:
+            q.append(Alert.assigned_to.is_(None) if self.unassigned else Alert.assigned_to.is_not(None))
         if self.bbox is not None:
             lo_lon, lo_lat, hi_lon, hi_lat = self.bbox
             q += [Alert.lat >= lo_lat, Alert.lat <= hi_lat]
@@ -224,6 +238,7 @@ def alert_to_dict(a: Alert, base: str = "/api/v1") -> dict[str, Any]:
         "status_by": a.status_by,
         "status_at": iso(a.status_at),
         "status_note": a.status_note,
+        "assigned_to": a.assigned_to,
         "snapshot_url": f"{base}/alerts/{a.id}/snapshot.jpg" if has_snap else None,
         "thumbnail_url": f"{base}/alerts/{a.id}/thumbnail.jpg" if a.thumbnail_path else None,
         "snapshot_missing": bool(a.snapshot_missing) or not has_snap,
@@ -234,7 +249,7 @@ def alert_to_dict(a: Alert, base: str = "/api/v1") -> dict[str, Any]:
 
 def change_to_dict(c: AlertStatusChange) -> dict[str, Any]:
     return {"id": c.id, "at": iso(c.at), "operator": c.operator, "from": c.old_status, "to": c.new_status,
-            "note": c.note}
+            "note": c.note, "assigned_from": c.old_assigned_to, "assigned_to": c.new_assigned_to}
 
 
 def observation_to_dict(o: AlertObservation) -> dict[str, Any]:
@@ -282,7 +297,7 @@ def iter_alerts(session: Session, flt: AlertFilter, chunk: int = 500) -> Iterato
 
 CSV_COLUMNS = ["id", "key", "vehicle_id", "flight_id", "class", "score_max", "score_mean", "observations",
                "first_seen", "last_seen", "status", "status_by", "status_at", "status_note", "in_row",
-               "distance_to_pipeline", "lat", "lon", "alt", "north", "east", "down", "cam_x", "cam_y", "cam_z"]
+               "distance_to_pipeline", "lat", "lon", "alt", "north", "east", "down", "cam_x", "cam_y", "cam_z", "assigned_to"]
 
 
 def _csv_row(a: Alert) -> list[Any]:
@@ -290,7 +305,7 @@ def _csv_row(a: Alert) -> list[Any]:
     return [a.id, a.key, a.vehicle_id, a.flight_id, a.class_name, d["score_max"], d["score_mean"], a.observations,
             d["first_seen"], d["last_seen"], a.status, a.status_by, d["status_at"], a.status_note,
             "" if a.in_row is None else str(bool(a.in_row)).lower(), d["distance_to_pipeline"],
-            a.lat, a.lon, a.alt, a.north, a.east, a.down, a.cam_x, a.cam_y, a.cam_z]
+            a.lat, a.lon, a.alt, a.north, a.east, a.down, a.cam_x, a.cam_y, a.cam_z, a.assigned_to]
 
 
 #: first characters a spreadsheet reads as the start of a formula (OWASP "CSV Injection")
@@ -368,29 +383,62 @@ def undo_status(session: Session, a: Alert) -> str | None:
     return last.old_status if last is not None and last.new_status == a.status else None
 
 
+#: roles whose accounts may be given an alert (a viewer cannot change one)
+ASSIGNABLE_ROLES = ("operator", "admin")
+
+
+def check_assignee(session: Session, username: str, caller: str) -> str:
+    """``username`` if an alert may be assigned to it, else :class:`Invalid` naming why.
+
+    Assignable: an enabled account of role operator or admin (:data:`ASSIGNABLE_ROLES`), or the
+    caller itself (``--open`` and static-token callers have no account but may take an alert:
+    the route already checked they may change alerts)."""
+    if username == caller:
+        return username
+    o = session.execute(select(Operator).where(Operator.username == username)).scalar_one_or_none()
+    if o is None:
+        raise Invalid(f"assigned_to: no operator {username!r}")
+    if o.disabled:
+        raise Invalid(f"assigned_to: operator {username!r} is disabled")
+    if o.role not in ASSIGNABLE_ROLES:
+        raise Invalid(f"assigned_to: {username!r} is a {o.role} and cannot triage alerts")
+    return username
+
+
+def _check_transition(session: Session, a: Alert, new: str) -> None:
+    """Raise :class:`Conflict` unless ``a`` may go from its status to ``new`` (or stays)."""
+    old = a.status
+    undo = undo_status(session, a)
+    if new != old and new not in ALLOWED_TRANSITIONS.get(old, ()) and new != undo:
+        allowed = ", ".join([*ALLOWED_TRANSITIONS.get(old, ()), *([f"{undo} (undo)"] if undo else [])]) or "none"
+        raise Conflict(f"alert {a.id} is {old!r}: cannot become {new!r} (allowed: {allowed})")
+
+
 def change_status(session: Session, alert_id: int, status: str | None, note: str | None,
-                  operator: str) -> tuple[Alert, AlertStatusChange]:
-    """Apply an operator's status change and/or note with its audit row; commits.
+                  operator: str, *, assign: bool = False, assignee: str | None = None) -> tuple[Alert, AlertStatusChange]:
+    """Apply an operator's status change, note and/or (re)assignment with its audit row; commits.
 
     Allowed: :data:`ALLOWED_TRANSITIONS`, and back to the status before the latest change
-    (:func:`undo_status`). Raises :class:`NotFound` or :class:`Conflict` (forbidden transition,
+    (:func:`undo_status`). ``assign=True`` sets ``assigned_to`` to ``assignee`` (None = nobody;
+    the caller checks it first with :func:`check_assignee`); the history row keeps the assignee
+    before and after. Raises :class:`NotFound` or :class:`Conflict` (forbidden transition,
     nothing to change).
     """
     a = session.get(Alert, alert_id, with_for_update=session.bind.dialect.name == "postgresql")  # type: ignore[union-attr]
     if a is None:
         raise NotFound(f"alert {alert_id} not found")
-    old = a.status
-    new = status or old
-    if status is None and note is None:
-        raise Conflict("nothing to change: give status and/or note")
-    undo = undo_status(session, a)
-    if new != old and new not in ALLOWED_TRANSITIONS.get(old, ()) and new != undo:
-        allowed = ", ".join([*ALLOWED_TRANSITIONS.get(old, ()), *([f"{undo} (undo)"] if undo else [])]) or "none"
-        raise Conflict(f"alert {alert_id} is {old!r}: cannot become {new!r} (allowed: {allowed})")
+    if status is None and note is None and not assign:
+        raise Conflict("nothing to change: give status, note and/or assigned_to")
+    old, new = a.status, status or a.status
+    _check_transition(session, a, new)
+    before = a.assigned_to
+    after = assignee if assign else before
     now = time.time()
-    change = AlertStatusChange(alert_id=a.id, at=now, operator=operator, old_status=old, new_status=new, note=note)
+    change = AlertStatusChange(alert_id=a.id, at=now, operator=operator, old_status=old, new_status=new, note=note,
+                               old_assigned_to=before, new_assigned_to=after)
     session.add(change)
     a.status = new
+    a.assigned_to = after
     if new != old:
         a.status_by = operator
         a.status_at = now

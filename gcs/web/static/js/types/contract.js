@@ -35,6 +35,7 @@
  * @property {(string | null)} [status_by]
  * @property {(string | null)} [status_at]
  * @property {(string | null)} [status_note]
+ * @property {(string | null)} [assigned_to] username of the operator working on it; null = nobody
  * @property {(string | null)} [snapshot_url]
  * @property {(string | null)} [thumbnail_url]
  * @property {boolean} snapshot_missing
@@ -377,7 +378,7 @@
  */
 
 /**
- * An audited status change of an alert.
+ * An audited status change, note or (re)assignment of an alert.
  * @typedef {Object} StatusChangeOut
  * @property {number} id
  * @property {(string | null)} [at]
@@ -385,6 +386,8 @@
  * @property {(string | null)} [from]
  * @property {(string | null)} [to]
  * @property {(string | null)} [note]
+ * @property {(string | null)} [assigned_from] assignee before the change (null = nobody)
+ * @property {(string | null)} [assigned_to] assignee after it: differs from assigned_from on a (re)assignment
  */
 
 /**
