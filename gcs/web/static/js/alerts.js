@@ -78,7 +78,28 @@ export class AlertsPanel {
     this.checked = new Set();   // multi-select (x, or the item's checkbox)
     this.busy = false;
     this.pendingEvents = null;
+    this.me = null;            // the logged-in operator's username (GET /auth/me), for "assigned to me"
+    this.assignees = [];       // other operators one may assign to (admins: GET /admin/users)
     this.bind();
+    this.loadMe();
+  }
+
+  /** Who "me" is, and (for an admin, who may read the accounts) whom else alerts can go to. */
+  async loadMe() {
+    try {
+      const me = await api('/auth/me');
+      // an API token is named "owner/token name": its operator is the owner (as the server says)
+      this.me = me.kind === 'token' ? String(me.name).split('/')[0] : me.name;
+      this.canAssign = (me.roles || [me.role]).some((r) => r === 'operator' || r === 'admin');
+      if (me.role === 'admin') {
+        const users = await api('/admin/users');
+        this.assignees = (users.items || []).filter((u) => !u.disabled && u.role !== 'viewer').map((u) => u.username);
+      }
+    } catch (err) {
+      console.warn('who am I (assignment) failed', err);
+    }
+    if (this.detailId && this.alerts.get(this.detailId)) this.fillDetail(this.alerts.get(this.detailId));
+    if (this.filters().assignee === 'me') this.reload();
   }
 
   bind() {
@@ -109,6 +130,9 @@ export class AlertsPanel {
     $('#bulk-dismiss').addEventListener('click', () => this.askReason());
     $('#mark-all').addEventListener('click', () => this.markAllReviewed());
     $('#bulk-clear').addEventListener('click', () => { this.checked.clear(); this.render(); });
+    $('#bulk-assign').addEventListener('click', () => this.assign('me'));
+    $('#ad-assign-me').addEventListener('click', () => this.assignDetail('me'));
+    $('#ad-assignee').addEventListener('change', (ev) => this.assignDetail(ev.target.value || null));
     this.bindReasonAndNote();
     this.updateExportLinks();
     setInterval(() => this.refreshTimes(), 10000);
@@ -121,7 +145,8 @@ export class AlertsPanel {
     const active = $('#f-active').checked;
     const sinceMin = Number($('#f-since').value) || 0;
     const flight = Number($('#f-flight').value) || null;
-    return { status, cls, minScore, active, sinceMin, flight };
+    const assignee = $('#f-assignee').value;  // '' anyone, 'me', 'none'
+    return { status, cls, minScore, active, sinceMin, flight, assignee };
   }
 
   query({ forExport = false } = {}) {
@@ -134,6 +159,8 @@ export class AlertsPanel {
     if (f.active) q.set('active', 'true');
     if (f.sinceMin > 0) q.set('since', String(Math.floor(Date.now() / 1000 - f.sinceMin * 60)));
     if (f.flight) q.set('flight', String(f.flight));
+    if (f.assignee === 'me') q.set('assigned_to', 'me');
+    if (f.assignee === 'none') q.set('unassigned', 'true');
     if (this.vehicle) q.set('vehicle', this.vehicle);
     if (!forExport) { q.set('sort', '-first_seen'); q.set('limit', '200'); }
     return q;
@@ -148,6 +175,8 @@ export class AlertsPanel {
     if (f.active && !a.active) return false;
     if (f.sinceMin > 0 && (parseTime(a.last_seen) ?? 0) < Date.now() - f.sinceMin * 60000) return false;
     if (f.flight && a.flight_id !== f.flight) return false;
+    if (f.assignee === 'me' && (!a.assigned_to || a.assigned_to !== this.me)) return false;
+    if (f.assignee === 'none' && a.assigned_to) return false;
     if (this.vehicle && a.vehicle_id && a.vehicle_id !== this.vehicle) return false;
     return true;
   }
@@ -224,7 +253,7 @@ export class AlertsPanel {
     const old = new Map([...this.list.children].map((li) => [li.dataset.alertId, li]));
     const nodes = items.map((a) => {
       const id = String(a.id);
-      const version = `${a.updated_at}|${a.status}|${a.active}|${a.last_seen}`;
+      const version = `${a.updated_at}|${a.status}|${a.active}|${a.last_seen}|${a.assigned_to}`;
       const li = old.get(id);
       if (li && li.dataset.version === version && id !== flashId) return li;
       const fresh = this.item(a, id === flashId);
@@ -249,7 +278,7 @@ export class AlertsPanel {
     const n = this.checked.size;
     $('#bulk-bar').dataset.count = String(n);
     setText('bulk-count', n ? `${n} selected` : 'none selected (x selects)');
-    for (const id of ['bulk-ack', 'bulk-dismiss', 'bulk-clear']) $(`#${id}`).disabled = n === 0;
+    for (const id of ['bulk-ack', 'bulk-dismiss', 'bulk-clear', 'bulk-assign']) $(`#${id}`).disabled = n === 0;
     for (const li of this.list.children) {
       const on = this.checked.has(li.dataset.alertId);
       li.classList.toggle('is-checked', on);
@@ -291,7 +320,9 @@ export class AlertsPanel {
         el('span', {}, 'pipe ', el('b', { text: dist === null ? '—' : `${dist.toFixed(2)} m` })),
         el('span', {}, 'score ', el('b', { text: fmt(a.score_max, 2) })),
         el('span', { title: `${localTime(a.first_seen)} local` }, el('b', { text: timeOfDay(a.first_seen) })),
-        el('span', { class: 'ago', dataset: { t: a.last_seen || '' }, text: ago(a.last_seen) }))));
+        el('span', { class: 'ago', dataset: { t: a.last_seen || '' }, text: ago(a.last_seen) }),
+        a.assigned_to ? el('span', { class: `alert-assignee${a.assigned_to === this.me ? ' is-me' : ''}`,
+          title: `assigned to ${a.assigned_to}`, text: `@${a.assigned_to}` }) : null)));
     return li;
   }
 
@@ -366,6 +397,7 @@ export class AlertsPanel {
       ['Last seen', `${timeOfDay(a.last_seen)} · ${localTime(a.last_seen)} local (${ago(a.last_seen)})${a.active ? ' · in view' : ''}`],
       ['Vehicle / flight', `${a.vehicle_id ?? '—'} / ${a.flight_id ?? '—'}`],
       ['Status by', a.status_by ? `${a.status_by} at ${timeOfDay(a.status_at)}` : '—'],
+      ['Assigned to', a.assigned_to ? `${a.assigned_to}${a.assigned_to === this.me ? ' (me)' : ''}` : 'nobody'],
       ['Note', a.status_note || '—'],
     ]);
     const p = a.position || {};
@@ -379,6 +411,18 @@ export class AlertsPanel {
     const allowed = NEXT[a.status] || [];
     for (const btn of this.dialog.querySelectorAll('[data-status]')) btn.disabled = !allowed.includes(btn.dataset.status);
     $('#ad-undo').disabled = a.status === 'new' && !a.status_by;
+    this.fillAssignee(a);
+  }
+
+  /** The dialog's assignee chooser: nobody, me, the operators an admin can see, and whoever has it now. */
+  fillAssignee(a) {
+    const names = [...new Set([this.me, ...this.assignees, a.assigned_to].filter(Boolean))];
+    const select = $('#ad-assignee');
+    select.replaceChildren(el('option', { value: '', text: 'nobody' }),
+      ...names.map((n) => el('option', { value: n, text: n === this.me ? `me (${n})` : n })));
+    select.value = a.assigned_to || '';
+    select.disabled = this.canAssign === false;
+    $('#ad-assign-me').disabled = this.canAssign === false || !this.me || a.assigned_to === this.me;
   }
 
   /** " (rig scale 1:50: 9.0 × 3.5 × 3.5 m full size)" for a scaled mission; loads the flight once. */
@@ -401,7 +445,12 @@ export class AlertsPanel {
   fillHistory(h) {
     const out = [];
     for (const c of (h && h.status_changes) || []) {
-      out.push(el('li', {}, el('b', { text: `${c.from ?? c.old_status ?? '∅'} → ${c.to ?? c.new_status}` }),
+      const from = c.from ?? c.old_status ?? '∅';
+      const to = c.to ?? c.new_status;
+      const reassigned = (c.assigned_from ?? null) !== (c.assigned_to ?? null);
+      const head = [from !== to || !reassigned ? `${from} → ${to}` : '',
+        reassigned ? `assigned ${c.assigned_from ?? 'nobody'} → ${c.assigned_to ?? 'nobody'}` : ''].filter(Boolean).join(' · ');
+      out.push(el('li', {}, el('b', { text: head }),
         ` by ${c.operator ?? '—'} at ${timeOfDay(c.at ?? c.created_at)}`, c.note ? ` — “${c.note}”` : ''));
     }
     const obs = (h && h.observations) || [];
@@ -535,6 +584,41 @@ export class AlertsPanel {
       if (this.detailId === String(id)) { this.fillDetail(a); this.openDetail(id); }
     } catch (err) {
       this.announce(`Undo of #${id} failed: ${err.message}`, true);
+    }
+  }
+
+  /** t / Shift+T: assign the targets to me ('me') or to nobody (null); the selection stays. */
+  assign(who) {
+    return this.enqueue(() => this.runAssign(this.targets(), who));
+  }
+
+  async runAssign(ids, who) {
+    if (!ids.length) return;
+    const known = who !== 'me' || Boolean(this.me);  // before /auth/me answered, "me" is the server's to resolve
+    const name = who === 'me' ? this.me : who;
+    const failed = [];
+    for (const id of ids) {
+      const a = this.alerts.get(id);
+      if (a && known && (a.assigned_to ?? null) === name) continue;
+      try { await this.patch(id, { assigned_to: who }); } catch (err) { failed.push(`#${id}: ${err.message}`); }
+    }
+    this.checked.clear();
+    const what = who === null ? 'unassigned' : `assigned to ${who === 'me' ? 'me' : who}`;
+    this.announce(failed.length ? `Not changed: ${failed.join('; ')}` : `${ids.length} alert${ids.length > 1 ? 's' : ''} ${what}.`, failed.length > 0);
+    this.render();
+  }
+
+  /** The dialog's assign controls: assign its alert, then show the new history. */
+  async assignDetail(who) {
+    const id = this.detailId;
+    if (!id) return;
+    $('#ad-error').textContent = '';
+    try {
+      this.fillDetail(await this.patch(id, { assigned_to: who }));
+      const hist = await api(`/alerts/${encodeURIComponent(id)}/history`).catch(() => null);
+      if (hist) this.fillHistory(hist);
+    } catch (err) {
+      $('#ad-error').textContent = `${err.status || ''} ${err.message}`.trim();
     }
   }
 

@@ -193,6 +193,8 @@ const TRIAGE_KEYS = {
   u: () => alerts.undoLast(),
   n: () => alerts.askNote(),
   x: () => alerts.toggleChecked(alerts.selected),
+  t: () => alerts.assign('me'),
+  T: () => alerts.assign(null),
   Enter: () => alerts.selected && alerts.openDetail(alerts.selected),
   '?': () => $('#help-dialog').showModal(),
   v: () => live.toggleDepth(),
@@ -202,7 +204,7 @@ const TRIAGE_KEYS = {
   l: () => vehicle.command('loiter'),
   '/': () => $('#alert-list').focus(),
 };
-const DETAIL_KEYS = { a: '#ad-ack', r: '#ad-resolve', d: '#ad-dismiss', u: '#ad-undo' };
+const DETAIL_KEYS = { a: '#ad-ack', r: '#ad-resolve', d: '#ad-dismiss', u: '#ad-undo', t: '#ad-assign-me' };
 
 document.addEventListener('keydown', (ev) => {
   if (ev.ctrlKey || ev.metaKey || ev.altKey || ev.defaultPrevented) return;
