@@ -54,7 +54,8 @@ class Station:
             return json.loads(r.read())
 
 
-def start_station(tmp: Path, env: dict[str, str] | None = None) -> Station:
+def start_station(tmp: Path, env: dict[str, str] | None = None, open_auth: bool = True) -> Station:
+    """``open_auth=False``: logins on; the admin API token is ``data_dir/api-token``."""
     from onboard.link.auth import generate_key, write_key_file
 
     key = tmp / "uav1.key"
@@ -64,7 +65,7 @@ def start_station(tmp: Path, env: dict[str, str] | None = None) -> Station:
     viz = free_port()
     group = ProcessGroup(grace_s=8.0)
     child = group.start(
-        "gcs", [sys.executable, "-m", "gcs", "serve", "--open", "--http", http, "--udp", udp,
+        "gcs", [sys.executable, "-m", "gcs", "serve", *(["--open"] if open_auth else []), "--http", http, "--udp", udp,
                 "--data-dir", str(tmp / "var"), "--key-file", str(key)],
         tmp / "logs", env={"GCS_VIZ3D": f"127.0.0.1:{viz}", **(env or {})},
     )

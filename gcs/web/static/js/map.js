@@ -15,6 +15,7 @@ import {
 } from './maplayers.js';
 import { $, num, pick } from './util.js';
 import { readTelemetry } from './vehicle.js';
+import { ZoneLayer } from './zones.js';
 
 export function alertNed(a) {
   const p = pick(a, 'position.local_ned', 'local_ned', 'ned');
@@ -46,6 +47,7 @@ export class CourseMap {
     this.updates = [];             // [{t: ms epoch, lat, lng}] of aircraft marker moves (latency probe)
     window.__gcsMapUpdates = this.updates;
     $('#map-fit').addEventListener('click', () => this.fit());
+    this.zones = new ZoneLayer(this);  // permitted-works zones (zones.js): drawn in makeLayers' zoneLayer
     this.ready = this.loadConfig().then(() => this.build('geo'));
     setInterval(() => this.poll(), POLL_MS);
     setInterval(() => this.loadRoutes(), ROUTES_MS);
@@ -60,6 +62,7 @@ export class CourseMap {
   /** (Re)create the Leaflet map for frame ``mode`` ('geo' | 'local'), with every layer. */
   build(mode) {
     const prev = this.map && this.mode === 'geo' ? [this.map.getCenter(), this.map.getZoom()] : null;
+    if (this.zones) this.zones.stopDrawing();  // vertices in the old frame mean nothing in the new one
     if (this.map) this.map.remove();
     if (mode !== this.mode) this.uav = null;  // a position in the other frame means nothing here
     this.mode = mode;
@@ -128,6 +131,7 @@ export class CourseMap {
 
   makeLayers() {
     const r = this.renderer;
+    this.zoneLayer = L.layerGroup().addTo(this.map);  // first: under the routes, track and alerts
     this.bands = L.layerGroup().addTo(this.map);
     this.routeLines = L.layerGroup().addTo(this.map);
     this.coverageLayer = L.layerGroup().addTo(this.map);
@@ -139,6 +143,7 @@ export class CourseMap {
   }
 
   redrawAll() {
+    if (this.zones) this.zones.draw();
     this.drawRoutes();
     this.drawCoverage();
     this.drawLive();
@@ -302,6 +307,8 @@ export class CourseMap {
     if (!this.home && this.vehicle && this.live.track.length && !this.geoLive) this.localOnly = true;
     const want = this.home || !this.localOnly ? 'geo' : 'local';
     if (want !== this.mode) this.build(want);
+    else if (this.home && !this.zoneHome && this.zones) this.zones.draw();  // local NED zones now placeable
+    this.zoneHome = Boolean(this.home);
   }
 
   drawLive() {
@@ -438,7 +445,7 @@ export class CourseMap {
   fit(reset = true) {
     if (!this.map) return;
     const b = L.latLngBounds([]);
-    for (const g of [this.routeLines, this.coverageLayer, this.pipeline, this.alertLayer]) {
+    for (const g of [this.zoneLayer, this.routeLines, this.coverageLayer, this.pipeline, this.alertLayer]) {
       g.eachLayer((l) => b.extend(l.getBounds ? l.getBounds() : l.getLatLng()));
     }
     if (this.trackLine.getLatLngs().length) b.extend(this.trackLine.getBounds());
