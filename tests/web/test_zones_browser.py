@@ -173,6 +173,9 @@ def test_3_drawn_zone_is_stored_where_clicked_and_esc_cancels(operator: Any, sta
     for fx, fy in ((-0.1, -0.25), (0.1, -0.25)):
         page.mouse.click(*_map_point(page, fx, fy))
     page.wait_for_function(f"() => {MAP}.zoneVertices === '2'")
+    page.click("#zone-finish")  # two corners are not a zone: refused in the page, still drawing
+    assert "at least 3 corners" in page.locator("#zone-msg").inner_text()
+    assert page.evaluate(f"() => {MAP}.drawing") == "true"
     page.keyboard.press("Escape")
     page.wait_for_function(f"() => {MAP}.drawing === 'false'")
     assert len(_zones(station)) == 3

@@ -48,6 +48,8 @@ export class CourseMap {
     window.__gcsMapUpdates = this.updates;
     $('#map-fit').addEventListener('click', () => this.fit());
     this.zones = new ZoneLayer(this);  // permitted-works zones (zones.js): drawn in makeLayers' zoneLayer
+    // the panel's rows (zone tools, messages) can change the map's size: Leaflet must know
+    new ResizeObserver(() => { if (this.map) this.map.invalidateSize({ animate: false }); }).observe(this.el);
     this.ready = this.loadConfig().then(() => this.build('geo'));
     setInterval(() => this.poll(), POLL_MS);
     setInterval(() => this.loadRoutes(), ROUTES_MS);

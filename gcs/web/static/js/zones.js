@@ -314,10 +314,11 @@ export class ZoneLayer {
     if (z) this.message(`zone #${z.id} "${z.name}" saved`);
   }
 
+  /** Buttons are enabled/disabled, never shown/hidden: the row (and so the map) keeps its size. */
   setDrawingUi(on) {
-    $('#zone-draw').hidden = on;
-    $('#zone-finish').hidden = !on;
-    $('#zone-cancel').hidden = !on;
+    $('#zone-draw').disabled = on;
+    $('#zone-finish').disabled = !on;
+    $('#zone-cancel').disabled = !on;
     this.course.el.classList.toggle('is-drawing', on);
     this.course.el.dataset.drawing = String(on);
   }
