@@ -22,6 +22,7 @@ const RELOAD_MS = 30000;
 const ROLE_RANK = { viewer: 0, operator: 1, admin: 2 };
 const ACTIVE = '#4ade80';
 const INACTIVE = '#94a3b8';
+const MAX_IMPORT = 200;     // zones per file: one POST each; more is a mistake, not a permit list
 const SAME_VERTEX_PX = 4;   // a double-click's two clicks land within a few pixels: one vertex
 
 let hatchPattern = null;
@@ -236,6 +237,7 @@ export class ZoneLayer {
     }
     const feats = zoneFeatures(doc);
     if (!feats.length) { this.message(`${file.name}: no Polygon or MultiPolygon in it`, true); return; }
+    if (feats.length > MAX_IMPORT) { this.message(`${file.name}: ${feats.length} polygons, more than ${MAX_IMPORT} per file`, true); return; }
     let ok = 0;
     for (const [i, f] of feats.entries()) {
       if (await this.create(f.geometry, 'wgs84', f.properties, `${file.name.replace(/\.[^.]*$/, '')} ${i + 1}`)) ok += 1;
