@@ -227,6 +227,8 @@ def test_5_operator_deletes_a_zone_from_its_popup(operator: Any, station: Statio
     page, errors = operator
     zid = next(z["id"] for z in _zones(station) if z["name"] == "drawn by test")
     assert page.evaluate(f"() => window.gcs.map.zones.openZone({zid})")
+    page.evaluate("() => window.gcs.map.zones.load()")  # the periodic reload leaves an open pop-up alone
+    assert page.locator(f".leaflet-popup .zone-pop[data-zone-id='{zid}']").is_visible()
     page.click(f".leaflet-popup .zone-pop[data-zone-id='{zid}'] .zone-delete")
     page.wait_for_function(f"() => {MAP}.zones === '3'", timeout=10_000)
     assert zid not in {z["id"] for z in _zones(station)}

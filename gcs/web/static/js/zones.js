@@ -160,27 +160,45 @@ export class ZoneLayer {
       .filter((r) => r.length >= 3 && r.every(Boolean)));
   }
 
-  /** (Re)draw every zone into the map's zone layer. */
+  /** Draw the zones into the map's zone layer. A zone whose record, state and frame did not
+   * change keeps its shape, so a reload (every RELOAD_MS) leaves open pop-ups and tooltips alone;
+   * a new map (another frame) starts from scratch. */
   draw() {
     const layer = this.course.zoneLayer;
     if (!layer) return;
-    layer.clearLayers();
-    this.shapes.clear();
+    if (layer !== this.drawnInto) { this.shapes.clear(); this.drawnInto = layer; }
+    const keep = new Set();
     for (const z of this.zones) {
-      const rings = this.ringsOf(z).filter((r) => r.length);
-      if (!rings.length) continue;
       const state = zoneState(z);
-      const shape = L.polygon(rings, { renderer: this.course.renderer, ...zoneStyle(state) });
-      shape.zone = z;
-      shape.zoneState = state;
-      shape.bindTooltip(zoneTooltip(z, state), { sticky: true, direction: 'top', className: 'map-tip' });
-      shape.on('click', () => !this.drawing && shape.bindPopup(this.popup(z, state), { maxWidth: 260 }).openPopup());
+      const key = JSON.stringify([z, state, this.course.mode, this.course.home]);
+      const id = String(z.id);
+      const old = this.shapes.get(id);
+      if (old && old.zoneKey === key) { keep.add(id); continue; }
+      if (old) layer.removeLayer(old);
+      this.shapes.delete(id);
+      const shape = this.shape(z, state);
+      if (!shape) continue;
+      shape.zoneKey = key;
       layer.addLayer(shape);
-      this.shapes.set(String(z.id), shape);
+      this.shapes.set(id, shape);
+      keep.add(id);
     }
+    for (const [id, s] of this.shapes) if (!keep.has(id)) { layer.removeLayer(s); this.shapes.delete(id); }
     const states = [...this.shapes.values()].map((s) => s.zoneState);
     this.course.el.dataset.zones = String(this.shapes.size);
     this.course.el.dataset.zonesActive = String(states.filter((s) => s === 'active').length);
+  }
+
+  /** One zone's polygon with its tooltip and pop-up, or null when this frame cannot place it. */
+  shape(z, state) {
+    const rings = this.ringsOf(z).filter((r) => r.length);
+    if (!rings.length) return null;
+    const shape = L.polygon(rings, { renderer: this.course.renderer, ...zoneStyle(state) });
+    shape.zone = z;
+    shape.zoneState = state;
+    shape.bindTooltip(zoneTooltip(z, state), { sticky: true, direction: 'top', className: 'map-tip' });
+    shape.on('click', () => !this.drawing && shape.bindPopup(this.popup(z, state), { maxWidth: 260 }).openPopup());
+    return shape;
   }
 
   popup(z, state) {
