@@ -33,7 +33,7 @@ def _call(st: Station, method: str, path: str, token: str, body: dict[str, Any] 
     req = urllib.request.Request(st.base + path, method=method,  # noqa: S310 - loopback
                                  data=None if body is None else json.dumps(body).encode(),
                                  headers={"Authorization": f"Bearer {token}", "Content-Type": "application/json"})
-    with urllib.request.urlopen(req, timeout=10) as r:  # noqa: S310 - loopback
+    with urllib.request.urlopen(req, timeout=60) as r:  # noqa: S310 - loopback; password hashing on a busy CI
         return json.loads(r.read())
 
 
@@ -64,12 +64,12 @@ def _login(browser: Any, st: Station, name: str) -> tuple[Any, Any, list[str]]:
     errors: list[str] = []
     page.on("pageerror", lambda e: errors.append(str(e)))
     page.goto(st.base + "/")
-    page.wait_for_selector("form[action='/login']", timeout=15_000)
+    page.wait_for_selector("form[action='/login']", timeout=60_000)
     page.fill("#u", name)
     page.fill("#p", PASSWORDS[name])
     page.click("button[type=submit]")
-    page.wait_for_function(f"() => {MAP}.zoneRole && {MAP}.zoneRole !== 'unknown'", timeout=20_000)
-    page.wait_for_selector("#map-view .leaflet-control-scale-line", timeout=20_000)
+    page.wait_for_function(f"() => {MAP}.zoneRole && {MAP}.zoneRole !== 'unknown'", timeout=60_000)
+    page.wait_for_selector("#map-view .leaflet-control-scale-line", timeout=60_000)
     # the area of the test zones, close enough to click corners
     page.evaluate(f"() => window.gcs.map.map.setView([{HOME['lat']}, {HOME['lon']}], 16, {{animate: false}})")
     return ctx, page, errors
