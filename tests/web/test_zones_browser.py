@@ -5,7 +5,8 @@ In order: an operator imports a GeoJSON file (active, expired, not-yet-valid zon
 them styled and with their validity in the tooltip -> a file the API refuses gives a one-line
 error -> a zone drawn by clicks (double-click closes) is stored where it was clicked, and Esc
 cancels a drawing -> a viewer sees the zones but no draw/import controls and no delete button
--> the operator deletes a zone from its pop-up. Every wait is on a condition.
+-> the operator deletes a zone from its pop-up -> on the local grid (no home) a zone drawn and
+closed with Finish is stored in local NED. Every wait is on a condition.
 """
 
 from __future__ import annotations
@@ -234,4 +235,33 @@ def test_5_operator_deletes_a_zone_from_its_popup(operator: Any, station: Statio
     assert zid not in {z["id"] for z in _zones(station)}
     gone = next(z for z in _zones(station, deleted=True) if z["id"] == zid)
     assert gone["deleted_at"] and f"zone #{zid} deleted" in page.locator("#zone-msg").inner_text()
+    assert errors == []
+
+
+def test_6_on_the_local_grid_a_drawn_zone_is_local_ned(operator: Any, station: Station) -> None:
+    """No home position: the map is the local metric grid (lat = north, lng = east, m); a zone
+    drawn there is stored as local NED [east, north] and WGS84 zones are not drawn on it."""
+    page, errors = operator
+    page.fill("#zone-name", "drawn on the grid")
+    page.evaluate("() => window.gcs.map.build('local')")
+    page.wait_for_function(f"() => {MAP}.mode === 'local' && {MAP}.zones === '0'")
+    page.click("#zone-draw")
+    page.wait_for_function(f"() => {MAP}.drawing === 'true'")
+    points = [_map_point(page, *c) for c in ((-0.2, -0.2), (0.2, -0.2), (0.0, 0.2))]
+    want = page.evaluate("""(pts) => { const m = window.gcs.map.map; const r = m.getContainer().getBoundingClientRect();
+        return pts.map(([x, y]) => { const ll = m.containerPointToLatLng([x - r.left, y - r.top]); return [ll.lng, ll.lat]; }); }""",
+                         [list(p) for p in points])
+    for p in points:
+        page.mouse.click(*p)
+    page.wait_for_function(f"() => {MAP}.zoneVertices === '3'")
+    page.click("#zone-finish")
+    page.wait_for_function(f"() => {MAP}.zones === '1'", timeout=10_000)
+    z = next(z for z in _zones(station) if z["name"] == "drawn on the grid")
+    assert z["frame"] == "local_ned"
+    ring = z["geometry"]["coordinates"][0]
+    px_m = page.evaluate("() => 1 / 2 ** window.gcs.map.map.getZoom()")  # metres per pixel on the grid
+    for got, exp in zip(ring[:3], want, strict=True):
+        assert abs(got[0] - exp[0]) < 0.5 * px_m and abs(got[1] - exp[1]) < 0.5 * px_m, (got, exp, px_m)
+    page.evaluate("() => window.gcs.map.build('geo')")
+    page.wait_for_function(f"() => {MAP}.mode === 'geo' && {MAP}.zones === '3'")  # no home: NED zone not placeable
     assert errors == []
