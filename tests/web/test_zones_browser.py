@@ -167,6 +167,7 @@ def _map_point(page: Any, fx: float, fy: float) -> tuple[float, float]:
 
 def test_3_drawn_zone_is_stored_where_clicked_and_esc_cancels(operator: Any, station: Station) -> None:
     page, errors = operator
+    page.click("#zone-details")  # the name / note / validity row, folded away by default
     page.fill("#zone-name", "drawn by test")
     page.fill("#zone-note", "trench, crew 7")
     page.click("#zone-draw")

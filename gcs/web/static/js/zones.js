@@ -270,6 +270,11 @@ export class ZoneLayer {
     $('#zone-draw').addEventListener('click', () => this.startDrawing());
     $('#zone-finish').addEventListener('click', () => this.finishDrawing());
     $('#zone-cancel').addEventListener('click', () => this.cancelDrawing());
+    $('#zone-details').addEventListener('click', (ev) => {
+      const open = $('#zone-form').hidden;
+      $('#zone-form').hidden = !open;
+      ev.currentTarget.setAttribute('aria-expanded', String(open));
+    });
     $('#zone-import').addEventListener('change', async (ev) => {
       const input = ev.target;
       for (const f of [...input.files]) await this.importFile(f);
