@@ -243,6 +243,7 @@ class InterferenceDetector:
             max_age_s=s.route_memory_s,
         )
         self._last_plane: np.ndarray | None = None
+        self._frame_k = self.noise.k  # this frame's depth noise coefficient (set by _foreground)
         self._last_plane_t = -np.inf
         step = s.step
         xr, yr = camera._rays
@@ -382,6 +383,7 @@ class InterferenceDetector:
         height -= ground
         # the noise model's k, or this frame's measured one when the sensor is noisier than the model
         k = max(self.noise.k, measured_noise_k(height, z, valid))
+        self._frame_k = k  # the height-level split (_split_by_height) uses the same margin
         margin = z * z
         margin *= np.float32(self.settings.noise_sigmas * k)
         np.maximum(margin, np.float32(self._margin_floor), out=margin)
@@ -509,9 +511,26 @@ class InterferenceDetector:
         out: list[Intruder] = []
         for idx in comps:
             obj = self._describe(idx, ctx)
-            if obj is not None:
+            if obj is not None and obj.in_row:
+                out.extend(self._split_in_row(idx, obj, ctx, gsd))
+            elif obj is not None:
                 out.append(obj)
         return out
+
+    def _split_in_row(self, idx: np.ndarray, whole: Intruder, ctx: _ObjectContext, gsd: float) -> list[Intruder]:
+        """The objects an in-right-of-way group ``idx`` (described as ``whole``) stands for: its
+        height plateaus (:meth:`_split_by_height`) each described as its own object when one of them
+        lies outside the right-of-way (the group's nearest pixel then belonged to another object
+        than that part: a low wall in the right-of-way touching an excavator outside it), else
+        ``[whole]``. Heights tell parts apart, not what they are (an excavator's bucket is a low
+        plateau beside its arm too), so a split that changes no right-of-way decision is not made."""
+        parts = self._split_by_height(idx, ctx, gsd)
+        if len(parts) < 2:
+            return [whole]
+        kept = [o for o in (self._describe(p, ctx) for p in parts) if o is not None]
+        if any(o.in_row is False for o in kept):
+            return kept
+        return [whole]
 
     def _components(self, fg: np.ndarray, z: np.ndarray, gsd: float) -> list[np.ndarray]:
         """Flat pixel indices of each group of foreground pixels (closer than ``merge_gap`` on the
@@ -547,6 +566,102 @@ class InterferenceDetector:
             ys, xs = np.nonzero(block)
             comps.append((ys + y0) * w_img + (xs + x0))
         return comps
+
+    def _split_by_height(self, idx: np.ndarray, ctx: _ObjectContext, gsd: float, depth: int = 2) -> list[np.ndarray]:
+        """Split a group of pixels (flat indices ``idx``) whose parts stand on clearly different height
+        plateaus above the local ground: a low wall touching a tall excavator is two objects, and the
+        wall's nearest pixel must not decide the excavator's right-of-way distance (issues #14, #20).
+
+        Height levels ``L`` are tried upwards in steps of the foreground margin at the group's median
+        range (``noise_sigmas`` x this frame's measured noise ``k z^2``, at least the margin's floor:
+        two heights a step apart are distinguishable in this frame's depth). At each level, the pixels
+        at or below ``L`` fall into pieces (grouped over ``merge_gap`` as in :meth:`_components`); a piece
+        is split off at the first level where (a) it is an object on its own (top area at least
+        ``min_object_area``, top at least ``min_object_height`` of the mission) and (b) the pixels above
+        ``L`` within ``merge_gap`` of it stand, by their median, more than one step above the piece's top:
+        the piece is a plateau ending in a step up, not the lower slope of the other part (the pixels
+        just above ``L`` then border it, within a step of its top), and (c) most of its pixels lie outside the image box of the rest (:meth:`_beside`):
+        beside the other object, not its skirt or base.
+        The rest is examined again (``depth`` more splits at most). Only groups whose height range holds
+        three steps and that are twice the smallest object's pixel count are examined."""
+        h = ctx.flat_h[idx]
+        zz = ctx.z[idx]
+        zmed = float(np.median(zz))
+        step = max(self.settings.noise_sigmas * self._frame_k * zmed * zmed, self._margin_floor)
+        px_area = zmed * zmed * ctx.pix_area  # m^2 per pixel at the group's range (horizontal)
+        if depth <= 0 or idx.size * px_area < 2.0 * self.min_area:
+            return [idx]
+        top = float(np.partition(h, int(0.98 * (h.size - 1)))[int(0.98 * (h.size - 1))])
+        if top - max(float(h.min()), 0.0) < 3.0 * step or top < 2.0 * self.min_height:
+            return [idx]
+        u, v = idx % ctx.w_img, idx // ctx.w_img
+        u0, v0 = int(u.min()), int(v.min())
+        hmap = np.full((int(v.max()) - v0 + 1, int(u.max()) - u0 + 1), np.inf, dtype=np.float32)
+        hmap[v - v0, u - u0] = h
+        g = max(1, int(round(0.5 * self.merge_gap / gsd)))
+        kern = self._disc.get(g)
+        if kern is None:
+            kern = self._disc[g] = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * g + 1, 2 * g + 1))
+        min_px = self.min_area / px_area
+        for level in np.arange(self.min_height, top - step, step, dtype=np.float32):
+            piece = self._plateau_piece(hmap, level, step, kern, min_px)
+            if piece is None:
+                continue
+            in_piece = piece[v - v0, u - u0]
+            rest = self._split_by_height(idx[~in_piece], ctx, gsd, depth - 1)
+            return [idx[in_piece], *rest]
+        return [idx]
+
+    def _plateau_piece(self, hmap: np.ndarray, level: float, step: float, kern: np.ndarray,
+                       min_px: float) -> np.ndarray | None:
+        """The first piece of a group's height map ``hmap`` (metres, ``inf`` off the group) at or
+        below ``level`` that is an object beside a step up (see :meth:`_split_by_height`), as a
+        mask of ``hmap``'s shape; None when there is none. ``kern``: the ``merge_gap`` disc;
+        ``min_px``: the smallest object's pixel count at the group's range."""
+        member = np.isfinite(hmap)
+        # less than 3 pixels wide: the mixed pixels along the outline of the higher part (a pixel
+        # straddling a depth edge has a height between the two sides), not a plateau of its own
+        low = cv2.morphologyEx((hmap <= level).view(np.uint8), cv2.MORPH_OPEN, self._kernel)
+        n_low = int(low.sum())
+        if n_low < min_px or n_low == int(member.sum()):
+            return None
+        n, labels, stats, _ = cv2.connectedComponentsWithStats(cv2.dilate(low, kern), 8, cv2.CV_32S)
+        high = member & (hmap > level)
+        for k in np.flatnonzero(stats[1:, cv2.CC_STAT_AREA] >= min_px) + 1:
+            piece = (labels == k) & (low == 1)
+            hp = hmap[piece]
+            if hp.size < min_px:
+                continue
+            piece_top = float(np.partition(hp, int(0.98 * (hp.size - 1)))[int(0.98 * (hp.size - 1))])
+            if piece_top < self.min_height or not (self._beside(piece, high) and self._beside(high, piece)):
+                continue
+            border = cv2.dilate(piece.view(np.uint8), kern).view(bool) & high  # within the merge gap
+            if border.any() and float(np.median(hmap[border])) > piece_top + step:
+                return self._with_outline(piece, member & ~piece & ~high, high)
+        return None
+
+    @staticmethod
+    def _with_outline(piece: np.ndarray, leftover: np.ndarray, high: np.ndarray) -> np.ndarray:
+        """``piece`` plus the ``leftover`` pixels (low, thinner than a plateau: mixed pixels on the
+        outlines) nearer to it than to the ``high`` part, so that its outline does not stay with the
+        other object and decide that one's distance to the pipeline."""
+        if not leftover.any():
+            return piece
+        d_piece = cv2.distanceTransform((~piece).view(np.uint8), cv2.DIST_L2, 3)
+        d_high = cv2.distanceTransform((~high).view(np.uint8), cv2.DIST_L2, 3)
+        return piece | (leftover & (d_piece <= d_high))
+
+    @staticmethod
+    def _beside(piece: np.ndarray, rest: np.ndarray) -> bool:
+        """Whether most of ``piece``'s pixels lie outside the image box of the ``rest`` of its group
+        (masks of the group's box). Asked both ways, it tells a separate object beside the other
+        from the lower skirt of the same object (a truck's chassis and wheels around its body) and
+        from a small top standing on a large base (a cab on its deck, a tree's crown)."""
+        rows, cols = np.flatnonzero(rest.any(axis=1)), np.flatnonzero(rest.any(axis=0))
+        if rows.size == 0:
+            return True
+        inside = piece[rows[0]:rows[-1] + 1, cols[0]:cols[-1] + 1].sum()
+        return bool(inside * 2 < piece.sum())
 
     def _bridge_pipe(self, comps: list[np.ndarray], ctx: _ObjectContext, reach: float) -> list[np.ndarray]:
         """Join the two halves of an object the pipe crosses (it hides a strip of the object).
