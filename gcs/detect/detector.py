@@ -523,7 +523,11 @@ class InterferenceDetector:
         lies outside the right-of-way (the group's nearest pixel then belonged to another object
         than that part: a low wall in the right-of-way touching an excavator outside it), else
         ``[whole]``. Heights tell parts apart, not what they are (an excavator's bucket is a low
-        plateau beside its arm too), so a split that changes no right-of-way decision is not made."""
+        plateau beside its arm too), so a split that changes no right-of-way decision is not made, nor
+        tried on a group lying wholly in the right-of-way."""
+        sub = idx if idx.size <= MAX_POINTS_PER_OBJECT else idx[:: idx.size // MAX_POINTS_PER_OBJECT + 1]
+        if float(_segment_distance_2d(self._ground_xy(ctx, sub), ctx.seg2).max()) <= self.mission.row_distance:
+            return [whole]
         parts = self._split_by_height(idx, ctx, gsd)
         if len(parts) < 2:
             return [whole]
