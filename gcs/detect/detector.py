@@ -18,6 +18,9 @@ Pipeline, all in the depth camera frame (metres) unless said otherwise:
 3. **Objects**: 8-connected components of the foreground mask, merged when they are closer
    than ``merge_gap`` in 3D (an object cut by the pipe strip or by an occluding arm stays one
    object); components smaller than the mission-scaled minimum height or top area are noise.
+   A component in the right-of-way that reaches outside it is split at its height plateaus (a low
+   wall in the right-of-way touching an excavator outside it; steps of the frame's foreground
+   margin, :meth:`InterferenceDetector._split_by_height`) when a part then lies outside it.
 4. **Right-of-way**: horizontal point-to-*segment* distance (thesis Eq. 5-1/5-2 use the
    infinite line) of the object's closest part to the pipeline; the current segments, or the
    route remembered in the world frame when the pipe is not in view
@@ -36,6 +39,8 @@ Where every threshold comes from (sizes are full scale, multiplied by the missio
   the one measured on this frame (:func:`~gcs.detect.ground.measured_noise_k`: MAD of the
   height above the local ground over z^2), at least the quantisation step's sigma
   (``depth_scale`` of camera.json) and the ground roughness (0.10 m: grass, stones);
+- height split: levels and the step that ends a plateau are the foreground margin at the group's
+  range (this frame's measured noise); the pieces' size and height tests are the smallest object's;
 - ground window 8 m (wider than the widest vehicle, 3.4 m); merge gap 0.5 m; image kernels from
   these divided by the ground sampling distance ``z / fx`` (camera.json intrinsics, measured range);
 - speckle filter only when the smallest object (``min_object_area_m2``) spans 2+ pixels at the
@@ -584,10 +589,13 @@ class InterferenceDetector:
         ``min_object_area``, top at least ``min_object_height`` of the mission) and (b) the pixels above
         ``L`` within ``merge_gap`` of it stand, by their median, more than one step above the piece's top:
         the piece is a plateau ending in a step up, not the lower slope of the other part (the pixels
-        just above ``L`` then border it, within a step of its top), and (c) most of its pixels lie outside the image box of the rest (:meth:`_beside`):
-        beside the other object, not its skirt or base.
-        The rest is examined again (``depth`` more splits at most). Only groups whose height range holds
-        three steps and that are twice the smallest object's pixel count are examined."""
+        just above ``L`` then border it, within a step of its top), and (c) most of its pixels lie
+        outside the image box of the pixels above ``L`` and most of those outside its box
+        (:meth:`_beside`): beside the other object, not its skirt or its base. Pixels of the piece's
+        outline thinner than 3 pixels (mixed pixels) go with the nearer part (:meth:`_with_outline`).
+        The rest is examined again (``depth`` more splits at most). Pre-filter: only groups with the
+        area of two smallest objects, a height range of three steps (piece, step, higher part) and a
+        top of twice ``min_object_height`` (a piece at least that high plus a higher part) are examined."""
         h = ctx.flat_h[idx]
         zz = ctx.z[idx]
         zmed = float(np.median(zz))
