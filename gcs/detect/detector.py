@@ -616,7 +616,7 @@ class InterferenceDetector:
             kern = self._disc[g] = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (2 * g + 1, 2 * g + 1))
         min_px = self.min_area / px_area
         for level in np.arange(self.min_height, top - step, step, dtype=np.float32):
-            piece = self._plateau_piece(hmap, level, step, kern, min_px)
+            piece = self._plateau_piece(hmap, float(level), step, kern, min_px)
             if piece is None:
                 continue
             in_piece = piece[v - v0, u - u0]
@@ -637,7 +637,7 @@ class InterferenceDetector:
         n_low = int(low.sum())
         if n_low < min_px or n_low == int(member.sum()):
             return None
-        n, labels, stats, _ = cv2.connectedComponentsWithStats(cv2.dilate(low, kern), 8, cv2.CV_32S)
+        n, labels, stats, _ = cv2.connectedComponentsWithStats(cv2.dilate(low, kern), connectivity=8, ltype=cv2.CV_32S)
         high = member & (hmap > level)
         for k in np.flatnonzero(stats[1:, cv2.CC_STAT_AREA] >= min_px) + 1:
             piece = (labels == k) & (low == 1)
