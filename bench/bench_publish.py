@@ -5,7 +5,7 @@
 A real Mosquitto (``/usr/sbin/mosquitto``, on a free port) and an HTTP receiver on 127.0.0.1; the
 station's own database writer (SQLite, ``synchronous=FULL``) commits each alert and its commit
 callback publishes ``alert.new`` on the bus exactly as the station does
-(:meth:`gcs.station.GroundStation._publish_alert`: read the row back, publish); the MQTT
+(:meth:`gcs.stages.publish.Publication.alert`: read the row back, publish); the MQTT
 publisher (QoS 1) and the webhook dispatcher take it from there. Latency = the subscriber's /
 receiver's arrival time minus the writer's commit time (one clock: same machine). Alerts are
 paced at ``--rate`` per second (a busy flight raises a few per second). Target (issue 17):
@@ -141,7 +141,7 @@ def run(n: int, rate: float, webhooks: bool = True) -> int:
     def done(res: OpResult) -> None:
         if res.id is not None and res.stored == "db":
             commits[res.id] = res.committed_at
-            station._publish_alert("alert.new", res.id)
+            station.publication.alert("alert.new", res.id)
 
     pace = threading.Event()
     for i in range(n):

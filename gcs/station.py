@@ -213,7 +213,7 @@ class GroundStation:
         if self._ticker is not None:
             self._ticker.join(timeout)
         for st in list(self.vehicles.values()):
-            self._submit_flight(st, None, force=True)
+            self.storage.submit_flight(st, force=True)
         self.writer.stop(timeout)
         self.clips.stop(timeout)
 
@@ -261,14 +261,6 @@ class GroundStation:
             self.storage.store(ctx, view, events)        # flight, track point, alert rows
         self.publication.publish(ctx, outcome)           # telemetry, frame events
         return outcome.result
-
-    def _submit_flight(self, st: VehicleState, frame: FrameLike | None = None, force: bool = False) -> None:
-        """The flight and vehicle rows (:meth:`gcs.stages.store.Storage.submit_flight`)."""
-        self.storage.submit_flight(st, force=force)
-
-    def _publish_alert(self, type_: str, alert_id: int | None) -> None:
-        """Publish a committed alert (:meth:`gcs.stages.publish.Publication.alert`)."""
-        self.publication.alert(type_, alert_id)
 
     # ----------------------------------------------------------------- tick
     def _tick_loop(self) -> None:
