@@ -135,6 +135,7 @@ class GroundStation:
         self.fallback_mission: Mission | None = None
         self._classifier_lock = threading.Lock()
         self._init_metrics()
+        self.publication = Publication(settings, self.bus, engine)
         self._init_evidence()
         self._init_stages()
 
@@ -160,9 +161,7 @@ class GroundStation:
         from gcs.zones.store import ZoneSet
 
         self.clips = ClipRecorder(self.settings.clips, self.settings.data_dir, self.engine, self.metrics,
-                                  on_written=lambda job, info: self.bus.publish(
-                                      "alert.clip", {"alert_id": job.alert_id, "key": job.key, "codec": info.codec,
-                                                     "frames": info.frames, "bytes": info.bytes}),
+                                  on_written=self.publication.clip_written,
                                   retention=(lambda: prune_clips(self.engine, self.settings.data_dir,
                                                                  self.settings.retention, self.settings.clips))
                                   if self.settings.retention.enabled else None,
@@ -173,7 +172,6 @@ class GroundStation:
     def _init_stages(self) -> None:
         """The per-frame stages of :mod:`gcs.stages`, wired (their order is :meth:`process`)."""
         s = self.settings
-        self.publication = Publication(s, self.bus, self.engine)
         self.storage = Storage(s, self.writer, self.counters, self.publication, self.clips, self.zones,
                                self.threat_loiter)
         self.flights = FlightBook(s, self.engine, self.storage, self.publication, self.vehicles, self._vlock)
@@ -313,7 +311,7 @@ class GroundStation:
             s = s.model_dump()
         if not isinstance(s, dict):
             return {}
-        per = s.get("vehicles") if isinstance(s.get("vehicles"), dict) else s
+        per: dict[str, Any] = s["vehicles"] if isinstance(s.get("vehicles"), dict) else s
         out = {}
         for k, v in per.items():
             if hasattr(v, "model_dump"):

@@ -6,7 +6,8 @@ In: the :class:`~gcs.stages.assemble.FrameContext` and the frame's
 ``frame`` (at most ``events.frame_hz``, with the in-process payload for the 3D view). Alert
 events (``alert.new`` / ``alert.update`` / ``alert.end``) are published by
 :meth:`Publication.alert` once the storage stage's row is committed (the row is read back); ``vehicle.online`` /
-``vehicle.offline`` by frame assembly and the station's ticker.
+``vehicle.offline`` by frame assembly and the station's ticker; ``alert.clip`` when the clip
+recorder has stored an alert's clip.
 """
 
 from __future__ import annotations
@@ -27,6 +28,8 @@ from gcs.stages.overlay import overlay_px
 from gcs.stages.state import FrameLike, VehicleState, jsonable
 
 if TYPE_CHECKING:
+    from gcs.clips.encode import ClipInfo
+    from gcs.clips.recorder import ClipJob
     from gcs.stages.assemble import FrameContext
     from gcs.stages.detect import DetectOutcome
 
@@ -77,6 +80,11 @@ class Publication:
         st._last_frame_event = ctx.now
         payload = {"frame": ctx.frame, "interference": result, "pose": ctx.pose}
         self.bus.publish("frame", frame_event_data(st, ctx.frame, result), payload=payload, replay=False)
+
+    def clip_written(self, job: ClipJob, info: ClipInfo) -> None:
+        """``alert.clip``: an alert's evidence clip is stored (the clip recorder's thread)."""
+        self.bus.publish("alert.clip", {"alert_id": job.alert_id, "key": job.key, "codec": info.codec,
+                                        "frames": info.frames, "bytes": info.bytes})
 
     def alert(self, type_: str, alert_id: int | None) -> None:
         """Read the committed alert row back and publish it as ``type_`` (writer thread)."""

@@ -154,6 +154,8 @@ class RowStage:
         st, frame = ctx.vehicle, ctx.frame
         pd = st.pipeline_detector
         if pd is None:
+            if st.camera is None or st.mission is None:  # never: ensure_pipeline set both
+                return None
             try:
                 from onboard.perception.detector import PipelineDetector
             except ImportError:
