@@ -142,8 +142,11 @@ class GroundStation:
     def _init_metrics(self) -> None:
         """The station's metrics (:class:`gcs.stages.state.StationMetrics`) and its gauges."""
         m = self.metrics
-        self.counters = StationMetrics.register(m)
-        self.m_received, self.m_dropped = self.counters.received, self.counters.dropped
+        c = self.counters = StationMetrics.register(m)
+        # the old attribute names (bench/bench_gcs.py reads m_commit, m_dropped, m_detect)
+        self.m_received, self.m_processed, self.m_dropped, self.m_skipped = c.received, c.processed, c.dropped, c.skipped
+        self.m_detect, self.m_commit, self.m_alerts, self.m_intruders = c.detect, c.commit, c.alerts, c.intruders
+        self.m_link = c.link
         m.gauge("gcs_alerts_active", "alerts currently in view", lambda: float(
             sum(len(v.tracker.active) for v in list(self.vehicles.values()) if v.tracker is not None)))
         m.gauge("gcs_events_subscribers", "event stream subscribers", lambda: float(self.bus.subscribers))
