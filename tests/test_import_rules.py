@@ -3,7 +3,9 @@
 The aircraft's companion computer installs only numpy, OpenCV, pymavlink and pydantic: a module
 of ``onboard`` that imports the ground station, FastAPI/Starlette, SQLAlchemy, Alembic or viser
 (directly or through another onboard module) breaks the agent there, and fails this test here;
-so does matplotlib (plots are drawn with OpenCV).
+so does matplotlib (plots are drawn with OpenCV). The ground station, the other way round,
+reaches aircraft code only through the contract, the link and the shared value types, never the
+aircraft's control code (agent, navigation, autopilot); the simulator only in the modules listed.
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ def test_import_contracts_are_kept() -> None:
     r = subprocess.run([str(LINT_IMPORTS), "--no-cache"], cwd=ROOT, capture_output=True, text=True, timeout=240)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-2000:]
     assert "onboard never imports the ground station" in r.stdout and "0 broken" in r.stdout
+    assert "the ground station never imports the aircraft's control code" in r.stdout
 
 
 def test_onboard_agent_imports_without_the_ground_station_stack() -> None:
