@@ -18,11 +18,9 @@ from gcs.loadgen import Box, SyntheticScene
 from gcs.metrics import Registry
 from gcs.publish.mqtt import MQTTPublisher
 
-#: Length of the broker outage of the regular test, s. Any outage longer than one reconnect
-#: attempt (reconnect_max_s = 1 s here) proves the same thing as the issue's 30 s -- the
-#: station queues, reconnects, sends in order -- and CI is 2 busy cores; run with
-#: PIPEWATCH_MQTT_OUTAGE_S=30 for the issue's figure.
-OUTAGE_S = float(os.environ.get("PIPEWATCH_MQTT_OUTAGE_S", "3"))
+#: Length of the broker outage, s: issue #17's 30 s (the station queues, reconnects and sends in
+#: order; reconnect_max_s = 1 s here). PIPEWATCH_MQTT_OUTAGE_S=3 runs a shorter one while developing.
+OUTAGE_S = float(os.environ.get("PIPEWATCH_MQTT_OUTAGE_S", "30"))
 ALERT_EVENTS = ("alert.new", "alert.update", "alert.end", "alert.status")
 
 
