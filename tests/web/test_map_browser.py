@@ -14,8 +14,6 @@ import json
 import subprocess
 import threading
 import time
-import urllib.error
-import urllib.request
 from pathlib import Path
 
 import numpy as np
@@ -142,10 +140,7 @@ def test_3_aircraft_moves_on_offline_tiles(page_and_log, station: Station) -> No
 
 def test_4_routes_from_geojson_and_kml_appear(page_and_log, station: Station) -> None:
     page, log = page_and_log
-    try:
-        station.get("/api/v1/routes")
-    except urllib.error.HTTPError as exc:
-        pytest.skip(f"no routes API in this tree (h/D-geo not merged): {exc.code}")
+    station.get("/api/v1/routes")  # the routes API answers (an HTTP error fails the test)
     geojson, kml = route_files()
     post_route(station, geojson, "a.geojson", "application/geo+json")
     post_route(station, kml, "b.kml", "application/vnd.google-earth.kml+xml")
@@ -164,10 +159,7 @@ def test_5_history_view_replays_a_flight(page_and_log, station: Station) -> None
     flights = station.get("/api/v1/flights")["items"]
     assert flights
     fid = flights[-1]["id"]
-    try:
-        station.get(f"/api/v1/flights/{fid}/track.geojson")
-    except urllib.error.HTTPError as exc:
-        pytest.skip(f"no stored tracks in this tree (h/D-geo not merged): {exc.code}")
+    station.get(f"/api/v1/flights/{fid}/track.geojson")  # the stored track answers (an HTTP error fails the test)
     page.focus("#map-flight")
     page.wait_for_function(f"() => [...document.getElementById('map-flight').options].some(o => o.value === '{fid}')",
                            timeout=10_000)
